@@ -1,0 +1,75 @@
+; tooluse: a robot arm that uses a screwdriver.
+; Typed STRIPS with negative preconditions. Each action schema is bound to one
+; motion skill (tooluse/skills); the executor checks its effects by perception.
+(define (domain tooluse)
+  (:requirements :strips :typing :negative-preconditions)
+  (:types
+    movable place hole - object
+    screw tool - movable
+    rack - place)
+
+  (:predicates
+    (handempty)                     ; nothing is welded to the hand
+    (holding ?m - movable)          ; ?m is welded to the hand
+    (at ?m - movable ?p - place)    ; ?m rests inside the region ?p
+    (aligned ?s - screw ?h - hole)  ; the screw tip is in the hole's entry, on its axis
+    (occupied ?h - hole)            ; some screw is aligned in the hole
+    (screwed ?s - screw ?h - hole)  ; the screw is driven to its seated depth
+    (engaged ?t - tool ?s - screw)  ; the tool tip sits in the screw head
+    (in-use ?t - tool)              ; the tool is engaged with some screw
+    (fits ?t - tool ?s - screw))    ; static: the tool's tip fits the screw's drive
+
+  ; Take a loose screw (or any movable) from a place.
+  (:action pick
+    :parameters (?s - screw ?p - place)
+    :precondition (and (handempty) (at ?s ?p))
+    :effect (and (holding ?s) (not (at ?s ?p)) (not (handempty))))
+
+  ; Put what the hand holds down in a place.
+  (:action place
+    :parameters (?m - movable ?p - place)
+    :precondition (and (holding ?m) (not (in-use ?m)))
+    :effect (and (at ?m ?p) (handempty) (not (holding ?m))))
+
+  ; Move the held screw's tip into the hole's entry, on the hole's axis.
+  (:action insert
+    :parameters (?s - screw ?h - hole)
+    :precondition (and (holding ?s) (not (occupied ?h)))
+    :effect (and (aligned ?s ?h) (occupied ?h)))
+
+  ; Open the hand and leave the aligned screw standing in the hole.
+  (:action release
+    :parameters (?s - screw ?h - hole)
+    :precondition (and (holding ?s) (aligned ?s ?h))
+    :effect (and (handempty) (not (holding ?s))))
+
+  ; Take a tool from a place (usually its rack).
+  (:action grasp-tool
+    :parameters (?t - tool ?p - place)
+    :precondition (and (handempty) (at ?t ?p))
+    :effect (and (holding ?t) (not (at ?t ?p)) (not (handempty))))
+
+  ; Put the held tool's tip into the head of a screw standing in a hole.
+  (:action engage
+    :parameters (?t - tool ?s - screw ?h - hole)
+    :precondition (and (holding ?t) (fits ?t ?s) (aligned ?s ?h)
+                       (not (screwed ?s ?h)) (not (in-use ?t)))
+    :effect (and (engaged ?t ?s) (in-use ?t)))
+
+  ; Turn the screw in to its seated depth (ratcheting the wrist as needed).
+  (:action drive
+    :parameters (?t - tool ?s - screw ?h - hole)
+    :precondition (and (holding ?t) (engaged ?t ?s) (aligned ?s ?h))
+    :effect (and (screwed ?s ?h)))
+
+  ; Lift the tool tip out of the screw head.
+  (:action disengage
+    :parameters (?t - tool ?s - screw)
+    :precondition (and (engaged ?t ?s))
+    :effect (and (not (engaged ?t ?s)) (not (in-use ?t))))
+
+  ; Put the held tool back into a rack.
+  (:action return-tool
+    :parameters (?t - tool ?r - rack)
+    :precondition (and (holding ?t) (not (in-use ?t)))
+    :effect (and (at ?t ?r) (handempty) (not (holding ?t)))))
