@@ -1,0 +1,131 @@
+"""``report.json``: what a run did, written atomically, also when it fails.
+
+Fields: ``success``, ``goal``, ``plan`` (action strings), ``steps`` (each:
+``action``, ``ok``, ``sim_time_s``, ``wall_time_s``, ``position_error_m``,
+``orientation_error_rad``, ``iterations``, ``ratchet_strokes``),
+``initial_facts``, ``final_facts``, ``objects`` (name -> ``position``,
+``quaternion_wxyz``), ``metrics`` (see :mod:`tooluse.execution.metrics`),
+``error``, ``error_type``, ``exit_code``, timings and ``versions``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import platform
+import tempfile
+from dataclasses import asdict, dataclass, field
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+from tooluse.geometry import quaternion_wxyz_from_matrix
+
+__all__ = ["StepReport", "Metrics", "RunReport", "object_poses", "versions"]
+
+
+@dataclass
+class StepReport:
+    action: str
+    ok: bool = False
+    sim_time_s: float = 0.0
+    wall_time_s: float = 0.0
+    position_error_m: float = 0.0
+    orientation_error_rad: float = 0.0
+    iterations: int = 0
+    ratchet_strokes: int = 0
+    max_path_deviation_m: float = 0.0
+
+    def fill(self, outcome, sim_time_s: float, wall_time_s: float) -> None:  # type: ignore[no-untyped-def]
+        self.sim_time_s, self.wall_time_s = sim_time_s, wall_time_s
+        self.position_error_m = outcome.position_error_m
+        self.orientation_error_rad = outcome.orientation_error_rad
+        self.iterations = outcome.iterations
+        self.ratchet_strokes = outcome.ratchet_strokes
+        self.max_path_deviation_m = outcome.max_path_deviation_m
+
+
+@dataclass
+class Metrics:
+    ratchet_strokes: int = 0
+    joint_limit_violations: int = 0
+    collisions: int = 0
+    max_path_deviation_m: float = 0.0
+    screw_depth_m: dict[str, float | None] = field(default_factory=dict)
+    screw_axis_error_deg: dict[str, float | None] = field(default_factory=dict)
+    tool_offset_from_place_m: dict[str, float | None] = field(default_factory=dict)
+    control_steps: int = 0
+    real_time_factor: float = 0.0
+
+
+def versions() -> dict[str, str]:
+    out = {"python": platform.python_version()}
+    for pkg in ("tooluse", "dartpy", "numpy", "scipy", "networkx"):
+        try:
+            out[pkg] = metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            out[pkg] = "not installed"
+    return out
+
+
+@dataclass
+class RunReport:
+    scene: str
+    goal: str
+    success: bool = False
+    plan: list[str] = field(default_factory=list)
+    steps: list[StepReport] = field(default_factory=list)
+    initial_facts: list[str] = field(default_factory=list)
+    final_facts: list[str] = field(default_factory=list)
+    objects: dict[str, dict[str, list[float]]] = field(default_factory=dict)
+    metrics: Metrics = field(default_factory=Metrics)
+    error: str | None = None
+    error_type: str | None = None
+    exit_code: int = 0
+    planning_time_s: float = 0.0
+    sim_time_s: float = 0.0
+    wall_time_s: float = 0.0
+    versions: dict[str, str] = field(default_factory=versions)
+
+    def to_dict(self) -> dict[str, Any]:
+        return _clean(asdict(self))
+
+    def write(self, path: str | Path) -> None:
+        """Write atomically: a temporary file in the same folder, then rename."""
+        path = Path(path)
+        text = json.dumps(self.to_dict(), indent=2, allow_nan=False) + "\n"
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".report-", suffix=".json")
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                f.write(text)
+            os.replace(tmp, path)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+
+
+def _clean(value: Any) -> Any:
+    """JSON-safe: NaN/inf become null, numpy scalars become Python numbers."""
+    if isinstance(value, dict):
+        return {k: _clean(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_clean(v) for v in value]
+    if hasattr(value, "item") and not isinstance(value, (str, bytes)):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def object_poses(world) -> dict[str, dict[str, list[float]]]:  # type: ignore[no-untyped-def]
+    names = [s.name for s in world.scene.screws] + [t.name for t in world.scene.tools]
+    names += [b.name for b in world.scene.blocks]
+    out = {}
+    for n in names:
+        T = world.T_world(n)
+        out[n] = {
+            "position": [float(v) for v in T[:3, 3]],
+            "quaternion_wxyz": [float(v) for v in quaternion_wxyz_from_matrix(T[:3, :3])],
+        }
+    return out

@@ -1,0 +1,142 @@
+"""World -> symbolic facts, read off the simulated geometry.
+
+Perception sees a :class:`Snapshot` (object poses, which object is welded to
+the hand, which screws sit on a screw joint) and the scene's static
+properties (shapes, drives). It never reads the scene's initial poses. The
+tolerances below are the documented meaning of each predicate:
+
+- ``(holding o)``: ``o`` is welded to the hand. ``(handempty)``: nothing is.
+- ``(at o p)``: ``o`` is not held, not in a hole, and its frame origin (a
+  screw's tip, a tool's tip) lies in the box region ``p``.
+- ``(aligned s h)``: the screw's axis is within ``ALIGN_ANGLE_TOL`` of the
+  hole's axis, its tip within ``ALIGN_RADIAL_TOL`` of the axis, and the tip
+  at least ``ENTRY_MIN_DEPTH`` inside the entry (and not past the bottom).
+- ``(occupied h)``: some screw is aligned in ``h``.
+- ``(screwed s h)``: aligned, and the tip depth is within ``SEATED_TOL`` of
+  the hole's seated depth or deeper.
+- ``(engaged t s)``: the tool's tip is within ``ENGAGE_DIST_TOL`` of the screw
+  head's socket point and the two axes agree within ``ENGAGE_ANGLE_TOL``.
+- ``(in-use t)``: ``t`` is engaged with some screw.
+- ``(fits t s)``: static: the screw's drive is among the tool's ``fits``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from tooluse.scene import HoleSpec, Scene, ScrewSpec, ToolSpec
+
+__all__ = [
+    "Snapshot",
+    "perceive",
+    "screw_depth",
+    "screw_alignment",
+    "is_aligned",
+    "T_world_hole",
+    "tool_engagement",
+    "ALIGN_ANGLE_TOL",
+    "ALIGN_RADIAL_TOL",
+    "ENTRY_MIN_DEPTH",
+    "SEATED_TOL",
+    "ENGAGE_DIST_TOL",
+    "ENGAGE_ANGLE_TOL",
+]
+
+ALIGN_ANGLE_TOL = math.radians(1.0)  # rad: screw axis vs hole axis
+ALIGN_RADIAL_TOL = 0.5e-3  # m: screw tip distance from the hole axis
+ENTRY_MIN_DEPTH = 0.5e-3  # m: the tip must be at least this far inside the entry
+SEATED_TOL = 0.5e-3  # m: seated when depth >= seated_depth - SEATED_TOL
+ENGAGE_DIST_TOL = 1.0e-3  # m: tool tip to screw head socket
+ENGAGE_ANGLE_TOL = math.radians(2.0)  # rad: tool axis vs screw axis
+
+Atom = tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    """What perception reads: poses, the hand's weld, the screws on screw joints."""
+
+    time: float
+    poses: dict[str, np.ndarray]  # object name -> T_world_object (screws and tools)
+    blocks: dict[str, np.ndarray]  # block name -> T_world_block
+    T_world_tcp: np.ndarray
+    held: str | None
+    tool_welds: frozenset[tuple[str, str]] = field(default_factory=frozenset)
+
+
+def _angle(a: np.ndarray, b: np.ndarray) -> float:
+    c = float(np.clip(a @ b / (np.linalg.norm(a) * np.linalg.norm(b)), -1.0, 1.0))
+    return math.acos(c)
+
+
+def T_world_hole(snap: Snapshot, hole: HoleSpec) -> np.ndarray:
+    return snap.blocks[hole.block] @ hole.T_block_hole()
+
+
+def screw_depth(snap: Snapshot, screw: ScrewSpec, hole: HoleSpec) -> float:
+    """Depth of the screw tip below the hole's entry, along the hole axis (m)."""
+    T_h = T_world_hole(snap, hole)
+    return float((snap.poses[screw.name][:3, 3] - T_h[:3, 3]) @ T_h[:3, 2])
+
+
+def screw_alignment(snap: Snapshot, screw: ScrewSpec, hole: HoleSpec) -> tuple[float, float, float]:
+    """(axis angle rad, radial offset m, depth m) of a screw relative to a hole."""
+    T_s, T_h = snap.poses[screw.name], T_world_hole(snap, hole)
+    into = -T_s[:3, 2]  # from head to tip
+    d = T_s[:3, 3] - T_h[:3, 3]
+    depth = float(d @ T_h[:3, 2])
+    radial = float(np.linalg.norm(d - depth * T_h[:3, 2]))
+    return _angle(into, T_h[:3, 2]), radial, depth
+
+
+def is_aligned(snap: Snapshot, screw: ScrewSpec, hole: HoleSpec) -> bool:
+    angle, radial, depth = screw_alignment(snap, screw, hole)
+    return (
+        angle <= ALIGN_ANGLE_TOL
+        and radial <= ALIGN_RADIAL_TOL
+        and ENTRY_MIN_DEPTH <= depth <= hole.depth + SEATED_TOL
+    )
+
+
+def tool_engagement(snap: Snapshot, tool: ToolSpec, screw: ScrewSpec) -> tuple[float, float]:
+    """(distance m, axis angle rad) between the tool tip and the screw head socket."""
+    T_tip = snap.poses[tool.name] @ tool.T_tool_tip()
+    T_head = snap.poses[screw.name] @ screw.T_screw_head()
+    dist = float(np.linalg.norm(T_tip[:3, 3] - T_head[:3, 3]))
+    return dist, _angle(T_tip[:3, 2], -T_head[:3, 2])
+
+
+def perceive(snap: Snapshot, scene: Scene) -> frozenset[Atom]:
+    """All true facts of the domain's predicates in this snapshot."""
+    facts: set[Atom] = set()
+    if snap.held is None:
+        facts.add(("handempty",))
+    else:
+        facts.add(("holding", snap.held))
+    in_hole: set[str] = set()
+    for screw in scene.screws:
+        for hole in scene.holes:
+            if is_aligned(snap, screw, hole):
+                facts.add(("aligned", screw.name, hole.name))
+                facts.add(("occupied", hole.name))
+                in_hole.add(screw.name)
+                if screw_depth(snap, screw, hole) >= hole.seated_depth - SEATED_TOL:
+                    facts.add(("screwed", screw.name, hole.name))
+    for tool in scene.tools:
+        for screw in scene.screws:
+            if screw.drive in tool.fits:
+                facts.add(("fits", tool.name, screw.name))
+            dist, angle = tool_engagement(snap, tool, screw)
+            if dist <= ENGAGE_DIST_TOL and angle <= ENGAGE_ANGLE_TOL:
+                facts.add(("engaged", tool.name, screw.name))
+                facts.add(("in-use", tool.name))
+    for name, T in snap.poses.items():
+        if name == snap.held or name in in_hole:
+            continue
+        for place in scene.places:
+            if place.contains(T[:3, 3]):
+                facts.add(("at", name, place.name))
+    return frozenset(facts)

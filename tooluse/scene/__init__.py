@@ -1,0 +1,32 @@
+"""Scene files: the TOML format read into frozen values (numpy only, no dartpy)."""
+
+from tooluse.scene.loader import PLACE_KINDS, load_scene
+from tooluse.scene.model import (
+    BlockSpec,
+    ExecutionSpec,
+    HoleSpec,
+    PlaceSpec,
+    Pose,
+    RobotSpec,
+    Scene,
+    ScrewSpec,
+    TableSpec,
+    ToolSpec,
+    frame_with_z,
+)
+
+__all__ = [
+    "PLACE_KINDS",
+    "load_scene",
+    "BlockSpec",
+    "ExecutionSpec",
+    "HoleSpec",
+    "PlaceSpec",
+    "Pose",
+    "RobotSpec",
+    "Scene",
+    "ScrewSpec",
+    "TableSpec",
+    "ToolSpec",
+    "frame_with_z",
+]

@@ -1,0 +1,233 @@
+"""Read a scene TOML file into a :class:`~tooluse.scene.model.Scene`.
+
+Strict: unknown keys, missing keys, wrong types, non-finite numbers, zero
+axes, non-positive sizes and pitches, duplicate names and dangling references
+are all :class:`~tooluse.errors.SceneError` naming the file and the key.
+The format is documented in the README ("Scene files").
+"""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+from tooluse.errors import SceneError, format_choices
+from tooluse.scene.model import (
+    BlockSpec,
+    ExecutionSpec,
+    HoleSpec,
+    PlaceSpec,
+    Pose,
+    RobotSpec,
+    Scene,
+    ScrewSpec,
+    TableSpec,
+    ToolSpec,
+)
+from tooluse.scene.schema import Table
+
+__all__ = ["load_scene", "PLACE_KINDS"]
+
+PLACE_KINDS = ("spot", "rack")
+
+
+def _pose(t: Table, prefix: str = "") -> Pose:
+    return Pose(t.vector(prefix + "xyz", 3), t.vector(prefix + "rpy", 3, (0.0, 0.0, 0.0)))
+
+
+def _robot(t: Table, base_dir: Path) -> RobotSpec:
+    urdf = (base_dir / t.string("urdf")).resolve()
+    if not urdf.is_file():
+        raise t.error("urdf", f"robot model file not found: {urdf}")
+    pkg = t.table("package_dirs", required=False)
+    package_dirs: tuple[tuple[str, str], ...] = ()
+    if pkg is not None:
+        package_dirs = tuple(
+            (name, str((base_dir / pkg.string(name)).resolve())) for name in sorted(pkg.data)
+        )
+        pkg.done()
+    spec = RobotSpec(
+        urdf=urdf,
+        tip_link=t.string("tip_link", "tcp"),
+        base_link=t.string("base_link") if t.has("base_link") else None,
+        pose=Pose(t.vector("xyz", 3, (0, 0, 0)), t.vector("rpy", 3, (0, 0, 0))),
+        home_deg=t.numbers("home"),
+        package_dirs=package_dirs,
+        locked_joints=t.strings("lock", ()),
+    )
+    t.done()
+    return spec
+
+
+def _screw(t: Table) -> ScrewSpec:
+    spec = ScrewSpec(
+        name=t.string("name"),
+        pose=_pose(t),
+        length=t.number("length", positive=True),
+        radius=t.number("radius", positive=True),
+        head_radius=t.number("head_radius", positive=True),
+        head_height=t.number("head_height", positive=True),
+        pitch=t.number("pitch", positive=True),
+        drive=t.string("drive"),
+        mass=t.number("mass", 0.005, positive=True),
+    )
+    if spec.head_radius <= spec.radius:
+        raise t.error("head_radius", f"must exceed radius {spec.radius}, got {spec.head_radius}")
+    t.done()
+    return spec
+
+
+def _hole(t: Table, block: str) -> HoleSpec:
+    spec = HoleSpec(
+        name=t.string("name"),
+        block=block,
+        xyz=t.vector("xyz", 3),
+        axis=t.vector("axis", 3, (0.0, 0.0, -1.0), unit=True),
+        radius=t.number("radius", positive=True),
+        depth=t.number("depth", positive=True),
+        seated_depth=t.number("seated_depth", positive=True),
+    )
+    if spec.seated_depth > spec.depth:
+        raise t.error(
+            "seated_depth", f"{spec.seated_depth} is deeper than the hole's depth {spec.depth}"
+        )
+    t.done()
+    return spec
+
+
+def _block(t: Table) -> BlockSpec:
+    name = t.string("name")
+    spec = BlockSpec(
+        name=name,
+        pose=_pose(t),
+        size=_size(t),
+        mass=t.number("mass", 0.5, positive=True),
+        holes=tuple(_hole(h, name) for h in t.tables("hole", required=True)),
+    )
+    if not spec.holes:
+        raise t.error("hole", "a block needs at least one [[block.hole]]")
+    t.done()
+    return spec
+
+
+def _tool(t: Table) -> ToolSpec:
+    spec = ToolSpec(
+        name=t.string("name"),
+        pose=_pose(t),
+        shaft_length=t.number("shaft_length", positive=True),
+        shaft_radius=t.number("shaft_radius", positive=True),
+        handle_length=t.number("handle_length", positive=True),
+        handle_radius=t.number("handle_radius", positive=True),
+        mass=t.number("mass", 0.1, positive=True),
+        grip=_pose(t, "grip_"),
+        tip=Pose(t.vector("tip_xyz", 3, (0, 0, 0)), t.vector("tip_rpy", 3, (180.0, 0, 0))),
+        fits=t.strings("fits"),
+    )
+    t.done()
+    return spec
+
+
+def _size(t: Table) -> tuple[float, float, float]:
+    size = t.vector("size", 3)
+    if any(v <= 0 for v in size):
+        raise t.error("size", f"expected three positive extents, got {list(size)}")
+    return size  # type: ignore[return-value]
+
+
+def _place(t: Table) -> PlaceSpec:
+    kind = t.string("kind", "spot")
+    if kind not in PLACE_KINDS:
+        raise t.error("kind", f"unknown place kind '{kind}'; valid choices: {format_choices(PLACE_KINDS)}")
+    spec = PlaceSpec(name=t.string("name"), kind=kind, center=t.vector("xyz", 3), size=_size(t))
+    t.done()
+    return spec
+
+
+def _execution(t: Table | None) -> ExecutionSpec:
+    if t is None:
+        return ExecutionSpec()
+    d = ExecutionSpec()
+    spec = ExecutionSpec(
+        dt=t.number("dt", d.dt, positive=True),
+        linear_speed=t.number("linear_speed", d.linear_speed, positive=True),
+        angular_speed=t.number("angular_speed", d.angular_speed, positive=True),
+        drive_speed=t.number("drive_speed", d.drive_speed, positive=True),
+        approach_distance=t.number("approach_distance", d.approach_distance, positive=True),
+        lift_height=t.number("lift_height", d.lift_height, positive=True),
+        insert_depth=t.number("insert_depth", d.insert_depth, positive=True),
+        ratchet_margin=t.number("ratchet_margin", d.ratchet_margin, positive=True),
+        seed=int(t.number("seed", d.seed, nonnegative=True)),
+    )
+    if spec.dt > 0.05:
+        raise t.error("dt", f"control step {spec.dt} s is too coarse; use at most 0.05 s")
+    t.done()
+    return spec
+
+
+def load_scene(path: str | Path) -> Scene:
+    """Read and check a scene file; every problem is a SceneError naming file and key."""
+    path = Path(path)
+    file = str(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise SceneError(file, "<file>", f"cannot read scene file: {exc.strerror or exc}") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise SceneError(file, "<toml>", f"not valid TOML: {exc}") from None
+    top = Table(data, file, "")
+    base_dir = path.resolve().parent
+    robot = _robot(top.table("robot"), base_dir)  # type: ignore[arg-type]
+    table_t = top.table("table")
+    table = TableSpec(pose=_pose(table_t), size=_size(table_t))  # type: ignore[arg-type]
+    table_t.done()  # type: ignore[union-attr]
+    domain = (base_dir / top.string("domain", "../domain/tooluse.pddl")).resolve()
+    if not domain.is_file():
+        raise top.error("domain", f"PDDL domain file not found: {domain}")
+    scene = Scene(
+        file=path,
+        name=top.string("name", path.stem),
+        domain=domain,
+        goal=top.string("goal"),
+        robot=robot,
+        table=table,
+        screws=tuple(_screw(t) for t in top.tables("screw")),
+        blocks=tuple(_block(t) for t in top.tables("block")),
+        tools=tuple(_tool(t) for t in top.tables("tool")),
+        places=tuple(_place(t) for t in top.tables("place")),
+        execution=_execution(top.table("execution", required=False)),
+    )
+    top.done()
+    _check_names(scene, file)
+    _check_references(scene, file)
+    return scene
+
+
+def _check_names(scene: Scene, file: str) -> None:
+    seen: dict[str, str] = {}
+    groups = [
+        ("screw", scene.screws),
+        ("block", scene.blocks),
+        ("tool", scene.tools),
+        ("place", scene.places),
+    ]
+    for kind, items in groups + [("hole", scene.holes)]:
+        for i, item in enumerate(items):
+            if item.name in seen:
+                raise SceneError(
+                    file, f"{kind}[{i}].name", f"name '{item.name}' is already used by a {seen[item.name]}"
+                )
+            seen[item.name] = kind
+
+
+def _check_references(scene: Scene, file: str) -> None:
+    drives = {s.drive for s in scene.screws}
+    for i, tool in enumerate(scene.tools):
+        for kind in tool.fits:
+            if kind not in drives:
+                raise SceneError(
+                    file,
+                    f"tool[{i}].fits",
+                    f"no screw has drive '{kind}'; screw drives in this scene: {format_choices(drives)}",
+                )

@@ -1,0 +1,226 @@
+"""The scene as frozen values: robot, table, screws, blocks with holes, tools, places.
+
+Poses are kept as they were written (``xyz`` metres, ``rpy`` degrees,
+``R = Rz(yaw) Ry(pitch) Rx(roll)``); ``.matrix()`` gives the 4x4 transform.
+Frame conventions are in DEVELOPERS.md.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from tooluse.geometry import make_transform, transform_from_xyz_rpy_deg
+
+__all__ = [
+    "Pose",
+    "RobotSpec",
+    "TableSpec",
+    "ScrewSpec",
+    "HoleSpec",
+    "BlockSpec",
+    "ToolSpec",
+    "PlaceSpec",
+    "ExecutionSpec",
+    "Scene",
+    "frame_with_z",
+]
+
+
+def frame_with_z(axis: tuple[float, ...] | np.ndarray) -> np.ndarray:
+    """A rotation whose +z is ``axis`` (unit), x chosen deterministically."""
+    z = np.asarray(axis, dtype=float)
+    z = z / np.linalg.norm(z)
+    helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    x = helper - z * (helper @ z)
+    x /= np.linalg.norm(x)
+    y = np.array([z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]])
+    return np.column_stack([x, y, z])
+
+
+@dataclass(frozen=True)
+class Pose:
+    xyz: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    rpy_deg: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    def matrix(self) -> np.ndarray:
+        return transform_from_xyz_rpy_deg(self.xyz, self.rpy_deg)
+
+
+@dataclass(frozen=True)
+class RobotSpec:
+    urdf: Path
+    tip_link: str
+    pose: Pose
+    home_deg: tuple[float, ...]
+    base_link: str | None = None
+    package_dirs: tuple[tuple[str, str], ...] = ()
+    locked_joints: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class TableSpec:
+    pose: Pose
+    size: tuple[float, float, float]
+
+    @property
+    def top_z(self) -> float:
+        return self.pose.xyz[2] + self.size[2] / 2
+
+
+@dataclass(frozen=True)
+class ScrewSpec:
+    """A screw; its frame: origin at the tip, +z along the shaft toward the head."""
+
+    name: str
+    pose: Pose
+    length: float
+    radius: float
+    head_radius: float
+    head_height: float
+    pitch: float
+    drive: str
+    mass: float
+
+    def T_screw_head(self) -> np.ndarray:
+        """The head's top centre (where a driver tip engages), +z out of the head."""
+        return make_transform(p=np.array([0.0, 0.0, self.length + self.head_height]))
+
+    def T_screw_grip(self) -> np.ndarray:
+        """Where the TCP goes to hold the screw: the head, approach (+z) pointing at the tip."""
+        R = np.diag([1.0, -1.0, -1.0])
+        return make_transform(R, np.array([0.0, 0.0, self.length + self.head_height / 2]))
+
+    def T_screw_tip(self) -> np.ndarray:
+        """The controlled frame while held: the tip, +z pointing out of the tip."""
+        return make_transform(np.diag([1.0, -1.0, -1.0]), np.zeros(3))
+
+
+@dataclass(frozen=True)
+class HoleSpec:
+    """A threaded hole; its frame: origin at the entry, +z pointing into the block."""
+
+    name: str
+    block: str
+    xyz: tuple[float, float, float]
+    axis: tuple[float, float, float]
+    radius: float
+    depth: float
+    seated_depth: float
+
+    def T_block_hole(self) -> np.ndarray:
+        return make_transform(frame_with_z(self.axis), np.array(self.xyz))
+
+
+@dataclass(frozen=True)
+class BlockSpec:
+    name: str
+    pose: Pose
+    size: tuple[float, float, float]
+    mass: float
+    holes: tuple[HoleSpec, ...]
+
+
+@dataclass(frozen=True)
+class ToolSpec:
+    """A screwdriver; its frame: origin at the tip, +z along the shaft toward the handle."""
+
+    name: str
+    pose: Pose
+    shaft_length: float
+    shaft_radius: float
+    handle_length: float
+    handle_radius: float
+    mass: float
+    grip: Pose
+    tip: Pose
+    fits: tuple[str, ...]
+
+    def T_tool_grip(self) -> np.ndarray:
+        return self.grip.matrix()
+
+    def T_tool_tip(self) -> np.ndarray:
+        return self.tip.matrix()
+
+
+@dataclass(frozen=True)
+class PlaceSpec:
+    """A named region (axis-aligned box in the world): a table spot or a tool rack."""
+
+    name: str
+    kind: str  # "spot" or "rack"
+    center: tuple[float, float, float]
+    size: tuple[float, float, float]
+
+    def contains(self, p: np.ndarray) -> bool:
+        d = np.abs(np.asarray(p, dtype=float) - np.array(self.center))
+        return bool(np.all(d <= np.array(self.size) / 2))
+
+
+@dataclass(frozen=True)
+class ExecutionSpec:
+    """Execution settings (all optional in the scene file)."""
+
+    dt: float = 0.005
+    linear_speed: float = 0.15
+    angular_speed: float = 0.8
+    drive_speed: float = 1.0
+    approach_distance: float = 0.05
+    lift_height: float = 0.10
+    insert_depth: float = 0.002
+    ratchet_margin: float = 0.15
+    seed: int = 0
+
+
+@dataclass(frozen=True)
+class Scene:
+    file: Path
+    name: str
+    domain: Path
+    goal: str
+    robot: RobotSpec
+    table: TableSpec
+    screws: tuple[ScrewSpec, ...]
+    blocks: tuple[BlockSpec, ...]
+    tools: tuple[ToolSpec, ...]
+    places: tuple[PlaceSpec, ...]
+    execution: ExecutionSpec = field(default_factory=ExecutionSpec)
+
+    @property
+    def holes(self) -> tuple[HoleSpec, ...]:
+        return tuple(h for b in self.blocks for h in b.holes)
+
+    def pddl_objects(self) -> dict[str, str]:
+        """Object name -> PDDL type, for the problem file."""
+        objects: dict[str, str] = {}
+        objects.update({s.name: "screw" for s in self.screws})
+        objects.update({t.name: "tool" for t in self.tools})
+        objects.update({h.name: "hole" for h in self.holes})
+        objects.update({p.name: ("rack" if p.kind == "rack" else "place") for p in self.places})
+        return objects
+
+    def screw(self, name: str) -> ScrewSpec:
+        return _by_name(self.screws, name, "screw", self.file)
+
+    def tool(self, name: str) -> ToolSpec:
+        return _by_name(self.tools, name, "tool", self.file)
+
+    def hole(self, name: str) -> HoleSpec:
+        return _by_name(self.holes, name, "hole", self.file)
+
+    def block(self, name: str) -> BlockSpec:
+        return _by_name(self.blocks, name, "block", self.file)
+
+    def place(self, name: str) -> PlaceSpec:
+        return _by_name(self.places, name, "place", self.file)
+
+
+def _by_name(items, name, kind, file):  # type: ignore[no-untyped-def]
+    from tooluse.errors import UnknownName
+
+    for item in items:
+        if item.name == name:
+            return item
+    raise UnknownName(kind, name, [i.name for i in items], where=str(file))

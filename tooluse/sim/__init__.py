@@ -1,0 +1,21 @@
+"""The DART simulation layer: the only package of tooluse that imports dartpy.
+
+- :mod:`tooluse.sim.robot`      the arm: URDF loading and the DartArm kinematic model
+- :mod:`tooluse.sim.bodies`     table, blocks, screws and tools as DART skeletons
+- :mod:`tooluse.sim.collision`  robot-side vs world-side contact checks
+- :mod:`tooluse.sim.world`      the scene's World: stepping, grasp welds, screw joints
+"""
+
+from tooluse.sim.collision import CollisionMonitor, Contact
+from tooluse.sim.robot import DartArm, RobotModelError, load_arm
+from tooluse.sim.world import HAND, SimWorld
+
+__all__ = [
+    "CollisionMonitor",
+    "Contact",
+    "DartArm",
+    "HAND",
+    "RobotModelError",
+    "SimWorld",
+    "load_arm",
+]

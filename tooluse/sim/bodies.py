@@ -1,0 +1,166 @@
+"""Scene objects as DART skeletons: table, blocks, screws, screwdrivers.
+
+Every shape gets visual, collision and dynamics aspects (a collision shape
+without a dynamics aspect floods stderr with ContactSurface warnings), and
+every body a full inertia tensor from its shape (``setMass`` alone would leave
+the identity moment of inertia, see ../shared/notes/dartpy.md).
+"""
+
+from __future__ import annotations
+
+import dartpy as dart
+import numpy as np
+
+from tooluse.scene import BlockSpec, ScrewSpec, TableSpec, ToolSpec
+
+__all__ = [
+    "iso",
+    "build_table",
+    "build_block",
+    "build_screw",
+    "add_screw_shapes",
+    "build_tool",
+    "COLORS",
+]
+
+COLORS = {
+    "table": [0.55, 0.45, 0.35],
+    "block": [0.35, 0.45, 0.7],
+    "screw": [0.8, 0.75, 0.2],
+    "tool_shaft": [0.7, 0.7, 0.72],
+    "tool_handle": [0.8, 0.2, 0.2],
+}
+
+
+def iso(T: np.ndarray) -> dart.math.Isometry3:
+    """A 4x4 numpy transform as a DART Isometry3."""
+    return dart.math.Isometry3(np.asarray(T, dtype=float))
+
+
+def _shape(bn, shape, color, T_body_shape: np.ndarray | None = None):  # type: ignore[no-untyped-def]
+    sn = bn.createShapeNode(shape)
+    sn.createVisualAspect().setColor(color)
+    sn.createCollisionAspect()
+    sn.createDynamicsAspect()
+    if T_body_shape is not None:
+        sn.setRelativeTransform(iso(T_body_shape))
+    return sn
+
+
+def _set_inertia(bn, mass: float, moment: np.ndarray, com: np.ndarray) -> None:  # type: ignore[no-untyped-def]
+    inertia = dart.dynamics.Inertia()
+    inertia.setMass(mass)
+    inertia.setLocalCOM(np.asarray(com, dtype=float))
+    inertia.setMoment(np.asarray(moment, dtype=float))
+    bn.setInertia(inertia)
+
+
+def _cylinder_moment(mass: float, radius: float, height: float) -> np.ndarray:
+    ixx = mass * (3 * radius**2 + height**2) / 12
+    return np.diag([ixx, ixx, mass * radius**2 / 2])
+
+
+def _box_moment(mass: float, size: tuple[float, float, float]) -> np.ndarray:
+    x, y, z = size
+    return np.diag([y * y + z * z, x * x + z * z, x * x + y * y]) * mass / 12
+
+
+def _translate(z: float) -> np.ndarray:
+    T = np.eye(4)
+    T[2, 3] = z
+    return T
+
+
+def _fixed_skeleton(name: str, T_world_body: np.ndarray):  # type: ignore[no-untyped-def]
+    skel = dart.dynamics.Skeleton(name)
+    joint, bn = skel.createWeldJointAndBodyNodePair(None)
+    joint.setTransformFromParentBodyNode(iso(T_world_body))
+    bn.setName(name)
+    return skel, bn
+
+
+def build_table(spec: TableSpec):  # type: ignore[no-untyped-def]
+    skel, bn = _fixed_skeleton("table", spec.pose.matrix())
+    _shape(bn, dart.dynamics.BoxShape(np.array(spec.size)), COLORS["table"])
+    _set_inertia(bn, 20.0, _box_moment(20.0, spec.size), np.zeros(3))
+    return skel, bn
+
+
+def build_block(spec: BlockSpec):  # type: ignore[no-untyped-def]
+    """A block fixed to the world (screw joints are added to its body later)."""
+    skel, bn = _fixed_skeleton(spec.name, spec.pose.matrix())
+    _shape(bn, dart.dynamics.BoxShape(np.array(spec.size)), COLORS["block"])
+    _set_inertia(bn, spec.mass, _box_moment(spec.mass, spec.size), np.zeros(3))
+    return skel, bn
+
+
+def add_screw_shapes(bn, spec: ScrewSpec) -> None:  # type: ignore[no-untyped-def]
+    """Shaft from the tip (z=0) to ``length``, head above it; inertia of both."""
+    _shape(
+        bn,
+        dart.dynamics.CylinderShape(spec.radius, spec.length),
+        COLORS["screw"],
+        _translate(spec.length / 2),
+    )
+    _shape(
+        bn,
+        dart.dynamics.CylinderShape(spec.head_radius, spec.head_height),
+        COLORS["screw"],
+        _translate(spec.length + spec.head_height / 2),
+    )
+    v_shaft = spec.radius**2 * spec.length
+    v_head = spec.head_radius**2 * spec.head_height
+    m_shaft = spec.mass * v_shaft / (v_shaft + v_head)
+    m_head = spec.mass - m_shaft
+    z_shaft, z_head = spec.length / 2, spec.length + spec.head_height / 2
+    com = (m_shaft * z_shaft + m_head * z_head) / spec.mass
+    moment = (
+        _cylinder_moment(m_shaft, spec.radius, spec.length)
+        + _cylinder_moment(m_head, spec.head_radius, spec.head_height)
+        + np.diag([1.0, 1.0, 0.0]) * (m_shaft * (z_shaft - com) ** 2 + m_head * (z_head - com) ** 2)
+    )
+    _set_inertia(bn, spec.mass, moment, np.array([0.0, 0.0, com]))
+
+
+def _free_skeleton(name: str, T_world_body: np.ndarray):  # type: ignore[no-untyped-def]
+    skel = dart.dynamics.Skeleton(name)
+    joint, bn = skel.createFreeJointAndBodyNodePair(None)
+    bn.setName(name)
+    joint.setTransform(iso(T_world_body))
+    return skel, bn
+
+
+def build_screw(spec: ScrewSpec):  # type: ignore[no-untyped-def]
+    skel, bn = _free_skeleton(spec.name, spec.pose.matrix())
+    add_screw_shapes(bn, spec)
+    return skel, bn
+
+
+def build_tool(spec: ToolSpec):  # type: ignore[no-untyped-def]
+    """A screwdriver: shaft from the tip (z=0) up, handle above it."""
+    skel, bn = _free_skeleton(spec.name, spec.pose.matrix())
+    _shape(
+        bn,
+        dart.dynamics.CylinderShape(spec.shaft_radius, spec.shaft_length),
+        COLORS["tool_shaft"],
+        _translate(spec.shaft_length / 2),
+    )
+    _shape(
+        bn,
+        dart.dynamics.CylinderShape(spec.handle_radius, spec.handle_length),
+        COLORS["tool_handle"],
+        _translate(spec.shaft_length + spec.handle_length / 2),
+    )
+    m_handle = 0.8 * spec.mass
+    m_shaft = spec.mass - m_handle
+    z_shaft = spec.shaft_length / 2
+    z_handle = spec.shaft_length + spec.handle_length / 2
+    com = (m_shaft * z_shaft + m_handle * z_handle) / spec.mass
+    moment = (
+        _cylinder_moment(m_shaft, spec.shaft_radius, spec.shaft_length)
+        + _cylinder_moment(m_handle, spec.handle_radius, spec.handle_length)
+        + np.diag([1.0, 1.0, 0.0])
+        * (m_shaft * (z_shaft - com) ** 2 + m_handle * (z_handle - com) ** 2)
+    )
+    _set_inertia(bn, spec.mass, moment, np.array([0.0, 0.0, com]))
+    return skel, bn

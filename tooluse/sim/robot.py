@@ -1,0 +1,376 @@
+"""The robot arm in DART: load a URDF, drive its chain, read poses and Jacobians.
+
+:func:`load_arm` reads a URDF into a fixed-base DART skeleton and wraps it in a
+:class:`DartArm`, the kinematic model the motion layer drives. Conventions
+(DEVELOPERS.md): 4x4 transforms ``T_<to>_<from>``; Jacobians and twists are
+**linear rows first**, in world coordinates, at the controlled frame's origin.
+DART's own Jacobians are angular first; this module is the one place that swaps.
+
+The controlled frame is the tip body (``tcp``) unless :meth:`DartArm.set_controlled_frame`
+attaches an offset frame to it (the tip of a grasped tool or screw).
+
+DART traps handled here (see the dartpy notes): DartLoader returns ``None`` on a
+missing or broken file instead of raising; URDF joint limits are not enforced by
+default; a wrong-size ``setPositions`` is silently ignored; ``getWorldTransform``
+is twice as slow from Python as ``getTransform()`` (same result, world frame).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import math
+import os
+import re
+import sys
+import tempfile
+from collections.abc import Iterator, Mapping, Sequence
+from pathlib import Path
+
+import dartpy as dart
+import numpy as np
+
+from tooluse.errors import InputError, UnknownName
+
+__all__ = ["RobotModelError", "DartArm", "load_arm"]
+
+_LOG = logging.getLogger(__name__)
+
+_I4 = np.eye(4)
+_I4.flags.writeable = False
+# DART rows [wx wy wz vx vy vz] -> ours [vx vy vz wx wy wz]
+_LINEAR_FIRST = np.array([3, 4, 5, 0, 1, 2], dtype=np.intp)
+_ANSI = re.compile(r"\x1b\[[0-9;]*m")
+
+
+class RobotModelError(InputError):
+    """A robot model file is missing, unreadable, or not a usable arm."""
+
+
+def _rigid_transform(T: np.ndarray, what: str) -> np.ndarray:
+    """Return a float copy of ``T`` after checking it is a finite rigid 4x4 transform."""
+    M = np.array(T, dtype=float)
+    if M.shape != (4, 4) or not np.isfinite(M).all():
+        raise ValueError(f"{what}: expected a finite 4x4 transform, got shape {M.shape}")
+    R = M[:3, :3]
+    if (
+        np.abs(M[3] - (0.0, 0.0, 0.0, 1.0)).max() > 1e-9
+        or np.abs(R.T @ R - np.eye(3)).max() > 1e-6
+        or np.linalg.det(R) <= 0.0
+    ):
+        raise ValueError(
+            f"{what}: not a rigid transform (rotation must be orthonormal with det +1, "
+            f"bottom row [0 0 0 1])"
+        )
+    return M
+
+
+@contextlib.contextmanager
+def _captured_stderr() -> Iterator[list[str]]:
+    """Collect what C++ code writes to file descriptor 2 (DART's warnings) into a list.
+
+    Not thread-safe (it swaps the process-wide fd 2); used only around model loading.
+    """
+    lines: list[str] = []
+    try:
+        saved = os.dup(2)
+    except OSError:  # no usable fd 2: nothing to capture
+        yield lines
+        return
+    with tempfile.TemporaryFile() as tmp:
+        sys.stderr.flush()
+        os.dup2(tmp.fileno(), 2)
+        try:
+            yield lines
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            tmp.seek(0)
+            text = _ANSI.sub("", tmp.read().decode("utf-8", errors="replace"))
+            lines.extend(line.strip() for line in text.splitlines() if line.strip())
+
+
+def _failure_reason(messages: Sequence[str]) -> str:
+    """The most informative of DART's messages about a failed load, as one line."""
+    for line in messages:
+        if line.startswith("Error") or "Error=" in line:
+            return " ".join(line.removeprefix("Error:").split())
+    return " ".join(messages[-1].split()) if messages else "no reason given"
+
+
+class DartArm:
+    """A serial chain of a DART skeleton, driven by joint velocity commands.
+
+    The chain runs from ``base_link`` to ``tip_link``; its 1-dof joints (minus locked
+    ones) are the arm's ``n_dofs`` joints, in base-to-tip order. Chain joints are
+    VELOCITY-actuated (exact, kinematic: DART ignores position and force limits for
+    them, so callers must respect ``lower``/``upper``/``velocity_limits``); every other
+    dof of the skeleton is LOCKED.
+
+    ``forward`` and ``jacobian`` set the chain to ``q`` first. They skip that when
+    ``q`` equals the configuration this object last set or read (:meth:`positions`),
+    so ``forward(q)`` then ``jacobian(q)`` costs one update. If a World stepped the
+    skeleton since, read :meth:`positions` (or call :meth:`invalidate_cache`) before
+    asking for an *old* ``q`` again.
+    """
+
+    def __init__(
+        self,
+        skeleton: dart.dynamics.Skeleton,
+        base_link: str | None = None,
+        tip_link: str = "tcp",
+        locked_joints: Sequence[str] = (),
+        source: str = "",
+    ) -> None:
+        self.skeleton = skeleton
+        self.source = source or skeleton.getName()
+        links = self.body_names()
+        tip = skeleton.getBodyNode(tip_link)
+        if tip is None:
+            raise UnknownName("link", tip_link, links, where=self.source)
+        if base_link is None:
+            base = skeleton.getRootBodyNode()
+        else:
+            base = skeleton.getBodyNode(base_link)
+            if base is None:
+                raise UnknownName("link", base_link, links, where=self.source)
+        base_name = base.getName()
+
+        all_joints = [skeleton.getJoint(i) for i in range(skeleton.getNumJoints())]
+        joint_names = [j.getName() for j in all_joints]
+        locked = {locked_joints} if isinstance(locked_joints, str) else set(locked_joints)
+        for name in locked:
+            if name not in joint_names:
+                raise UnknownName("joint", name, joint_names, where=self.source)
+
+        chain = []
+        body = tip
+        while body is not None and body.getName() != base_name:
+            chain.append(body.getParentJoint())
+            body = body.getParentBodyNode()
+        if body is None:
+            raise RobotModelError(
+                f"{self.source}: tip link '{tip_link}' is not below base link '{base_name}'"
+            )
+        chain.reverse()
+        for joint in chain:
+            if joint.getNumDofs() > 1:
+                raise RobotModelError(
+                    f"{self.source}: joint '{joint.getName()}' has {joint.getNumDofs()} dofs; "
+                    f"an arm chain may only hold 1-dof and fixed joints"
+                )
+        movable = [j for j in chain if j.getNumDofs() == 1 and j.getName() not in locked]
+        if not movable:
+            raise RobotModelError(
+                f"{self.source}: no movable joint between '{base_name}' and '{tip_link}'"
+            )
+        movable_names = {j.getName() for j in movable}
+        for joint in all_joints:
+            joint.setLimitEnforcement(True)
+            if joint.getNumDofs() > 0:
+                joint.setActuatorType(
+                    dart.dynamics.ActuatorType.VELOCITY
+                    if joint.getName() in movable_names
+                    else dart.dynamics.ActuatorType.LOCKED
+                )
+
+        self.tip_body = tip
+        self.n_dofs = len(movable)
+        self.joint_names = tuple(j.getName() for j in movable)
+        self.dof_indices = np.array([j.getIndexInSkeleton(0) for j in movable], dtype=np.intp)
+        self.lower = np.array([j.getPositionLowerLimit(0) for j in movable])
+        self.upper = np.array([j.getPositionUpperLimit(0) for j in movable])
+        self.velocity_limits = np.array([j.getVelocityUpperLimit(0) for j in movable])
+        for a in (self.dof_indices, self.lower, self.upper, self.velocity_limits):
+            a.flags.writeable = False
+
+        # Fast paths: the chain is the whole skeleton / the tip's Jacobian columns.
+        n_all = skeleton.getNumDofs()
+        self._whole = self.n_dofs == n_all and bool(
+            (self.dof_indices == np.arange(n_all)).all()
+        )
+        n_dep = tip.getNumDependentGenCoords()
+        dependent = [tip.getDependentGenCoordIndex(i) for i in range(n_dep)]
+        columns = np.array([dependent.index(d) for d in self.dof_indices], dtype=np.intp)
+        same = len(dependent) == self.n_dofs and bool((columns == np.arange(self.n_dofs)).all())
+        self._jac_columns: np.ndarray | None = None if same else columns
+
+        self._q_key: bytes | None = None
+        self._frame_name = tip_link
+        self._T_tip_frame: np.ndarray | None = None
+        self._offset = np.zeros(3)
+        self.set_velocity_commands(np.zeros(self.n_dofs))
+
+    # -- the kinematic model protocol ------------------------------------------------
+
+    @property
+    def frame_name(self) -> str:
+        """Name of the controlled frame (the tip link, or the one given to set_controlled_frame)."""
+        return self._frame_name
+
+    @property
+    def T_tip_frame(self) -> np.ndarray:
+        """Pose of the controlled frame in the tip body's frame (a copy)."""
+        return _I4.copy() if self._T_tip_frame is None else self._T_tip_frame.copy()
+
+    def forward(self, q: np.ndarray) -> np.ndarray:
+        """``T_world_frame`` (4x4) of the controlled frame at joint positions ``q``."""
+        self._apply(q)
+        T = self.tip_body.getTransform().matrix()
+        return T if self._T_tip_frame is None else T @ self._T_tip_frame
+
+    def jacobian(self, q: np.ndarray) -> np.ndarray:
+        """(6, n_dofs) world Jacobian at the controlled frame's origin, linear rows first."""
+        self._apply(q)
+        J = self.tip_body.getWorldJacobian(self._offset)
+        if self._jac_columns is not None:
+            J = J.take(self._jac_columns, axis=1)
+        return J.take(_LINEAR_FIRST, axis=0)  # take(): 3x faster than fancy indexing
+
+    # -- state ---------------------------------------------------------------------
+
+    def positions(self) -> np.ndarray:
+        """The chain's current joint positions (n_dofs,)."""
+        p = self.skeleton.getPositions()
+        q = p if self._whole else p[self.dof_indices]
+        self._q_key = q.tobytes()
+        return q
+
+    def set_positions(self, q: np.ndarray) -> None:
+        """Set the chain's joint positions. Raises ValueError on a wrong size or non-finite q.
+
+        Limits are not clamped (DART does not either): keeping q in range is the caller's job.
+        """
+        q = self._vector(q, "joint positions")
+        self._q_key = None
+        self._apply(q)
+
+    def velocities(self) -> np.ndarray:
+        """The chain's current joint velocities (n_dofs,)."""
+        v = self.skeleton.getVelocities()
+        return v if self._whole else v[self.dof_indices]
+
+    def set_velocity_commands(self, qdot: np.ndarray) -> None:
+        """Command the chain's joint velocities (VELOCITY actuators, applied at the next step).
+
+        Velocity limits are not enforced here (scale the whole vector before calling).
+        DART trap: ``World.step()`` clears all commands after integrating
+        (``resetCommand=True``); command again before every step, or step with
+        ``world.step(False)``.
+        """
+        qdot = self._vector(qdot, "velocity commands")
+        if self._whole:
+            self.skeleton.setCommands(qdot)
+        else:
+            self.skeleton.setCommands(self.dof_indices, qdot)
+
+    def invalidate_cache(self) -> None:
+        """Forget the last configuration, so the next forward/jacobian sets q again."""
+        self._q_key = None
+
+    # -- frames ----------------------------------------------------------------------
+
+    def set_controlled_frame(self, name: str, T_tip_frame: np.ndarray) -> None:
+        """Control a frame rigidly attached to the tip body, at ``T_tip_frame`` in its frame."""
+        if not isinstance(name, str) or not name:
+            raise ValueError(f"controlled frame name must be a non-empty string, got {name!r}")
+        T = _rigid_transform(T_tip_frame, f"T_tip_frame of controlled frame '{name}'")
+        T.flags.writeable = False
+        self._frame_name = name
+        self._T_tip_frame = T
+        self._offset = T[:3, 3].copy()
+
+    def reset_controlled_frame(self) -> None:
+        """Control the tip body itself again."""
+        self._frame_name = self.tip_body.getName()
+        self._T_tip_frame = None
+        self._offset = np.zeros(3)
+
+    def T_world_tip(self) -> np.ndarray:
+        """Pose of the tip body (the tcp) at the skeleton's current state."""
+        return self.tip_body.getTransform().matrix()
+
+    def body_names(self) -> list[str]:
+        """Names of all bodies of the skeleton (arm and gripper)."""
+        return [b.getName() for b in self.bodies()]
+
+    def bodies(self) -> list[dart.dynamics.BodyNode]:
+        """All BodyNodes of the skeleton (arm and gripper), e.g. for collision groups."""
+        skel = self.skeleton
+        return [skel.getBodyNode(i) for i in range(skel.getNumBodyNodes())]
+
+    def __repr__(self) -> str:
+        return (
+            f"DartArm({self.source!r}, n_dofs={self.n_dofs}, tip={self.tip_body.getName()!r}, "
+            f"frame={self._frame_name!r})"
+        )
+
+    # -- internals -------------------------------------------------------------------
+
+    def _vector(self, v: np.ndarray, what: str) -> np.ndarray:
+        a = np.asarray(v, dtype=float)
+        if a.shape != (self.n_dofs,):
+            raise ValueError(
+                f"{what}: expected shape ({self.n_dofs},) for joints "
+                f"{', '.join(self.joint_names)}; got shape {a.shape}"
+            )
+        if not math.isfinite(float(a @ a)):
+            raise ValueError(f"{what}: non-finite value in {a}")
+        return a
+
+    def _apply(self, q: np.ndarray) -> None:
+        """Set the chain to q unless it is already there (per the cache key)."""
+        q = np.asarray(q, dtype=float)
+        if q.shape != (self.n_dofs,):
+            raise ValueError(f"q: expected shape ({self.n_dofs},), got shape {q.shape}")
+        key = q.tobytes()
+        if key == self._q_key:
+            return
+        if self._whole:
+            self.skeleton.setPositions(q)
+        else:  # faster than the indexed setPositions overload
+            p = self.skeleton.getPositions()
+            p[self.dof_indices] = q
+            self.skeleton.setPositions(p)
+        self._q_key = key
+
+
+def load_arm(
+    urdf_path: str | Path,
+    T_world_base: np.ndarray = _I4,
+    base_link: str | None = None,
+    tip_link: str = "tcp",
+    package_dirs: Mapping[str, str] | None = None,
+    locked_joints: Sequence[str] = (),
+) -> DartArm:
+    """Load a URDF as a fixed-base DART arm.
+
+    ``T_world_base`` places the skeleton's root body (the URDF's root link) in the world.
+    ``base_link`` (default: the root) and ``tip_link`` bound the controlled chain;
+    ``locked_joints`` are held still. ``package_dirs`` maps ``package://`` names to
+    directories. Every joint gets limit enforcement on. DART's load messages are
+    logged at DEBUG level.
+
+    Raises RobotModelError (missing or unreadable file), UnknownName (link or joint),
+    ValueError (T_world_base not a rigid transform).
+    """
+    path = Path(urdf_path)
+    if not path.is_file():
+        raise RobotModelError(f"{path}: robot model file not found")
+    T = _rigid_transform(T_world_base, "T_world_base")
+
+    loader = dart.utils.DartLoader()
+    for package, directory in (package_dirs or {}).items():
+        loader.addPackageDirectory(package, str(directory))
+    options = dart.utils.DartLoaderOptions()
+    options.mDefaultRootJointType = dart.utils.DartLoaderRootJointType.FIXED
+    loader.setOptions(options)
+    with _captured_stderr() as messages:
+        skeleton = loader.parseSkeleton(str(path.resolve()))
+    for line in messages:
+        _LOG.debug("%s: dart: %s", path, line)
+    if skeleton is None:
+        reason = _failure_reason(messages)
+        raise RobotModelError(f"{path}: DART could not load the robot model: {reason}")
+    skeleton.getRootJoint().setTransformFromParentBodyNode(dart.math.Isometry3(T))
+    return DartArm(skeleton, base_link, tip_link, locked_joints, source=str(path))

@@ -1,0 +1,33 @@
+"""Motion skills, one module per action schema of domain/tooluse.pddl.
+
+``SKILLS`` is the explicit registry the executor uses to bind a grounded
+action ``(schema arg ...)`` to the function that performs it; its keys are
+exactly the domain's action names (a test checks this).
+"""
+
+from tooluse.skills import (
+    disengage,
+    drive,
+    engage,
+    grasp_tool,
+    insert,
+    pick,
+    place,
+    release,
+    return_tool,
+)
+from tooluse.skills.base import MotionStats, SkillContext, SkillOutcome
+
+__all__ = ["SKILLS", "SkillContext", "SkillOutcome", "MotionStats"]
+
+SKILLS = {
+    "pick": pick.run,
+    "place": place.run,
+    "insert": insert.run,
+    "release": release.run,
+    "grasp-tool": grasp_tool.run,
+    "engage": engage.run,
+    "drive": drive.run,
+    "disengage": disengage.run,
+    "return-tool": return_tool.run,
+}

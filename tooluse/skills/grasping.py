@@ -1,0 +1,70 @@
+"""Taking and putting down objects: shared by pick, grasp-tool, place, return-tool.
+
+Grasp: come down onto the object's grip frame along the approach axis, weld
+it to the hand, make its tip the controlled frame, lift. Put down: carry the
+held object over the place, lower it upright until its tip is just above the
+table, unweld, retreat along the approach axis.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from tooluse.scene import Scene
+from tooluse.sim import HAND
+from tooluse.skills.base import SkillContext
+from tooluse.skills.motions import (
+    best_about_z,
+    free_frame,
+    hold_frame,
+    move_line,
+    offset_along_z,
+    transit_to,
+)
+
+__all__ = ["grasp_object", "put_down", "object_frames", "CLEARANCE"]
+
+CLEARANCE = 1e-3  # m: a put-down object's tip stops this far above the table
+
+
+def object_frames(scene: Scene, name: str) -> tuple[np.ndarray, np.ndarray]:
+    """(T_object_grip, T_object_tip) of a screw or a tool."""
+    if any(s.name == name for s in scene.screws):
+        spec = scene.screw(name)
+        return spec.T_screw_grip(), spec.T_screw_tip()
+    tool = scene.tool(name)
+    return tool.T_tool_grip(), tool.T_tool_tip()
+
+
+def grasp_object(ctx: SkillContext, name: str, support: str = "table") -> None:
+    """Move the TCP onto ``name``'s grip frame, weld it, lift it clear."""
+    ex = ctx.scene.execution
+    free_frame(ctx)
+    T_object_grip, T_object_tip = object_frames(ctx.scene, name)
+    T_tcp = ctx.arm.forward(ctx.q())
+    T_grip = best_about_z(T_tcp, ctx.world.T_world(name) @ T_object_grip)
+    transit_to(ctx, offset_along_z(T_grip, -ex.approach_distance))
+    move_line(ctx, T_grip, allowed=[(HAND, name), (name, support)], speed_scale=0.5)
+    T_tcp_object = ctx.world.grasp(name)
+    hold_frame(ctx, name, T_object_tip, T_tcp_object)
+    T_tip = ctx.arm.forward(ctx.q())
+    lifted = T_tip.copy()
+    lifted[2, 3] += ex.approach_distance
+    move_line(ctx, lifted, allowed=[(name, support)], speed_scale=0.5)
+
+
+def put_down(ctx: SkillContext, name: str, place: str) -> None:
+    """Stand the held object upright in the region ``place`` and let go."""
+    ex = ctx.scene.execution
+    region = ctx.scene.place(place)
+    _, T_object_tip = object_frames(ctx.scene, name)
+    T_world_object = np.eye(4)
+    T_world_object[:3, 3] = [region.center[0], region.center[1], ctx.scene.table.top_z + CLEARANCE]
+    T_tip_now = ctx.arm.forward(ctx.q())
+    T_goal = best_about_z(T_tip_now, T_world_object @ T_object_tip)
+    transit_to(ctx, offset_along_z(T_goal, -ex.approach_distance))
+    move_line(ctx, T_goal, speed_scale=0.5)
+    ctx.world.release()
+    free_frame(ctx)
+    T_tcp = ctx.arm.forward(ctx.q())
+    move_line(ctx, offset_along_z(T_tcp, -ex.approach_distance), allowed=[(HAND, name)], speed_scale=0.5)

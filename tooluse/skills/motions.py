@@ -1,0 +1,125 @@
+"""Motion building blocks shared by the skills: lines, screw turns, safe transits.
+
+Every motion runs the resolved-rate loop of :mod:`tooluse.motion` on the DART
+arm, stepping the DART world each control step (``SimWorld.step``), checking
+contacts against the pairs the skill allows, and calling the recorder hook.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable
+
+import numpy as np
+
+from tooluse.motion import LinePath, ScrewPath, follow_path
+from tooluse.skills.base import SkillContext
+
+__all__ = [
+    "move_line",
+    "move_screw",
+    "transit_to",
+    "best_about_z",
+    "offset_along_z",
+    "hold_frame",
+    "free_frame",
+]
+
+Pairs = Iterable[tuple[str, str]]
+
+
+def _runner(ctx: SkillContext, allowed: Pairs) -> Callable[[np.ndarray, float], np.ndarray]:
+    pairs = ctx.world.expand_allowed(allowed)
+
+    def on_step(qdot: np.ndarray, dt: float) -> np.ndarray:
+        q = ctx.world.step(qdot, dt, pairs)
+        ctx.on_step()
+        return q
+
+    return on_step
+
+
+def move_line(
+    ctx: SkillContext,
+    T_world_goal: np.ndarray,
+    allowed: Pairs = (),
+    speed_scale: float = 1.0,
+    stop_when: Callable[[np.ndarray], bool] | None = None,
+):  # type: ignore[no-untyped-def]
+    """Straight line of the controlled frame from where it is to ``T_world_goal``."""
+    arm, p = ctx.arm, ctx.params
+    q0 = arm.positions()
+    path = LinePath(arm.forward(q0), T_world_goal, p.linear_speed * speed_scale, p.angular_speed * speed_scale)
+    result = follow_path(arm, q0, path, p, on_step=_runner(ctx, allowed), stop_when=stop_when)
+    ctx.stats.add(result)
+    return result
+
+
+def move_screw(
+    ctx: SkillContext,
+    axis_point: np.ndarray,
+    axis_dir: np.ndarray,
+    angle: float,
+    pitch: float,
+    angular_speed: float,
+    allowed: Pairs = (),
+    stop_when: Callable[[np.ndarray], bool] | None = None,
+):  # type: ignore[no-untyped-def]
+    """Turn the controlled frame about a world axis by ``angle``, advancing by the pitch."""
+    arm = ctx.arm
+    q0 = arm.positions()
+    path = ScrewPath(arm.forward(q0), axis_point, axis_dir, angle, pitch, angular_speed)
+    result = follow_path(arm, q0, path, ctx.params, on_step=_runner(ctx, allowed), stop_when=stop_when)
+    ctx.stats.add(result)
+    return result
+
+
+def best_about_z(T_world_current: np.ndarray, T_world_target: np.ndarray) -> np.ndarray:
+    """The target turned about its own z to be closest to the current orientation.
+
+    For symmetric objects (a screw, a round handle) the rotation about the
+    approach axis is free; this picks the one that needs the least turning.
+    """
+    M = T_world_target[:3, :3].T @ T_world_current[:3, :3]
+    phi = math.atan2(M[1, 0] - M[0, 1], M[0, 0] + M[1, 1])
+    c, s = math.cos(phi), math.sin(phi)
+    Rz = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    out = T_world_target.copy()
+    out[:3, :3] = T_world_target[:3, :3] @ Rz
+    return out
+
+
+def offset_along_z(T: np.ndarray, distance: float) -> np.ndarray:
+    """``T`` moved by ``distance`` along its own +z axis."""
+    out = T.copy()
+    out[:3, 3] = T[:3, 3] + distance * T[:3, 2]
+    return out
+
+
+def transit_to(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> None:
+    """Lift straight up to the safe height, cross over, then go down to ``T_world_goal``.
+
+    The safe height is ``lift_height`` above the table plus the goal's own
+    height above the table, so held objects clear the blocks and the rack.
+    """
+    ex = ctx.scene.execution
+    T_now = ctx.arm.forward(ctx.arm.positions())
+    safe_z = max(T_now[2, 3], T_world_goal[2, 3], ctx.scene.table.top_z + ex.lift_height)
+    up = T_now.copy()
+    up[2, 3] = safe_z
+    if np.linalg.norm(up[:3, 3] - T_now[:3, 3]) > 1e-4:
+        move_line(ctx, up, allowed)
+    over = T_world_goal.copy()
+    over[2, 3] = safe_z
+    move_line(ctx, over, allowed)
+    move_line(ctx, T_world_goal, allowed)
+
+
+def hold_frame(ctx: SkillContext, name: str, T_object_frame: np.ndarray, T_tcp_object: np.ndarray) -> None:
+    """Make a frame of the held object (its tip) the arm's controlled frame."""
+    ctx.arm.set_controlled_frame(f"{name} tip", T_tcp_object @ T_object_frame)
+
+
+def free_frame(ctx: SkillContext) -> None:
+    """Back to controlling the hand's TCP."""
+    ctx.arm.reset_controlled_frame()

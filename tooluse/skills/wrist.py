@@ -1,0 +1,43 @@
+"""The wrist roll joint (the chain's last joint) and its range, for ratcheting.
+
+Driving turns the tool about the screw axis; on a 7-DOF arm whose last joint
+rolls about the tool axis that turn is almost all last-joint motion, so the
+last joint's range sets the length of one stroke.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from tooluse.skills.base import SkillContext
+
+__all__ = ["WristRange", "wrist_range"]
+
+
+@dataclass(frozen=True)
+class WristRange:
+    index: int  # index of the roll joint in the arm's joint vector
+    sign: float  # +1 when turning +angle about the drive axis raises the joint
+    start: float  # where a stroke starts (one end of the range, minus the margin)
+    end: float  # where a stroke must stop (the other end, minus the margin)
+
+    def at_end(self, q: np.ndarray) -> bool:
+        return bool((q[self.index] - self.end) * self.sign >= 0.0)
+
+    def unwind_angle(self, q: np.ndarray) -> float:
+        """Turn about the drive axis that brings the joint back to ``start``."""
+        return float((self.start - q[self.index]) * self.sign)
+
+
+def wrist_range(ctx: SkillContext, axis: np.ndarray) -> WristRange:
+    arm = ctx.arm
+    q = ctx.q()
+    idx = arm.n_dofs - 1
+    J = arm.jacobian(q)
+    sign = 1.0 if float(J[3:, idx] @ axis) >= 0 else -1.0
+    margin = ctx.scene.execution.ratchet_margin
+    lo, hi = float(arm.lower[idx]) + margin, float(arm.upper[idx]) - margin
+    start, end = (lo, hi) if sign > 0 else (hi, lo)
+    return WristRange(idx, sign, start, end)
