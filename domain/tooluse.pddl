@@ -6,7 +6,7 @@
   (:types
     movable place hole - object
     screw tool - movable
-    rack - place)
+    spot rack - place)
 
   (:predicates
     (handempty)                     ; nothing is welded to the hand
@@ -17,6 +17,7 @@
     (screwed ?s - screw ?h - hole)  ; the screw is driven to its seated depth
     (engaged ?t - tool ?s - screw)  ; the tool tip sits in the screw head
     (in-use ?t - tool)              ; the tool is engaged with some screw
+    (inserted ?m - movable)         ; the held screw's tip is inside some hole's entry
     (fits ?t - tool ?s - screw))    ; static: the tool's tip fits the screw's drive
 
   ; Take a loose screw (or any movable) from a place.
@@ -25,23 +26,23 @@
     :precondition (and (handempty) (at ?s ?p))
     :effect (and (holding ?s) (not (at ?s ?p)) (not (handempty))))
 
-  ; Put what the hand holds down in a place.
+  ; Put what the hand holds down on a table spot.
   (:action place
-    :parameters (?m - movable ?p - place)
-    :precondition (and (holding ?m) (not (in-use ?m)))
+    :parameters (?m - movable ?p - spot)
+    :precondition (and (holding ?m) (not (in-use ?m)) (not (inserted ?m)))
     :effect (and (at ?m ?p) (handempty) (not (holding ?m))))
 
   ; Move the held screw's tip into the hole's entry, on the hole's axis.
   (:action insert
     :parameters (?s - screw ?h - hole)
     :precondition (and (holding ?s) (not (occupied ?h)))
-    :effect (and (aligned ?s ?h) (occupied ?h)))
+    :effect (and (aligned ?s ?h) (occupied ?h) (inserted ?s)))
 
   ; Open the hand and leave the aligned screw standing in the hole.
   (:action release
     :parameters (?s - screw ?h - hole)
     :precondition (and (holding ?s) (aligned ?s ?h))
-    :effect (and (handempty) (not (holding ?s))))
+    :effect (and (handempty) (not (holding ?s)) (not (inserted ?s))))
 
   ; Take a tool from a place (usually its rack).
   (:action grasp-tool

@@ -12,6 +12,7 @@ tolerances below are the documented meaning of each predicate:
   hole's axis, its tip within ``ALIGN_RADIAL_TOL`` of the axis, and the tip
   at least ``ENTRY_MIN_DEPTH`` inside the entry (and not past the bottom).
 - ``(occupied h)``: some screw is aligned in ``h``.
+- ``(inserted s)``: the hand holds ``s`` and it is aligned in some hole.
 - ``(screwed s h)``: aligned, and the tip depth is within ``SEATED_TOL`` of
   the hole's seated depth or deeper.
 - ``(engaged t s)``: the tool's tip is within ``ENGAGE_DIST_TOL`` of the screw
@@ -123,6 +124,8 @@ def perceive(snap: Snapshot, scene: Scene) -> frozenset[Atom]:
                 facts.add(("aligned", screw.name, hole.name))
                 facts.add(("occupied", hole.name))
                 in_hole.add(screw.name)
+                if snap.held == screw.name:
+                    facts.add(("inserted", screw.name))
                 if screw_depth(snap, screw, hole) >= hole.seated_depth - SEATED_TOL:
                     facts.add(("screwed", screw.name, hole.name))
     for tool in scene.tools:

@@ -102,6 +102,7 @@ def run_scene(
     world: SimWorld | None = None
     recorder: Recorder | None = None
     exec_wall0: float | None = None
+    arrays = None
     wall0 = time.perf_counter()
     try:
         world = SimWorld(scene)
@@ -161,16 +162,17 @@ def run_scene(
                 planning.format_atom(a) for a in perceive(world.snapshot(), scene)
             )
             report.objects = object_poses(world)
-            final_metrics(report.metrics, world, recorder)
+            arrays = recorder.arrays() if recorder is not None else None
+            final_metrics(report.metrics, world, arrays)
             if exec_wall0 is not None and world.time > 0:
                 report.metrics.real_time_factor = world.time / (time.perf_counter() - exec_wall0)
         if out is not None:
             report.write(out / "report.json")
             if recorder is not None:
-                recorder.save(out / "trajectory.npz")
+                recorder.save(out / "trajectory.npz", arrays)
                 try:
                     from tooluse.execution.plot import plot_summary
 
-                    plot_summary(recorder.arrays(), out / "summary.png", title=f"{scene.name}: {report.goal}")
+                    plot_summary(arrays, out / "summary.png", title=f"{scene.name}: {report.goal}")
                 except Exception as exc:  # a plot must never hide the run's outcome
                     log.warning("summary.png not written: %s", exc)

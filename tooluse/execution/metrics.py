@@ -23,7 +23,7 @@ __all__ = ["final_metrics", "LIMIT_SLACK"]
 LIMIT_SLACK = 1e-6  # rad
 
 
-def final_metrics(metrics, world, recorder) -> None:  # type: ignore[no-untyped-def]
+def final_metrics(metrics, world, arrays) -> None:  # type: ignore[no-untyped-def]
     scene = world.scene
     snap = world.snapshot()
     for s in scene.screws:
@@ -43,9 +43,9 @@ def final_metrics(metrics, world, recorder) -> None:  # type: ignore[no-untyped-
                 if p.contains(tip):
                     offset = float(np.hypot(tip[0] - p.center[0], tip[1] - p.center[1]))
         metrics.tool_offset_from_place_m[t.name] = offset
-    if recorder is not None:
-        q = np.asarray(recorder.arrays()["q"])
+    if arrays is not None:
+        q = arrays["q"]
         lo, hi = world.arm.lower, world.arm.upper
         bad = (q < lo - LIMIT_SLACK) | (q > hi + LIMIT_SLACK)
         metrics.joint_limit_violations = int(bad.any(axis=1).sum())
-        metrics.control_steps = recorder.n_steps - 1
+        metrics.control_steps = len(q) - 1

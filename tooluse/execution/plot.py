@@ -27,6 +27,12 @@ def plot_summary(traj: dict[str, np.ndarray], path: str | Path, title: str = "")
     for i, name in enumerate(traj["object_names"]):
         p = traj["object_xyz"][:, i, :]
         ax.plot(p[:, 0], p[:, 1], p[:, 2], lw=0.8, ls="--", label=str(name))
+    pts = np.concatenate([xyz, traj["object_xyz"].reshape(-1, 3)])
+    mid, half = (pts.max(0) + pts.min(0)) / 2, max(float((pts.max(0) - pts.min(0)).max()) / 2, 0.05)
+    ax.set_xlim(mid[0] - half, mid[0] + half)
+    ax.set_ylim(mid[1] - half, mid[1] + half)
+    ax.set_zlim(mid[2] - half, mid[2] + half)
+    ax.set_box_aspect((1.0, 1.0, 1.0))
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_zlabel("z [m]")

@@ -2,7 +2,7 @@
 
 Arrays in the file (N steps, n joints, M objects, S screws):
 
-- ``time`` (N,) simulated seconds; ``action_index`` (N,) index into ``actions``
+- ``time`` (N,) simulated seconds; ``action_index`` (N,) index into ``actions`` (-1 before the first)
 - ``q`` (N, n) joint positions; ``joint_names``, ``joint_lower``, ``joint_upper`` (n,)
 - ``tcp_xyz`` (N, 3), ``tcp_quat_wxyz`` (N, 4): the hand's TCP in the world
 - ``object_names`` (M,), ``object_xyz`` (N, M, 3), ``object_quat_wxyz`` (N, M, 4)
@@ -17,24 +17,36 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
-from tooluse.geometry import quaternion_wxyz_from_matrix
-from tooluse.perception import screw_depth
+__all__ = ["Recorder", "quaternions_wxyz"]
 
-__all__ = ["Recorder"]
+
+def quaternions_wxyz(R: np.ndarray) -> np.ndarray:
+    """Rotation matrices (..., 3, 3) -> unit quaternions (..., 4), w first, w >= 0."""
+    shape = R.shape[:-2]
+    if R.size == 0:
+        return np.zeros((*shape, 4))
+    xyzw = Rotation.from_matrix(R.reshape(-1, 3, 3)).as_quat()
+    wxyz = np.concatenate([xyzw[:, 3:], xyzw[:, :3]], axis=1)
+    wxyz *= np.where(wxyz[:, :1] < 0, -1.0, 1.0)
+    return wxyz.reshape(*shape, 4)
 
 
 class Recorder:
+    """Appends one row per control step; converts to arrays only when asked."""
+
     def __init__(self, world) -> None:  # type: ignore[no-untyped-def]
         self.world = world
         scene = world.scene
         self.object_names = [s.name for s in scene.screws] + [t.name for t in scene.tools]
-        self.screws = list(scene.screws)
+        self.screw_names = [s.name for s in scene.screws]
         self.actions: list[str] = []
         self.action_index = -1
         self._rows: dict[str, list] = {  # type: ignore[type-arg]
-            k: [] for k in ("time", "action_index", "q", "tcp_xyz", "tcp_quat_wxyz", "object_xyz", "object_quat_wxyz", "screw_depth")
+            k: [] for k in ("time", "action_index", "q", "tcp", "objects", "screw_depth")
         }
+        self._nan = [np.nan] * len(self.screw_names)
         self.record()
 
     def begin_action(self, name: str) -> None:
@@ -47,48 +59,55 @@ class Recorder:
         r["time"].append(w.time)
         r["action_index"].append(self.action_index)
         r["q"].append(w.arm.positions())
-        T = w.arm.T_world_tip()
-        r["tcp_xyz"].append(T[:3, 3].copy())
-        r["tcp_quat_wxyz"].append(quaternion_wxyz_from_matrix(T[:3, :3]))
+        r["tcp"].append(w.arm.T_world_tip())
         poses = [w.T_world(n) for n in self.object_names]
-        r["object_xyz"].append([P[:3, 3].copy() for P in poses])
-        r["object_quat_wxyz"].append([quaternion_wxyz_from_matrix(P[:3, :3]) for P in poses])
-        depths = []
+        r["objects"].append(poses)
         if w.seated_in:
-            snap = w.snapshot()
-            for s in self.screws:
-                hole = w.seated_in.get(s.name)
-                depths.append(screw_depth(snap, s, w.scene.hole(hole)) if hole else np.nan)
+            depths = list(self._nan)
+            for i, name in enumerate(self.screw_names):
+                hole = w.seated_in.get(name)
+                if hole is not None:
+                    spec = w.scene.hole(hole)
+                    T_hole = w.T_world(spec.block) @ spec.T_block_hole()
+                    depths[i] = float((poses[i][:3, 3] - T_hole[:3, 3]) @ T_hole[:3, 2])
+            r["screw_depth"].append(depths)
         else:
-            depths = [np.nan] * len(self.screws)
-        r["screw_depth"].append(depths)
+            r["screw_depth"].append(self._nan)
 
     @property
     def n_steps(self) -> int:
         return len(self._rows["time"])
 
     def arrays(self) -> dict[str, np.ndarray]:
-        arm = self.world.arm
-        out = {k: np.asarray(v, dtype=float) for k, v in self._rows.items()}
-        out["action_index"] = out["action_index"].astype(int)
-        out["object_xyz"] = out["object_xyz"].reshape(self.n_steps, len(self.object_names), 3)
-        out["object_quat_wxyz"] = out["object_quat_wxyz"].reshape(self.n_steps, len(self.object_names), 4)
-        out["screw_depth"] = out["screw_depth"].reshape(self.n_steps, len(self.screws))
-        out["actions"] = np.array(self.actions, dtype=str)
-        out["object_names"] = np.array(self.object_names, dtype=str)
-        out["screw_names"] = np.array([s.name for s in self.screws], dtype=str)
-        out["joint_names"] = np.array(arm.joint_names, dtype=str)
-        out["joint_lower"] = np.asarray(arm.lower, dtype=float)
-        out["joint_upper"] = np.asarray(arm.upper, dtype=float)
-        return out
+        arm, n, m = self.world.arm, self.n_steps, len(self.object_names)
+        r = self._rows
+        tcp = np.asarray(r["tcp"], dtype=float).reshape(n, 4, 4)
+        objects = np.asarray(r["objects"], dtype=float).reshape(n, m, 4, 4)
+        return {
+            "time": np.asarray(r["time"], dtype=float),
+            "action_index": np.asarray(r["action_index"], dtype=int),
+            "q": np.asarray(r["q"], dtype=float),
+            "tcp_xyz": tcp[:, :3, 3].copy(),
+            "tcp_quat_wxyz": quaternions_wxyz(tcp[:, :3, :3]),
+            "object_xyz": objects[:, :, :3, 3].copy(),
+            "object_quat_wxyz": quaternions_wxyz(objects[:, :, :3, :3]),
+            "screw_depth": np.asarray(r["screw_depth"], dtype=float).reshape(n, len(self.screw_names)),
+            "actions": np.array(self.actions, dtype=str),
+            "object_names": np.array(self.object_names, dtype=str),
+            "screw_names": np.array(self.screw_names, dtype=str),
+            "joint_names": np.array(arm.joint_names, dtype=str),
+            "joint_lower": np.asarray(arm.lower, dtype=float),
+            "joint_upper": np.asarray(arm.upper, dtype=float),
+        }
 
-    def save(self, path: str | Path) -> None:
+    def save(self, path: str | Path, arrays: dict[str, np.ndarray] | None = None) -> None:
         """Write ``trajectory.npz`` atomically (temporary file, then rename)."""
         path = Path(path)
+        data = arrays if arrays is not None else self.arrays()
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".trajectory-", suffix=".npz")
         try:
             with os.fdopen(fd, "wb") as f:
-                np.savez_compressed(f, **self.arrays())
+                np.savez_compressed(f, **data)
             os.replace(tmp, path)
         except BaseException:
             Path(tmp).unlink(missing_ok=True)

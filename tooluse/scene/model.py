@@ -8,6 +8,7 @@ Frame conventions are in DEVELOPERS.md.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -111,7 +112,14 @@ class HoleSpec:
     seated_depth: float
 
     def T_block_hole(self) -> np.ndarray:
-        return make_transform(frame_with_z(self.axis), np.array(self.xyz))
+        """The hole's frame in its block's frame (read-only, computed once)."""
+        return self._T_block_hole
+
+    @cached_property
+    def _T_block_hole(self) -> np.ndarray:
+        T = make_transform(frame_with_z(self.axis), np.array(self.xyz))
+        T.setflags(write=False)
+        return T
 
 
 @dataclass(frozen=True)
@@ -198,7 +206,7 @@ class Scene:
         objects.update({s.name: "screw" for s in self.screws})
         objects.update({t.name: "tool" for t in self.tools})
         objects.update({h.name: "hole" for h in self.holes})
-        objects.update({p.name: ("rack" if p.kind == "rack" else "place") for p in self.places})
+        objects.update({p.name: p.kind for p in self.places})
         return objects
 
     def screw(self, name: str) -> ScrewSpec:

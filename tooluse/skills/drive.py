@@ -16,7 +16,7 @@ from tooluse.perception import screw_depth
 from tooluse.skills.base import SkillContext
 from tooluse.skills.engage import head_target
 from tooluse.skills.motions import move_line, move_screw, offset_along_z
-from tooluse.skills.wrist import wrist_range
+from tooluse.skills.wrist import unwind, wrist_range
 
 BACKOFF = 0.003  # m: how far the tip leaves the head between strokes
 MAX_STROKES = 100
@@ -53,8 +53,7 @@ def run(ctx: SkillContext, tool: str, screw: str, hole: str) -> None:
         # ratchet: back off, turn back, re-engage
         ctx.world.unweld_tool(tool, screw)
         move_line(ctx, offset_along_z(ctx.arm.forward(ctx.q()), -BACKOFF), allowed, speed_scale=0.3)
-        T_tip = ctx.arm.forward(ctx.q())
-        move_screw(ctx, T_tip[:3, 3], axis, wrist.unwind_angle(ctx.q()), 0.0, ex.drive_speed, allowed)
+        unwind(ctx, wrist, axis, allowed)
         move_line(ctx, head_target(ctx, screw), allowed, speed_scale=0.3)
         ctx.world.weld_tool_to_screw(tool, screw)
     ctx.stats.ratchet_strokes += strokes

@@ -9,8 +9,8 @@ screw (the screw is a ScrewJoint body of the block by now).
 import numpy as np
 
 from tooluse.skills.base import SkillContext
-from tooluse.skills.motions import best_about_z, move_line, move_screw, offset_along_z, transit_to
-from tooluse.skills.wrist import wrist_range
+from tooluse.skills.motions import best_about_z, move_line, offset_along_z, transit_to
+from tooluse.skills.wrist import unwind, wrist_range
 
 FLIP = np.diag([1.0, -1.0, -1.0, 1.0])  # turns a frame's +z around (about its x axis)
 
@@ -27,9 +27,6 @@ def run(ctx: SkillContext, tool: str, screw: str, hole: str) -> None:
     above = offset_along_z(target, -ex.approach_distance)
     transit_to(ctx, above)
     axis = target[:3, 2]
-    wrist = wrist_range(ctx, axis)
-    angle = wrist.unwind_angle(ctx.q())
-    if abs(angle) > 1e-3:
-        move_screw(ctx, above[:3, 3], axis, angle, 0.0, ex.drive_speed)
+    unwind(ctx, wrist_range(ctx, axis), axis)
     move_line(ctx, head_target(ctx, screw), allowed=[(tool, screw)], speed_scale=0.3)
     ctx.world.weld_tool_to_screw(tool, screw)

@@ -13,7 +13,9 @@ import numpy as np
 
 from tooluse.skills.base import SkillContext
 
-__all__ = ["WristRange", "wrist_range"]
+__all__ = ["WristRange", "wrist_range", "unwind", "UNWIND_OVERSHOOT"]
+
+UNWIND_OVERSHOOT = 2.0
 
 
 @dataclass(frozen=True)
@@ -26,9 +28,38 @@ class WristRange:
     def at_end(self, q: np.ndarray) -> bool:
         return bool((q[self.index] - self.end) * self.sign >= 0.0)
 
+    def at_start(self, q: np.ndarray) -> bool:
+        return bool((q[self.index] - self.start) * self.sign <= 0.0)
+
     def unwind_angle(self, q: np.ndarray) -> float:
         """Turn about the drive axis that brings the joint back to ``start``."""
         return float((self.start - q[self.index]) * self.sign)
+
+
+def unwind(ctx: SkillContext, wrist: WristRange, axis: np.ndarray, allowed=()) -> None:  # type: ignore[no-untyped-def]
+    """Turn the controlled frame about ``axis`` (through its origin, no advance) until
+    the roll joint is back at the start of its range.
+
+    The other joints share the turn (redundancy), so the commanded angle is
+    ``UNWIND_OVERSHOOT`` times the roll joint's travel and the motion stops
+    as soon as the joint reaches the start.
+    """
+    from tooluse.skills.motions import move_screw
+
+    angle = wrist.unwind_angle(ctx.q())
+    if abs(angle) < 1e-3:
+        return
+    origin = ctx.arm.forward(ctx.q())[:3, 3]
+    move_screw(
+        ctx,
+        origin,
+        axis,
+        UNWIND_OVERSHOOT * angle,
+        0.0,
+        ctx.scene.execution.drive_speed,
+        allowed,
+        stop_when=wrist.at_start,
+    )
 
 
 def wrist_range(ctx: SkillContext, axis: np.ndarray) -> WristRange:

@@ -1,0 +1,144 @@
+"""The tooluse command, run as users run it: a subprocess, one exit code per outcome."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from tests.scene_files import DEMO, ROOT, write_scene
+
+DOMAIN = ROOT / "domain" / "tooluse.pddl"
+
+
+def tooluse(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "tooluse", *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=300,
+    )
+
+
+def assert_one_line_error(proc: subprocess.CompletedProcess[str], code: int, *needles: str) -> None:
+    assert proc.returncode == code, proc.stderr
+    assert "Traceback" not in proc.stderr
+    lines = [l for l in proc.stderr.splitlines() if l.startswith("tooluse: error:")]
+    assert len(lines) == 1, proc.stderr
+    for needle in needles:
+        assert needle in lines[0], lines[0]
+
+
+def test_plan_prints_the_ipc_plan() -> None:
+    proc = tooluse("plan", DEMO)
+    assert proc.returncode == 0, proc.stderr
+    lines = [l for l in proc.stdout.splitlines() if l.startswith("(")]
+    assert lines[0] == "(pick screw1 tray1)"
+    assert lines[-1] == "(return-tool driver1 rack1)"
+    assert len(lines) == 8
+
+
+def test_plan_json_and_problem_out_feed_plain_pddl_mode(tmp_path) -> None:
+    problem = tmp_path / "p.pddl"
+    proc = tooluse("plan", DEMO, "--json", "--problem-out", problem)
+    assert proc.returncode == 0, proc.stderr
+    data = json.loads(proc.stdout)
+    assert "(at screw1 tray1)" in data["initial_facts"]
+    plan_file = tmp_path / "plan.txt"
+    proc2 = tooluse("plan", "--domain", DOMAIN, "--problem", problem, "-o", plan_file)
+    assert proc2.returncode == 0, proc2.stderr
+    steps = [l for l in plan_file.read_text().splitlines() if l.startswith("(")]
+    assert steps == data["plan"]
+    proc3 = tooluse("validate", DOMAIN, problem, plan_file)
+    assert proc3.returncode == 0, proc3.stdout + proc3.stderr
+    assert "valid" in proc3.stdout
+
+
+def test_goal_override_changes_the_plan() -> None:
+    proc = tooluse("plan", DEMO, "--goal", "(holding driver1)")
+    assert proc.returncode == 0, proc.stderr
+    assert [l for l in proc.stdout.splitlines() if l.startswith("(")] == ["(grasp-tool driver1 rack1)"]
+
+
+def test_run_writes_report_and_exits_zero(tmp_path) -> None:
+    proc = tooluse("run", DEMO, "--out", tmp_path / "run", "--goal", "(and (aligned screw1 hole1) (handempty))")
+    assert proc.returncode == 0, proc.stderr
+    assert "[1/3] (pick screw1 tray1)" in proc.stderr
+    report = json.loads((tmp_path / "run" / "report.json").read_text())
+    assert report["success"] is True
+    assert report["plan"] == ["(pick screw1 tray1)", "(insert screw1 hole1)", "(release screw1 hole1)"]
+
+
+def test_check_lists_perceived_facts() -> None:
+    proc = tooluse("check", DEMO)
+    assert proc.returncode == 0, proc.stderr
+    assert "(at screw1 tray1)" in proc.stdout and "(handempty)" in proc.stdout
+
+
+def test_malformed_toml_is_exit_2(tmp_path) -> None:
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[robot\nurdf = 1\n")
+    assert_one_line_error(tooluse("plan", bad), 2, str(bad), "TOML")
+
+
+def test_missing_scene_file_is_exit_2(tmp_path) -> None:
+    assert_one_line_error(tooluse("run", tmp_path / "nope.toml"), 2, "nope.toml")
+
+
+def test_missing_urdf_is_exit_2(tmp_path) -> None:
+    scene = write_scene(tmp_path, (r'^urdf = ".*"$', 'urdf = "robots/missing.urdf"'))
+    assert_one_line_error(tooluse("check", scene), 2, "robot.urdf", "missing.urdf")
+
+
+def test_unknown_object_in_goal_lists_objects() -> None:
+    assert_one_line_error(
+        tooluse("plan", DEMO, "--goal", "(screwed screw9 hole1)"), 2, "screw9", "screw1"
+    )
+
+
+def test_unknown_predicate_in_goal_lists_predicates() -> None:
+    assert_one_line_error(tooluse("plan", DEMO, "--goal", "(bolted screw1 hole1)"), 2, "bolted", "screwed")
+
+
+def test_unsolvable_goal_is_exit_3() -> None:
+    proc = tooluse("plan", DEMO, "--goal", "(and (holding screw1) (handempty))")
+    assert_one_line_error(proc, 3)
+
+
+def test_pddl_syntax_error_names_file_line_column(tmp_path) -> None:
+    broken = tmp_path / "broken.pddl"
+    lines = DOMAIN.read_text().splitlines()
+    idx = next(i for i, l in enumerate(lines) if "(:action pick" in l)
+    lines[idx] = lines[idx].replace("(:action pick", "(:action pick (")
+    broken.write_text("\n".join(lines) + "\n")
+    proc = tooluse("plan", "--domain", broken, "--problem", broken)
+    assert_one_line_error(proc, 2, f"{broken}:")
+
+
+def test_unreachable_target_is_exit_1_with_a_report(tmp_path) -> None:
+    # the block moved 1.2 m away: the held screw cannot be brought to its hole
+    scene = write_scene(tmp_path, (r"^xyz = \[0\.45, 0\.0, 0\.025\]", "xyz = [1.30, 0.0, 0.025]"))
+    out = tmp_path / "run"
+    proc = tooluse("run", scene, "--out", out)
+    assert_one_line_error(proc, 1, "unreachable")
+    report = json.loads((out / "report.json").read_text())
+    assert report["success"] is False
+    assert "unreachable" in report["error"]
+    assert report["steps"][0]["ok"] is True  # the pick before it was done and reported
+    assert report["steps"][-1]["ok"] is False
+
+
+def test_bad_arguments_are_exit_2() -> None:
+    proc = tooluse("plan", DEMO, "--search", "nosuch")
+    assert proc.returncode == 2
+    assert "nosuch" in proc.stderr
+
+
+@pytest.mark.parametrize("entry", [["-m", "tooluse"], ["-c", "from tooluse.cli import main; raise SystemExit(main())"]])
+def test_entry_points_print_version(entry) -> None:
+    proc = subprocess.run([sys.executable, *entry, "--version"], capture_output=True, text=True)
+    assert proc.returncode == 0 and "tooluse" in proc.stdout

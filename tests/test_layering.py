@@ -1,0 +1,72 @@
+"""Imports go one way: each layer imported alone in a fresh interpreter loads nothing above it."""
+
+from __future__ import annotations
+
+import ast
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[1] / "tooluse"
+
+# layer -> modules it must NOT pull in
+FORBIDDEN = {
+    "tooluse.errors": ["numpy", "dartpy", "scipy", "tooluse.planning", "tooluse.sim"],
+    "tooluse.planning": ["numpy", "scipy", "dartpy", "networkx", "tooluse.sim", "tooluse.motion"],
+    "tooluse.geometry": ["dartpy", "tooluse.sim", "tooluse.motion", "tooluse.planning", "matplotlib"],
+    "tooluse.motion": ["dartpy", "tooluse.sim", "tooluse.planning", "tooluse.skills", "matplotlib"],
+    "tooluse.scene": ["dartpy", "tooluse.sim", "tooluse.planning", "matplotlib"],
+    "tooluse.perception": ["dartpy", "tooluse.sim", "tooluse.planning", "matplotlib"],
+}
+
+
+@pytest.mark.parametrize("layer", sorted(FORBIDDEN))
+def test_layer_imports_nothing_above_it(layer: str) -> None:
+    code = (
+        f"import sys, {layer}\n"
+        f"bad = [m for m in {FORBIDDEN[layer]!r} if m in sys.modules]\n"
+        "print(','.join(bad))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "", f"{layer} imported {out.stdout.strip()}"
+
+
+def _imports(path: Path) -> set[str]:
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    names: set[str] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            names.update(a.name.split(".")[0] for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            names.add(node.module.split(".")[0])
+    return names
+
+
+def test_only_sim_imports_dartpy() -> None:
+    offenders = [
+        str(p.relative_to(PACKAGE))
+        for p in PACKAGE.rglob("*.py")
+        if "dartpy" in _imports(p) and p.relative_to(PACKAGE).parts[0] != "sim"
+    ]
+    assert offenders == []
+
+
+def test_planning_is_standard_library_only() -> None:
+    allowed = set(sys.stdlib_module_names) | {"tooluse"}
+    offenders = {
+        str(p.relative_to(PACKAGE)): sorted(_imports(p) - allowed)
+        for p in (PACKAGE / "planning").rglob("*.py")
+        if _imports(p) - allowed
+    }
+    assert offenders == {}
+
+
+def test_matplotlib_only_in_plotting() -> None:
+    offenders = [
+        str(p.relative_to(PACKAGE))
+        for p in PACKAGE.rglob("*.py")
+        if "matplotlib" in _imports(p) and p.name not in {"plot.py", "render.py"}
+    ]
+    assert offenders == []
