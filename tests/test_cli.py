@@ -9,9 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from tests.scene_files import DEMO, ROOT, write_scene
-
-DOMAIN = ROOT / "domain" / "tooluse.pddl"
+from tests.helpers import DEMO_DOMAIN as DOMAIN
+from tests.helpers import DEMO_SCENE as DEMO
+from tests.helpers import DEMO_URDF, write_scene
 
 
 def tooluse(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
@@ -90,7 +90,7 @@ def test_missing_scene_file_is_exit_2(tmp_path) -> None:
 
 
 def test_missing_urdf_is_exit_2(tmp_path) -> None:
-    scene = write_scene(tmp_path, (r'^urdf = ".*"$', 'urdf = "robots/missing.urdf"'))
+    scene = write_scene(tmp_path, (f'urdf = "{DEMO_URDF.as_posix()}"', 'urdf = "robots/missing.urdf"'))
     assert_one_line_error(tooluse("check", scene), 2, "robot.urdf", "missing.urdf")
 
 
@@ -121,7 +121,7 @@ def test_pddl_syntax_error_names_file_line_column(tmp_path) -> None:
 
 def test_unreachable_target_is_exit_1_with_a_report(tmp_path) -> None:
     # the block moved 1.2 m away: the held screw cannot be brought to its hole
-    scene = write_scene(tmp_path, (r"^xyz = \[0\.45, 0\.0, 0\.025\]", "xyz = [1.30, 0.0, 0.025]"))
+    scene = write_scene(tmp_path, ("xyz = [0.45, 0.0, 0.025]", "xyz = [1.30, 0.0, 0.025]"))
     out = tmp_path / "run"
     proc = tooluse("run", scene, "--out", out)
     assert_one_line_error(proc, 1, "unreachable")

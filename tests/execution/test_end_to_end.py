@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from tests.scene_files import DEMO
+from tests.helpers import DEMO_SCENE as DEMO
 from tooluse.execution import run_scene
 from tooluse.scene import load_scene
 

@@ -205,20 +205,20 @@ def load_scene(path: str | Path) -> Scene:
 
 
 def _check_names(scene: Scene, file: str) -> None:
-    seen: dict[str, str] = {}
-    groups = [
-        ("screw", scene.screws),
-        ("block", scene.blocks),
-        ("tool", scene.tools),
-        ("place", scene.places),
+    keyed = [(f"screw[{i}].name", s.name, "screw") for i, s in enumerate(scene.screws)]
+    keyed += [(f"block[{i}].name", b.name, "block") for i, b in enumerate(scene.blocks)]
+    keyed += [
+        (f"block[{i}].hole[{j}].name", h.name, "hole")
+        for i, b in enumerate(scene.blocks)
+        for j, h in enumerate(b.holes)
     ]
-    for kind, items in groups + [("hole", scene.holes)]:
-        for i, item in enumerate(items):
-            if item.name in seen:
-                raise SceneError(
-                    file, f"{kind}[{i}].name", f"name '{item.name}' is already used by a {seen[item.name]}"
-                )
-            seen[item.name] = kind
+    keyed += [(f"tool[{i}].name", t.name, "tool") for i, t in enumerate(scene.tools)]
+    keyed += [(f"place[{i}].name", p.name, "place") for i, p in enumerate(scene.places)]
+    seen: dict[str, str] = {}
+    for key, name, kind in keyed:
+        if name in seen:
+            raise SceneError(file, key, f"name '{name}' is already used by a {seen[name]}")
+        seen[name] = kind
 
 
 def _check_references(scene: Scene, file: str) -> None:

@@ -27,16 +27,20 @@ class Contact:
     depth: float
 
 
-def _contacts(result) -> list[Contact]:  # type: ignore[no-untyped-def]
+def _contacts(result, robot_group) -> list[Contact]:  # type: ignore[no-untyped-def]
+    """Contacts with the robot-side body first (FCL does not keep the groups' order)."""
     # Keep no ShapeFrame handle beyond this function: a ShapeFrame referenced at
     # interpreter exit segfaults dartpy 6.20 (checked).
     out = []
     for i in range(result.getNumContacts()):
         c = result.getContact(i)
-        a = c.collisionObject1.getShapeFrame().asShapeNode().getBodyNodePtr().getName()
-        b = c.collisionObject2.getShapeFrame().asShapeNode().getBodyNodePtr().getName()
+        f1, f2 = c.collisionObject1.getShapeFrame(), c.collisionObject2.getShapeFrame()
+        if not robot_group.hasShapeFrame(f1):
+            f1, f2 = f2, f1
+        a = f1.asShapeNode().getBodyNodePtr().getName()
+        b = f2.asShapeNode().getBodyNodePtr().getName()
         out.append(Contact(a, b, float(c.penetrationDepth)))
-        del c
+        del c, f1, f2
     return out
 
 
@@ -74,4 +78,4 @@ class CollisionMonitor:
         if not self._robot.collide(self._world, self._option, result):
             return []
         ok = self.always_allowed.union(allowed)
-        return [c for c in _contacts(result) if frozenset((c.body_a, c.body_b)) not in ok]
+        return [c for c in _contacts(result, self._robot) if frozenset((c.body_a, c.body_b)) not in ok]
