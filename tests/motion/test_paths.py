@@ -1,0 +1,113 @@
+"""Reference paths: endpoints, durations, twists against finite differences."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from tooluse.geometry import make_transform, orientation_error, pose_error, rotation_about_axis, so3_exp, so3_log
+from tooluse.motion import CartesianPath, LinePath, MotionInputError, ScrewPath
+
+
+def numeric_twist(path: CartesianPath, t: float, h: float = 1e-6) -> np.ndarray:
+    Tp, Tm = path.pose(t + h), path.pose(t - h)
+    return np.concatenate(
+        [(Tp[:3, 3] - Tm[:3, 3]) / (2 * h), so3_log(Tp[:3, :3] @ Tm[:3, :3].T) / (2 * h)]
+    )
+
+
+def sample_line() -> LinePath:
+    T0 = make_transform(so3_exp([0.2, -0.1, 0.4]), [0.4, 0.1, 0.5])
+    T1 = make_transform(so3_exp([-0.3, 0.5, 0.1]), [0.5, -0.1, 0.3])
+    return LinePath(T0, T1, linear_speed=0.1, angular_speed=0.6)
+
+
+def test_line_endpoints_and_duration() -> None:
+    path = sample_line()
+    assert isinstance(path, CartesianPath)
+    np.testing.assert_allclose(path.pose(0.0), path.T_start, atol=1e-12)
+    np.testing.assert_allclose(path.pose(path.duration), path.T_goal, atol=1e-12)
+    np.testing.assert_allclose(path.pose(-1.0), path.T_start, atol=1e-12)  # clamped
+    np.testing.assert_allclose(path.pose(path.duration + 5), path.T_goal, atol=1e-12)
+    dist = np.linalg.norm(path.T_goal[:3, 3] - path.T_start[:3, 3])
+    angle = orientation_error(path.T_start, path.T_goal)
+    assert path.duration == pytest.approx(max(dist / 0.1, angle / 0.6))
+    assert path.distance == pytest.approx(dist) and path.angle == pytest.approx(angle)
+
+
+def test_line_is_straight_and_geodesic() -> None:
+    path = sample_line()
+    p0, p1 = path.T_start[:3, 3], path.T_goal[:3, 3]
+    for t in np.linspace(0, path.duration, 17):
+        T = path.pose(t)
+        s = t / path.duration
+        np.testing.assert_allclose(T[:3, 3], p0 + s * (p1 - p0), atol=1e-12)
+        assert orientation_error(path.T_start, T) == pytest.approx(s * path.angle, abs=1e-9)
+
+
+def test_line_twist_matches_finite_differences_and_stops() -> None:
+    path = sample_line()
+    for t in np.linspace(0.01, path.duration - 0.01, 9):
+        np.testing.assert_allclose(path.twist(t), numeric_twist(path, t), atol=1e-7)
+    np.testing.assert_array_equal(path.twist(path.duration), np.zeros(6))
+    np.testing.assert_array_equal(path.twist(path.duration + 1.0), np.zeros(6))
+    np.testing.assert_array_equal(path.twist(-0.1), np.zeros(6))
+    assert not path.twist(0.0).flags.writeable
+
+
+def test_zero_length_line_is_well_defined() -> None:
+    T = make_transform(p=[0.3, 0, 0.4])
+    path = LinePath(T, T, 0.1, 0.6)
+    assert 0 < path.duration <= 1e-6
+    np.testing.assert_array_equal(path.twist(0.0), np.zeros(6))
+
+
+def test_line_validation() -> None:
+    T = np.eye(4)
+    with pytest.raises(MotionInputError, match="linear_speed: expected a positive finite number, got 0"):
+        LinePath(T, T, 0, 1)
+    with pytest.raises(Exception, match="T_goal"):
+        LinePath(T, np.eye(3), 1, 1)
+
+
+def sample_screw(angle: float = 2.5, pitch: float = 0.01) -> ScrewPath:
+    T0 = make_transform(so3_exp([2.8, 0.3, 0.1]), [0.5, 0.1, 0.3])
+    return ScrewPath(T0, axis_point=[0.52, 0.09, 0.2], axis_dir=[0.1, 0.0, -2.0], angle=angle,
+                     pitch=pitch, angular_speed=0.6)
+
+
+@pytest.mark.parametrize("angle", [2.5, -1.7, 7.0])
+def test_screw_endpoints_and_advance(angle: float) -> None:
+    path = sample_screw(angle)
+    a = path.axis_dir
+    assert np.linalg.norm(a) == pytest.approx(1.0)
+    np.testing.assert_allclose(path.pose(0.0), path.T_start, atol=1e-12)
+    T_end = path.pose(path.duration)
+    assert path.duration == pytest.approx(abs(angle) / 0.6)
+    # the end is the start turned about the axis by angle and advanced by pitch * turns
+    rot = rotation_about_axis(a, angle)
+    c = path.axis_point
+    expected_p = rot @ (path.T_start[:3, 3] - c) + c + 0.01 * angle / (2 * math.pi) * a
+    np.testing.assert_allclose(T_end[:3, 3], expected_p, atol=1e-12)
+    np.testing.assert_allclose(T_end[:3, :3], rot @ path.T_start[:3, :3], atol=1e-12)
+    # the rotation is about the axis by the angle (mod 2pi), the advance along it
+    e = pose_error(path.T_start, T_end)
+    wrapped = math.remainder(angle, 2 * math.pi)
+    np.testing.assert_allclose(e[3:], wrapped * a, atol=1e-9)
+    assert path.advance == pytest.approx(0.01 * angle / (2 * math.pi))
+
+
+def test_screw_twist_matches_finite_differences() -> None:
+    path = sample_screw(3.0, pitch=0.02)
+    for t in np.linspace(0.01, path.duration - 0.01, 9):
+        np.testing.assert_allclose(path.twist(t), numeric_twist(path, t), atol=1e-7)
+    np.testing.assert_array_equal(path.twist(path.duration), np.zeros(6))
+
+
+def test_screw_validation() -> None:
+    with pytest.raises(MotionInputError, match="axis_dir: expected a non-zero direction"):
+        ScrewPath(np.eye(4), [0, 0, 0], [0, 0, 0], 1.0, 0.01, 0.5)
+    with pytest.raises(MotionInputError, match="angular_speed"):
+        ScrewPath(np.eye(4), [0, 0, 0], [0, 0, 1], 1.0, 0.01, -0.5)

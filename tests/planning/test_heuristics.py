@@ -1,0 +1,107 @@
+"""Heuristic values against true goal distances on every reachable state of small tasks."""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import replace
+
+import pytest
+
+from tooluse.planning import HEURISTICS, Task, plan
+from tooluse.planning.heuristics import HFFHeuristic, HMaxHeuristic, HAddHeuristic, BlindHeuristic
+
+from .conftest import load_task
+
+CASES = [("gripper.pddl", "gripper-p2.pddl"), ("blocks-neg.pddl", "blocks-neg-p3.pddl"),
+         ("gripper.pddl", "gripper-p3.pddl")]
+
+
+def reachable_states(task: Task) -> list[int]:
+    seen, queue = {task.init}, deque([task.init])
+    while queue:
+        s = queue.popleft()
+        for _op, t in task.successors(s):
+            if t not in seen:
+                seen.add(t)
+                queue.append(t)
+    return sorted(seen)
+
+
+def goal_distances(task: Task, states: list[int]) -> dict[int, float]:
+    """True cost to the goal of every state, by backward BFS over the explicit graph."""
+    preds: dict[int, list[int]] = {s: [] for s in states}
+    for s in states:
+        for _op, t in task.successors(s):
+            preds[t].append(s)
+    dist = {s: math.inf for s in states}
+    queue = deque()
+    for s in states:
+        if task.is_goal(s):
+            dist[s] = 0
+            queue.append(s)
+    while queue:
+        t = queue.popleft()
+        for s in preds[t]:
+            if dist[s] == math.inf:
+                dist[s] = dist[t] + 1
+                queue.append(s)
+    return dist
+
+
+@pytest.mark.parametrize("files", CASES, ids=[p for _, p in CASES])
+def test_hmax_admissible_and_ordered(files):
+    task = load_task(*files)
+    states = reachable_states(task)
+    assert len(states) > 10
+    dist = goal_distances(task, states)
+    hmax, hadd, hff, blind = (HMaxHeuristic(task), HAddHeuristic(task), HFFHeuristic(task),
+                              BlindHeuristic(task))
+    informative = 0
+    for s in states:
+        vmax, vadd, vff = hmax(s), hadd(s), hff(s)
+        assert vmax <= dist[s], (task.atoms(s), vmax, dist[s])
+        assert blind(s) <= dist[s]
+        assert vmax <= vff <= vadd
+        if task.is_goal(s):
+            assert vmax == vadd == vff == blind(s) == 0
+        if vmax > 1:
+            informative += 1
+    assert informative > 0  # hmax is not trivially 0/1
+
+
+def test_exact_values_on_gripper_init(gripper2):
+    # drop needs (carry b g) [1: pick] and (at-robby roomb) [1: move]:
+    # h^max(at b roomb) = 1 + max(1, 1) = 2, h^add = 1 + 1 + 1 = 3 per ball
+    s = gripper2.init
+    assert HMaxHeuristic(gripper2)(s) == 2
+    assert HAddHeuristic(gripper2)(s) == 6
+    assert HFFHeuristic(gripper2)(s) == 5  # pick, pick, move, drop, drop
+
+
+def test_relaxation_ignores_negative_preconditions_and_detects_dead_ends():
+    task = load_task("locks.pddl", "locks-unsolvable.pddl")
+    used = task.state_from_atoms([("used",), ("open", "l1")])
+    # a real dead end, but (open l2) is reachable when (not (used)) is ignored
+    assert HMaxHeuristic(task)(used) == 1
+    unreachable = load_task("locks.pddl", "locks-unreachable.pddl")
+    for name in ("hmax", "hadd", "hff"):
+        assert HEURISTICS[name](unreachable)(unreachable.init) == math.inf, name
+
+
+def test_helpful_actions_are_applicable_relaxed_plan_steps(gripper2):
+    hff = HFFHeuristic(gripper2)
+    h, helpful = hff.evaluate(gripper2.init)
+    assert h == 5
+    # the relaxed plan picks both balls and moves; the drops are not applicable yet
+    assert {op.schema for op in helpful} == {"pick", "move"}
+    assert sum(op.schema == "pick" for op in helpful) == 2
+    applicable = set(gripper2.applicable(gripper2.init))
+    assert set(helpful) <= applicable
+
+
+def test_registry_builds_callables(gripper2):
+    for name, factory in HEURISTICS.items():
+        h = factory(gripper2)
+        assert callable(h)
+        assert h(gripper2.init) >= 0, name

@@ -1,0 +1,202 @@
+"""The Cartesian stepping loop: follow a reference path with resolved-rate control.
+
+Each step, with measured joints ``q`` and path time ``τ`` (``τ = t`` unless the
+joints' speed limits slow the path down, see below)::
+
+    T_ref  = path.pose(τ)                         # the path end once τ = duration
+    e      = pose_error(model.forward(q), T_ref)  # linear first, world frame
+    V_fb   = feedback_gain · e ;  V_ff = path.twist(τ)   (0 after the end)
+    qdot,σ = J⁺V_fb + σ J⁺V_ff + β N h            # σ = β = 1 unless a speed limit binds
+    qdot  *= s,  s in [0, 1] so no joint leaves its range (limit_step_to_range)
+    q      = q + qdot·dt    or    q = on_step(qdot, dt)   (the simulator applies it)
+    τ     += σ·s·dt
+
+Two refinements of the plain loop ``t += dt; V = twist(t) + K e``:
+
+- the error compares the measured pose with the reference *at the same time*
+  and the velocity is then applied over the next ``dt``; for a constant twist the
+  tracking error decays as ``(1 − K·dt)^k`` with no steady lag or lead;
+- when the joints cannot deliver the feed-forward within their speed limits,
+  only the feed-forward is shortened (σ < 1) and the reference waits for the arm
+  (τ advances by ``σ·dt``): the frame stays on the line instead of falling
+  behind it. With σ = 1, τ = t and this is the plain loop.
+
+Termination: after the path's end the loop converges on the end pose with
+feedback only until both residuals are within tolerance. It raises
+:class:`~tooluse.errors.UnreachablePose` (naming the frame, the residual to the
+path end and, if a joint range blocked a step, that joint) when that takes more
+than ``max_settle_steps``, when the reference stalls (σ < 1 %) for
+``max_settle_steps`` consecutive steps, or when the path phase exceeds
+``max_time_factor`` times the path's duration. So the loop is bounded by
+``ceil(max_time_factor · duration / dt) + max_settle_steps`` steps.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from collections.abc import Callable
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from tooluse.errors import UnreachablePose
+from tooluse.geometry import pose_error
+from tooluse.geometry.errors import _pose_error_floats
+from tooluse.motion.controller import ResolvedRateParams, _qdot, step_constants, tracking_qdot
+from tooluse.motion.exceptions import MotionInputError
+from tooluse.motion.limits import _range_scale, check_joint_positions
+from tooluse.motion.model import KinematicModel
+from tooluse.motion.paths import CartesianPath
+from tooluse.motion.result import MotionResult
+
+__all__ = ["OnStep", "StopWhen", "follow_path"]
+
+logger = logging.getLogger(__name__)
+
+#: A path step whose reference advances by less than this fraction of ``dt`` counts as stalled.
+_STALL_FRACTION = 0.01
+
+#: ``on_step(qdot, dt) -> q_measured``: apply a joint velocity for ``dt``, return the new ``q``.
+OnStep = Callable[[NDArray[np.float64], float], ArrayLike]
+#: ``stop_when(q) -> bool``: end the motion early (e.g. a contact was detected).
+StopWhen = Callable[[NDArray[np.float64]], bool]
+
+
+def measured_q(value: ArrayLike, n: int) -> NDArray[np.float64]:
+    """The joint vector an ``on_step`` callback returned, as a float (n,) array."""
+    q = np.asarray(value, dtype=float)
+    if q.shape != (n,):
+        raise MotionInputError(
+            f"on_step: expected it to return joint positions with shape ({n},), got {q.shape}"
+        )
+    return q
+
+
+def unreachable(
+    frame: str,
+    T_cur: NDArray[np.float64],
+    T_goal: NDArray[np.float64],
+    params: ResolvedRateParams,
+    reason: str,
+    blocked: str | None,
+) -> UnreachablePose:
+    """The error for a target not reached: the worse residual to ``T_goal`` and why."""
+    e = pose_error(T_cur, T_goal)
+    perr = math.sqrt(float(e[:3] @ e[:3]))
+    oerr = math.sqrt(float(e[3:] @ e[3:]))
+    if perr > params.position_tolerance or oerr <= params.orientation_tolerance:
+        residual, tolerance = perr, params.position_tolerance
+    else:
+        residual, tolerance = oerr, params.orientation_tolerance
+    detail = (
+        f"{reason}; residual to the target: position {perr:.4g} m "
+        f"(tol {params.position_tolerance:.4g}), orientation {oerr:.4g} rad "
+        f"(tol {params.orientation_tolerance:.4g})"
+    )
+    if blocked is not None:
+        detail += f"; blocked by joint '{blocked}' at its range limit"
+    return UnreachablePose(frame, residual, tolerance, detail=detail)
+
+
+def follow_path(
+    model: KinematicModel,
+    q0: ArrayLike,
+    path: CartesianPath,
+    params: ResolvedRateParams,
+    on_step: OnStep | None = None,
+    stop_when: StopWhen | None = None,
+) -> MotionResult:
+    """Drive ``model``'s controlled frame along ``path`` from joint positions ``q0``.
+
+    ``on_step`` (optional) applies each joint velocity for ``dt`` and returns the
+    measured joints; exceptions it raises (e.g. :class:`~tooluse.errors.MotionError`
+    subclasses) propagate. ``stop_when(q)`` returning true ends the motion with
+    ``stopped_early=True``. Raises :class:`~tooluse.errors.JointLimitViolation` if
+    ``q0`` is out of range and :class:`~tooluse.errors.UnreachablePose` if the path
+    end is not reached within tolerance in the step budgets of the module docstring
+    (``max_settle_steps`` after the end, a stall, or ``max_time_factor`` x duration).
+    """
+    c = step_constants(model, params)
+    names = tuple(model.joint_names)
+    n = c.lower.size
+    q = check_joint_positions(q0, c.lower, c.upper, names)
+    duration = float(path.duration)
+    if not (math.isfinite(duration) and duration > 0.0):
+        raise MotionInputError(f"path.duration: expected a positive finite time, got {duration!r}")
+    dt = params.dt
+    gain = params.feedback_gain
+    ptol, otol = params.position_tolerance, params.orientation_tolerance
+    max_settle = params.max_settle_steps
+    lower, upper = c.lower, c.upper
+    forward, jacobian = model.forward, model.jacobian
+    pose, twist = path.pose, path.twist
+    path_budget = math.ceil(params.max_time_factor * duration / dt)
+    T_end = np.asarray(pose(duration), dtype=float)
+
+    tau = 0.0  # reference (path) time; advances by sigma * dt
+    max_dev = 0.0
+    blocked: str | None = None
+    settle_start = -1
+    stalled = 0  # consecutive path steps in which the reference hardly advanced
+    step = 0
+    logger.debug("follow_path: frame %s, %.3f s nominal", model.frame_name, duration)
+    while True:
+        remaining = duration - tau
+        on_path = remaining > 1e-9 * dt
+        T_cur = forward(q)
+        ex, ey, ez, wx, wy, wz = _pose_error_floats(T_cur, pose(tau) if on_path else T_end)
+        V_fb = np.array((gain * ex, gain * ey, gain * ez, gain * wx, gain * wy, gain * wz))
+        perr = math.sqrt(ex * ex + ey * ey + ez * ez)
+        if perr > max_dev:
+            max_dev = perr
+        if on_path:
+            if step >= path_budget or stalled >= max_settle:
+                done = f"{tau / duration:.1%} of the path"
+                reason = (
+                    f"the reference stalled at {done} for {stalled} steps"
+                    if stalled >= max_settle
+                    else f"the reference covered only {done} in {step} steps "
+                    f"({params.max_time_factor:g}x its nominal {duration:.4g} s): joint speed "
+                    "limits or a singularity slowed it down"
+                )
+                raise unreachable(model.frame_name, T_cur, T_end, params, reason, blocked)
+            V_ff = twist(tau)
+            if remaining < dt:  # last, partial interval: do not overshoot the end
+                V_ff = V_ff * (remaining / dt)
+            qdot, sigma = tracking_qdot(jacobian(q), q, V_fb, V_ff, c, params)
+        else:
+            oerr = math.sqrt(wx * wx + wy * wy + wz * wz)
+            if perr <= ptol and oerr <= otol:
+                break
+            if settle_start < 0:
+                settle_start = step
+            elif step - settle_start >= max_settle:
+                reason = f"not within tolerance {max_settle} steps after the path's end"
+                raise unreachable(model.frame_name, T_cur, T_end, params, reason, blocked)
+            qdot = _qdot(jacobian(q), q, V_fb, c, params)
+            sigma = 0.0
+        new = q + qdot * dt
+        if np.count_nonzero(new > upper) or np.count_nonzero(new < lower):
+            scale, i = _range_scale(q, qdot * dt, lower, upper)
+            if i is not None:
+                blocked = names[i]
+                qdot = qdot * scale
+                sigma *= scale
+            new = np.minimum(np.maximum(q + qdot * dt, lower), upper)  # clamps rounding only
+        q = new if on_step is None else measured_q(on_step(qdot, dt), n)
+        if on_path:
+            tau += sigma * dt if sigma * dt < remaining else remaining
+            stalled = stalled + 1 if sigma < _STALL_FRACTION else 0
+        step += 1
+        if stop_when is not None and stop_when(q):
+            e = pose_error(forward(q), T_end)
+            perr = math.sqrt(float(e[:3] @ e[:3]))
+            oerr = math.sqrt(float(e[3:] @ e[3:]))
+            logger.debug("follow_path: stopped early after %d steps", step)
+            return MotionResult(q, step, step * dt, perr, oerr, max_dev, True, blocked)
+    logger.debug(
+        "follow_path: done in %d steps, residual %.3g m / %.3g rad, max deviation %.3g m",
+        step, perr, oerr, max_dev,
+    )
+    return MotionResult(q, step, step * dt, perr, oerr, max_dev, False, blocked)

@@ -1,0 +1,126 @@
+"""Joint-space moves with a quintic time law (e.g. "go home").
+
+``q_ref(t) = q0 + s(t/T)(q_goal − q0)`` with the quintic ``s(τ) = 10τ³ − 15τ⁴ + 6τ⁵``
+(zero velocity and acceleration at both ends). Its peak speed is ``15/8 · |Δq_i| / T``,
+so ``T = max_i 15/8 · |Δq_i| / (0.9 · vmax_i)`` keeps every joint at or below 90 % of
+its limit, leaving headroom for the feedback term. Each step applies
+``qdot = q̇_ref + feedback_gain · (q_ref − q)``, scaled as a whole to the speed
+limits and to the joint ranges, through ``on_step`` when given (same convention
+as :func:`tooluse.motion.follow.follow_path`).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from tooluse.errors import UnreachablePose
+from tooluse.geometry import orientation_error, position_error
+from tooluse.motion.controller import ResolvedRateParams, step_constants
+from tooluse.motion.follow import OnStep, StopWhen, measured_q
+from tooluse.motion.limits import (
+    check_joint_positions,
+    limit_step_to_range,
+    scale_to_velocity_limits,
+)
+from tooluse.motion.model import KinematicModel
+from tooluse.motion.result import MotionResult
+
+__all__ = ["PLAN_VELOCITY_FRACTION", "move_joints", "quintic", "quintic_duration"]
+
+logger = logging.getLogger(__name__)
+
+#: Fraction of each joint's speed limit the time law may use (the rest is for feedback).
+PLAN_VELOCITY_FRACTION = 0.9
+_QUINTIC_PEAK = 15.0 / 8.0
+
+
+def quintic(tau: float) -> tuple[float, float]:
+    """``(s, ds/dτ)`` of the quintic time law at ``τ`` (clamped to [0, 1])."""
+    tau = 0.0 if tau < 0.0 else (1.0 if tau > 1.0 else tau)
+    t2 = tau * tau
+    return t2 * tau * (10.0 - 15.0 * tau + 6.0 * t2), 30.0 * t2 * (1.0 - 2.0 * tau + t2)
+
+
+def quintic_duration(delta: ArrayLike, vmax: ArrayLike, dt: float) -> float:
+    """Shortest duration (a whole number of ``dt``, at least one) meeting the speed limits."""
+    d = np.abs(np.asarray(delta, dtype=float))
+    v = PLAN_VELOCITY_FRACTION * np.asarray(vmax, dtype=float)
+    T = float(np.max(_QUINTIC_PEAK * d / v)) if d.size else 0.0
+    return max(1, math.ceil(T / dt - 1e-9)) * dt
+
+
+def move_joints(
+    model: KinematicModel,
+    q0: ArrayLike,
+    q_goal: ArrayLike,
+    params: ResolvedRateParams,
+    on_step: OnStep | None = None,
+    stop_when: StopWhen | None = None,
+) -> MotionResult:
+    """Move from ``q0`` to ``q_goal`` in joint space, respecting speed limits and ranges.
+
+    Ends when every joint is within ``params.joint_tolerance`` of ``q_goal`` after
+    the time law's end; raises :class:`~tooluse.errors.UnreachablePose` (residual
+    in rad, max norm) if that takes more than ``max_settle_steps`` extra steps, and
+    :class:`~tooluse.errors.JointLimitViolation` if ``q0`` or ``q_goal`` is out of
+    range. The result's Cartesian residuals compare the frame with its pose at
+    ``q_goal``; ``max_path_deviation_m`` is the largest distance between the frame
+    and its position at ``q_ref(t)`` (this evaluates ``model.forward`` at reference
+    configurations, which the protocol allows: ``forward`` is a function of ``q``).
+    """
+    c = step_constants(model, params)
+    names = tuple(model.joint_names)
+    n = c.lower.size
+    q = check_joint_positions(q0, c.lower, c.upper, names)
+    goal = check_joint_positions(q_goal, c.lower, c.upper, names)
+    start = q.copy()
+    delta = goal - start
+    dt, gain, jtol = params.dt, params.feedback_gain, params.joint_tolerance
+    duration = quintic_duration(delta, c.vmax, dt)
+    budget = round(duration / dt) + params.max_settle_steps
+    forward = model.forward
+    T_goal = np.asarray(forward(goal), dtype=float)
+    logger.debug("move_joints: %.3f s for max |dq| %.4f rad", duration, float(np.abs(delta).max()))
+
+    max_dev = 0.0
+    blocked: str | None = None
+    stopped = False
+    step = 0
+    while True:
+        t = step * dt
+        s, ds = quintic(t / duration)
+        q_ref = start + s * delta
+        err = q_ref - q
+        residual = float(np.abs(goal - q).max())
+        p_ref = np.asarray(forward(q_ref), dtype=float)[:3, 3]
+        p_cur = np.asarray(forward(q), dtype=float)[:3, 3]
+        max_dev = max(max_dev, math.dist(p_ref.tolist(), p_cur.tolist()))
+        if t >= duration:
+            if residual <= jtol:
+                break
+            if step >= budget:
+                detail = f"joint-space move not finished after {step} steps (rad, max norm)"
+                if blocked is not None:
+                    detail += f"; blocked by joint '{blocked}' at its range limit"
+                raise UnreachablePose(model.frame_name, residual, jtol, detail=detail)
+        qdot = scale_to_velocity_limits((ds / duration) * delta + gain * err, c.vmax)
+        dq, i = limit_step_to_range(q, qdot * dt, c.lower, c.upper)
+        if i is not None:
+            blocked = names[i]
+            qdot = dq / dt
+        if on_step is None:
+            q = np.minimum(np.maximum(q + dq, c.lower), c.upper)
+        else:
+            q = measured_q(on_step(qdot, dt), n)
+        step += 1
+        if stop_when is not None and stop_when(q):
+            stopped = True
+            break
+    T = np.asarray(forward(q), dtype=float)
+    perr = position_error(T, T_goal)
+    oerr = orientation_error(T, T_goal)
+    return MotionResult(q, step, step * dt, perr, oerr, max_dev, stopped, blocked)

@@ -1,0 +1,27 @@
+"""Searches: functions ``(problem, heuristic, options) -> SearchResult``."""
+
+from __future__ import annotations
+
+from .astar import astar_search, weighted_astar_search
+from .bfs import breadth_first_search
+from .gbfs import greedy_best_first_search
+from .lazy import lazy_greedy_search
+from .space import Search, SearchOptions, SearchProblem, SearchResult, SearchStats
+
+__all__ = [
+    "SEARCHES", "Search", "SearchOptions", "SearchProblem", "SearchResult", "SearchStats",
+    "astar_search", "weighted_astar_search", "breadth_first_search", "greedy_best_first_search",
+    "lazy_greedy_search", "USES_HEURISTIC",
+]
+
+#: name -> search function. The CLI's ``--search`` choices.
+SEARCHES: dict[str, Search] = {
+    "bfs": breadth_first_search,
+    "astar": astar_search,
+    "wastar": weighted_astar_search,
+    "gbfs": greedy_best_first_search,
+    "lazy-gbfs": lazy_greedy_search,
+}
+
+#: Whether a search uses its heuristic (``bfs`` does not).
+USES_HEURISTIC: dict[str, bool] = {name: name != "bfs" for name in SEARCHES}

@@ -1,0 +1,107 @@
+"""What every search shares: the problem protocol, options, statistics, plan extraction.
+
+A search sees only ``initial_state``, ``is_goal(state)`` and
+``successors(state) -> [(operator, state)]`` (operators carry ``.cost``), plus
+an optional heuristic callable. Ties are broken by insertion order, so results
+never depend on hashing.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Hashable, Iterable
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+from tooluse.errors import LimitReached
+
+__all__ = [
+    "SearchProblem", "SearchOptions", "SearchStats", "SearchResult", "Counters", "Search",
+    "extract_path",
+]
+
+
+class SearchProblem(Protocol):
+    """The state space a search explores."""
+
+    @property
+    def initial_state(self) -> Hashable: ...
+
+    def is_goal(self, state: Any) -> bool: ...
+
+    def successors(self, state: Any) -> Iterable[tuple[Any, Any]]: ...
+
+
+@dataclass(frozen=True)
+class SearchOptions:
+    """``weight`` for weighted A*; ``time_limit`` in seconds (``None``: no limit);
+    ``preferred`` lets greedy searches use the heuristic's preferred operators."""
+
+    weight: float = 1.0
+    time_limit: float | None = None
+    preferred: bool = True
+
+
+@dataclass(frozen=True)
+class SearchStats:
+    """What a search did. ``initial_h`` is ``None`` for blind searches."""
+
+    expanded: int = 0
+    generated: int = 0
+    evaluated: int = 0
+    reopened: int = 0
+    dead_ends: int = 0
+    search_time_s: float = 0.0
+    initial_h: float | None = None
+
+
+@dataclass(frozen=True)
+class SearchResult:
+    """``path`` is the operator sequence, or ``None`` when the space was exhausted."""
+
+    path: tuple[Any, ...] | None
+    stats: SearchStats
+
+
+class Counters:
+    """Mutable counters plus the deadline; ``tick()`` raises :class:`LimitReached`."""
+
+    __slots__ = ("expanded", "generated", "evaluated", "reopened", "dead_ends", "initial_h",
+                 "_start", "_deadline", "_name")
+
+    def __init__(self, name: str, options: SearchOptions) -> None:
+        self.expanded = self.generated = self.evaluated = self.reopened = self.dead_ends = 0
+        self.initial_h: float | None = None
+        self._name = name
+        self._start = time.perf_counter()
+        limit = options.time_limit
+        self._deadline = None if limit is None else self._start + limit
+
+    def tick(self) -> None:
+        """Count one expansion; every 256, check the time limit."""
+        self.expanded += 1
+        if self._deadline is not None and not self.expanded & 255:
+            if time.perf_counter() > self._deadline:
+                raise LimitReached(
+                    f"{self._name}: time limit of {self._deadline - self._start:.3g} s reached "
+                    f"after {self.expanded} expansions and {self.generated} generated states")
+
+    def result(self, path: tuple[Any, ...] | None) -> SearchResult:
+        stats = SearchStats(self.expanded, self.generated, self.evaluated, self.reopened,
+                            self.dead_ends, time.perf_counter() - self._start, self.initial_h)
+        return SearchResult(path, stats)
+
+
+def extract_path(parents: dict[Any, tuple[Any, Any] | None], state: Any) -> tuple[Any, ...]:
+    """Follow ``parents[state] = (parent, operator)`` back to the root (``None``)."""
+    ops = []
+    link = parents[state]
+    while link is not None:
+        parent, op = link
+        ops.append(op)
+        link = parents[parent]
+    ops.reverse()
+    return tuple(ops)
+
+
+Search = Callable[[SearchProblem, Callable[[Any], float] | None, SearchOptions], SearchResult]

@@ -1,0 +1,193 @@
+"""The grounded task: facts numbered, states as integer bit sets, operators as masks.
+
+A :data:`State` is a plain ``int`` (bit ``i`` set = fact ``task.facts[i]`` true):
+immutable, hashable, and the fastest value Python has for set operations.
+Static facts (never changed by any action) are not part of states; they are in
+``task.static_atoms``.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Iterable, Iterator, Mapping
+from dataclasses import dataclass, field
+from typing import NewType
+
+from tooluse.errors import UnknownName
+
+from .pddl.ast import Atom, Domain, Problem, format_atom
+
+__all__ = ["State", "Operator", "Task", "bits"]
+
+_log = logging.getLogger(__name__)
+
+State = NewType("State", int)
+
+
+def bits(mask: int) -> Iterator[int]:
+    """Indices of the set bits of ``mask``, ascending."""
+    while mask:
+        low = mask & -mask
+        yield low.bit_length() - 1
+        mask ^= low
+
+
+@dataclass(frozen=True)
+class Operator:
+    """A ground action. Equal (and hashed) by schema, arguments and cost.
+
+    ``preconditions`` are the positive fluent preconditions (static ones were
+    checked at grounding time); the ``*_mask`` fields are the same sets as bit
+    masks over the task's facts.
+    """
+
+    schema: str
+    args: tuple[str, ...]
+    cost: int = 1
+    preconditions: frozenset[Atom] = field(default=frozenset(), compare=False, repr=False)
+    add_effects: frozenset[Atom] = field(default=frozenset(), compare=False, repr=False)
+    del_effects: frozenset[Atom] = field(default=frozenset(), compare=False, repr=False)
+    negative_preconditions: frozenset[Atom] = field(default=frozenset(), compare=False, repr=False)
+    index: int = field(default=-1, compare=False, repr=False)
+    pre_mask: int = field(default=0, compare=False, repr=False)
+    neg_mask: int = field(default=0, compare=False, repr=False)
+    add_mask: int = field(default=0, compare=False, repr=False)
+    keep_mask: int = field(default=-1, compare=False, repr=False)  # ~del_mask
+
+    @property
+    def name(self) -> str:
+        """``(pick screw1 spot1)``."""
+        return format_atom((self.schema, *self.args))
+
+    def __str__(self) -> str:
+        return self.name
+
+
+@dataclass(frozen=True, eq=False)
+class Task:
+    """A grounded planning task (see :func:`tooluse.planning.ground`)."""
+
+    name: str
+    facts: tuple[Atom, ...] = field(repr=False)
+    init: State = field(repr=False)
+    goal: frozenset[Atom] = field(repr=False)
+    negative_goal: frozenset[Atom] = field(repr=False)
+    operators: tuple[Operator, ...] = field(repr=False)
+    static_atoms: frozenset[Atom] = field(repr=False)
+    domain: Domain = field(repr=False)
+    problem: Problem = field(repr=False)
+    #: Reasons the goal can never hold, found while grounding (e.g. a false ``=``).
+    goal_contradictions: tuple[str, ...] = field(default=(), repr=False)
+    _index: Mapping[Atom, int] = field(default_factory=dict, repr=False)
+    _goal_mask: int = field(default=0, repr=False)
+    _neg_goal_mask: int = field(default=0, repr=False)
+    _by_key: Mapping[int, tuple[Operator, ...]] = field(default_factory=dict, repr=False)
+    _unkeyed: tuple[Operator, ...] = field(default=(), repr=False)
+
+    @staticmethod
+    def build(name: str, facts: Iterable[Atom], init: Iterable[Atom], goal: Iterable[Atom],
+              negative_goal: Iterable[Atom], operators: Iterable[Operator],
+              static_atoms: frozenset[Atom], domain: Domain, problem: Problem,
+              goal_contradictions: tuple[str, ...] = ()) -> "Task":
+        """Number the facts (in the given order) and compile operators to masks."""
+        fact_list = tuple(facts)
+        index = {f: i for i, f in enumerate(fact_list)}
+
+        def mask(atoms: Iterable[Atom]) -> int:
+            m = 0
+            for a in atoms:
+                m |= 1 << index[a]
+            return m
+
+        ops = []
+        for i, op in enumerate(operators):
+            ops.append(Operator(
+                op.schema, op.args, op.cost, op.preconditions, op.add_effects, op.del_effects,
+                op.negative_preconditions, i, mask(op.preconditions),
+                mask(op.negative_preconditions), mask(op.add_effects), ~mask(op.del_effects)))
+        goal_set, neg_set = frozenset(goal), frozenset(negative_goal)
+        by_key, unkeyed = _successor_index(fact_list, ops)
+        return Task(name, fact_list, State(mask(init)), goal_set, neg_set, tuple(ops),
+                    static_atoms, domain, problem, goal_contradictions, index, mask(goal_set),
+                    mask(neg_set), dict(by_key), unkeyed)
+
+    def __repr__(self) -> str:
+        return (f"Task(name={self.name!r}, facts={len(self.facts)}, "
+                f"operators={len(self.operators)}, goal={len(self.goal)} facts)")
+
+    # -- the search interface ------------------------------------------------------------
+    @property
+    def initial_state(self) -> State:
+        return self.init
+
+    def is_goal(self, state: State) -> bool:
+        gm = self._goal_mask
+        return (state & gm == gm and not state & self._neg_goal_mask
+                and not self.goal_contradictions)
+
+    def applicable(self, state: State) -> list[Operator]:
+        """Operators applicable in ``state``, in a deterministic order."""
+        result = [op for op in self._unkeyed
+                  if state & op.pre_mask == op.pre_mask and not state & op.neg_mask]
+        by_key = self._by_key
+        for i in bits(state):
+            group = by_key.get(i)
+            if group:
+                result.extend(op for op in group
+                              if state & op.pre_mask == op.pre_mask and not state & op.neg_mask)
+        return result
+
+    def apply(self, op: Operator, state: State) -> State:
+        """The successor of ``state`` by ``op`` (deletes first, then adds)."""
+        return State((state & op.keep_mask) | op.add_mask)
+
+    def successors(self, state: State) -> list[tuple[Operator, State]]:
+        """``(operator, successor)`` for every applicable operator."""
+        return [(op, State((state & op.keep_mask) | op.add_mask)) for op in self.applicable(state)]
+
+    # -- atom views ----------------------------------------------------------------------
+    def atoms(self, state: State) -> frozenset[Atom]:
+        """The fluent facts true in ``state`` (static facts are in ``static_atoms``)."""
+        facts = self.facts
+        return frozenset(facts[i] for i in bits(state))
+
+    def state_from_atoms(self, atoms: Iterable[Atom]) -> State:
+        """The state where exactly ``atoms`` hold; static atoms given must be true ones."""
+        m = 0
+        for a in atoms:
+            a = tuple(a)
+            i = self._index.get(a)
+            if i is not None:
+                m |= 1 << i
+            elif a not in self.static_atoms:
+                raise UnknownName("fact", format_atom(a), (format_atom(f) for f in self.facts),
+                                  where=f"task '{self.name}'")
+        return State(m)
+
+    def fact_index(self, atom: Atom) -> int | None:
+        """The bit of ``atom`` in states, or ``None`` if it is not a fluent fact of the task."""
+        return self._index.get(atom)
+
+    @property
+    def goal_mask(self) -> int:
+        return self._goal_mask
+
+
+def _successor_index(facts: tuple[Atom, ...], ops: list[Operator]
+                     ) -> tuple[tuple[tuple[int, tuple[Operator, ...]], ...], tuple[Operator, ...]]:
+    """Key each operator by one precondition fact, preferring facts of large predicates
+    (each of their facts is less likely to be true), so only operators whose key fact
+    holds are tested."""
+    per_predicate: dict[str, int] = {}
+    for f in facts:
+        per_predicate[f[0]] = per_predicate.get(f[0], 0) + 1
+    groups: dict[int, list[Operator]] = {}
+    unkeyed: list[Operator] = []
+    for op in ops:
+        pre = list(bits(op.pre_mask))
+        if not pre:
+            unkeyed.append(op)
+            continue
+        key = max(pre, key=lambda i: (per_predicate[facts[i][0]], -i))
+        groups.setdefault(key, []).append(op)
+    return tuple((k, tuple(v)) for k, v in sorted(groups.items())), tuple(unkeyed)
