@@ -26,7 +26,7 @@ from tooluse.motion import ResolvedRateParams
 from tooluse.perception import perceive
 from tooluse.scene import Scene
 from tooluse.sim import SimWorld
-from tooluse.skills import SKILLS, MotionStats, SkillContext, SkillOutcome
+from tooluse.skills import SKILLS, MotionStats, SkillContext
 
 __all__ = ["PlannedTask", "plan_scene", "run_scene", "control_params"]
 
@@ -131,7 +131,7 @@ def run_scene(
                 _check_effects(op, facts)
                 step.ok = True
             finally:
-                outcome = SkillOutcome.from_stats(ctx.stats)
+                outcome = ctx.stats
                 step.fill(outcome, world.time - t_sim, time.perf_counter() - t_wall)
                 report.metrics.ratchet_strokes += outcome.ratchet_strokes
                 report.metrics.max_path_deviation_m = max(

@@ -38,6 +38,7 @@ class StepReport:
     max_path_deviation_m: float = 0.0
 
     def fill(self, outcome, sim_time_s: float, wall_time_s: float) -> None:  # type: ignore[no-untyped-def]
+        """Copy a skill's MotionStats and the step's timings."""
         self.sim_time_s, self.wall_time_s = sim_time_s, wall_time_s
         self.position_error_m = outcome.position_error_m
         self.orientation_error_rad = outcome.orientation_error_rad

@@ -16,9 +16,9 @@ from tooluse.skills import (
     release,
     return_tool,
 )
-from tooluse.skills.base import MotionStats, SkillContext, SkillOutcome
+from tooluse.skills.base import MotionStats, SkillContext
 
-__all__ = ["SKILLS", "SkillContext", "SkillOutcome", "MotionStats"]
+__all__ = ["SKILLS", "SkillContext", "MotionStats"]
 
 SKILLS = {
     "pick": pick.run,

@@ -12,7 +12,7 @@ from tooluse.perception import Snapshot
 from tooluse.scene import Scene
 from tooluse.sim import SimWorld
 
-__all__ = ["SkillContext", "SkillOutcome", "MotionStats"]
+__all__ = ["SkillContext", "MotionStats"]
 
 
 @dataclass
@@ -53,24 +53,3 @@ class SkillContext:
 
     def q(self) -> np.ndarray:
         return self.world.arm.positions()
-
-
-@dataclass(frozen=True)
-class SkillOutcome:
-    iterations: int
-    sim_time_s: float
-    position_error_m: float
-    orientation_error_rad: float
-    max_path_deviation_m: float
-    ratchet_strokes: int = 0
-
-    @classmethod
-    def from_stats(cls, s: MotionStats) -> SkillOutcome:
-        return cls(
-            s.iterations,
-            s.sim_time_s,
-            s.position_error_m,
-            s.orientation_error_rad,
-            s.max_path_deviation_m,
-            s.ratchet_strokes,
-        )
