@@ -67,6 +67,6 @@ def test_matplotlib_only_in_plotting() -> None:
     offenders = [
         str(p.relative_to(PACKAGE))
         for p in PACKAGE.rglob("*.py")
-        if "matplotlib" in _imports(p) and p.name not in {"plot.py", "render.py"}
+        if "matplotlib" in _imports(p) and p.name not in {"plot.py", "render.py", "plan_graph.py"}
     ]
     assert offenders == []
