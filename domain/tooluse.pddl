@@ -1,4 +1,7 @@
 ; tooluse: a robot arm that uses a screwdriver.
+; Places: a spot or a rack is a named region of the scene; the one surface,
+; `table`, is the rest of the table top (loose objects lying anywhere else on
+; it can be picked up, nothing is put down there on purpose).
 ; Typed STRIPS with negative preconditions. Each action schema is bound to one
 ; motion skill (tooluse/skills); the executor checks its effects by perception.
 (define (domain tooluse)
@@ -6,7 +9,7 @@
   (:types
     movable place hole - object
     screw tool - movable
-    spot rack - place)
+    spot rack surface - place)
 
   (:predicates
     (handempty)                     ; nothing is welded to the hand
@@ -18,19 +21,20 @@
     (engaged ?t - tool ?s - screw)  ; the tool tip sits in the screw head
     (in-use ?t - tool)              ; the tool is engaged with some screw
     (inserted ?m - movable)         ; the held screw's tip is inside some hole's entry
+    (clear ?p - place)              ; no object and no obstacle is in the region ?p
     (fits ?t - tool ?s - screw))    ; static: the tool's tip fits the screw's drive
 
   ; Take a loose screw (or any movable) from a place.
   (:action pick
     :parameters (?s - screw ?p - place)
     :precondition (and (handempty) (at ?s ?p))
-    :effect (and (holding ?s) (not (at ?s ?p)) (not (handempty))))
+    :effect (and (holding ?s) (not (at ?s ?p)) (not (handempty)) (clear ?p)))
 
   ; Put what the hand holds down on a table spot.
   (:action place
     :parameters (?m - movable ?p - spot)
-    :precondition (and (holding ?m) (not (in-use ?m)) (not (inserted ?m)))
-    :effect (and (at ?m ?p) (handempty) (not (holding ?m))))
+    :precondition (and (holding ?m) (clear ?p) (not (in-use ?m)) (not (inserted ?m)))
+    :effect (and (at ?m ?p) (handempty) (not (holding ?m)) (not (clear ?p))))
 
   ; Move the held screw's tip into the hole's entry, on the hole's axis.
   (:action insert
@@ -48,7 +52,7 @@
   (:action grasp-tool
     :parameters (?t - tool ?p - place)
     :precondition (and (handempty) (at ?t ?p))
-    :effect (and (holding ?t) (not (at ?t ?p)) (not (handempty))))
+    :effect (and (holding ?t) (not (at ?t ?p)) (not (handempty)) (clear ?p)))
 
   ; Put the held tool's tip into the head of a screw standing in a hole.
   (:action engage
@@ -72,5 +76,5 @@
   ; Put the held tool back into a rack.
   (:action return-tool
     :parameters (?t - tool ?r - rack)
-    :precondition (and (holding ?t) (not (in-use ?t)))
-    :effect (and (at ?t ?r) (handempty) (not (holding ?t)))))
+    :precondition (and (holding ?t) (clear ?r) (not (in-use ?t)))
+    :effect (and (at ?t ?r) (handempty) (not (holding ?t)) (not (clear ?r)))))

@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import json
+import signal
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from tests.helpers import DEMO_DOMAIN as DOMAIN
@@ -142,3 +144,43 @@ def test_bad_arguments_are_exit_2() -> None:
 def test_entry_points_print_version(entry) -> None:
     proc = subprocess.run([sys.executable, *entry, "--version"], capture_output=True, text=True)
     assert proc.returncode == 0 and "tooluse" in proc.stdout
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_interrupted_run_leaves_a_partial_valid_report(tmp_path, sig) -> None:
+    out = tmp_path / "run"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "tooluse", "run", str(DEMO), "--out", str(out)],
+        stderr=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        text=True,
+    )
+    assert proc.stderr is not None
+    for line in proc.stderr:
+        if line.startswith("[3/8]"):
+            break
+    proc.send_signal(sig)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err
+    report = json.loads((out / "report.json").read_text())
+    assert report["success"] is False
+    assert report["error"] == "interrupted"
+    assert 2 <= len(report["steps"]) <= 4
+    assert report["steps"][0]["ok"] is True
+    traj = np.load(out / "trajectory.npz")
+    assert len(traj["time"]) > 100
+    assert traj["time"][-1] == pytest.approx(report["sim_time_s"])
+
+
+def test_fault_option_recovers_and_reports(tmp_path) -> None:
+    out = tmp_path / "run"
+    proc = tooluse("run", DEMO, "--out", out, "--fault", "drop@2", "--goal", "(and (aligned screw1 hole1) (handempty))")
+    assert proc.returncode == 0, proc.stderr
+    report = json.loads((out / "report.json").read_text())
+    assert report["faults"][0]["kind"] == "drop"
+    assert len(report["replans"]) == 1
+
+
+def test_bad_fault_option_is_exit_2() -> None:
+    assert_one_line_error(tooluse("run", DEMO, "--fault", "melt@1"), 2, "melt", "valid choices")

@@ -116,6 +116,7 @@ def test_engagement_measures(scene: Scene) -> None:
 def test_initial_layout_facts(scene: Scene) -> None:
     assert perceive(snap(scene), scene) == {
         ("at", "driver1", "rack1"),
+        ("clear", "spot1"),
         ("at", "screw1", "tray1"),
         ("fits", "driver1", "screw1"),
         ("handempty",),
@@ -230,9 +231,10 @@ def test_engaged_upside_down_tool_is_not_engaged(scene: Scene) -> None:
 
 
 def test_engaged_tool_is_not_at_a_place(scene: Scene) -> None:
-    # the tool sits on the screw head in the block, outside every region
+    # the tool sits on the screw head in the block, outside every named region:
+    # only the table surface holds it
     facts = engaged_facts(scene)
-    assert not any(f[0] == "at" and f[1] == "driver1" for f in facts)
+    assert {f[2] for f in facts if f[0] == "at" and f[1] == "driver1"} <= {"table"}
 
 
 # ------------------------------------------------------------------ at / regions
@@ -339,7 +341,33 @@ def test_perceive_real_sim_world(scene: Scene) -> None:
     world = SimWorld(scene)
     assert perceive(world.snapshot(), scene) == {
         ("at", "driver1", "rack1"),
+        ("clear", "spot1"),
         ("at", "screw1", "tray1"),
         ("fits", "driver1", "screw1"),
         ("handempty",),
     }
+
+
+def test_clear_places_and_obstacles(scene: Scene) -> None:
+    base = perceive(snap(scene), scene)
+    assert ("clear", "spot1") in base
+    assert ("clear", "tray1") not in base and ("clear", "rack1") not in base  # objects in them
+    spot = scene.place("spot1")
+    blocked = Snapshot(
+        time=0.0,
+        poses=snap(scene).poses,
+        blocks=snap(scene).blocks,
+        T_world_tcp=np.eye(4),
+        held=None,
+        obstacles={"box": np.array(spot.center)},
+    )
+    assert ("clear", "spot1") not in perceive(blocked, scene)
+
+
+def test_loose_object_outside_every_place_is_at_the_table(scene: Scene) -> None:
+    T = np.eye(4)
+    T[:3, 3] = [0.20, -0.35, scene.table.top_z + 0.001]  # on the table, in no named region
+    facts = perceive(snap(scene, screw1=T), scene)
+    assert ("at", "screw1", "table") in facts
+    T[2, 3] = -0.7  # on the floor
+    assert not any(f[0] == "at" and f[1] == "screw1" for f in perceive(snap(scene, screw1=T), scene))

@@ -1,4 +1,4 @@
-"""The ``tooluse`` command: plan | run | check | validate.
+"""The ``tooluse`` command: plan | run | check | validate | render | view.
 
 The only place that configures logging and prints. Exit codes: 0 success,
 1 execution failed, 2 bad input, 3 no plan exists, 4 a limit was reached.
@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import signal
 import sys
 import time
 from pathlib import Path
@@ -30,6 +31,13 @@ def _add_world_plan_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--heuristic", default="hff", choices=sorted(HEURISTICS), help="heuristic")
 
 
+def _add_video_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--fps", type=float, default=10.0, help="frames per second of video (default 10)")
+    p.add_argument("--size", default="640x480", metavar="WxH", help="frame size in pixels (default 640x480)")
+    p.add_argument("--speed", type=float, metavar="X",
+                   help="simulated seconds per video second (default: real time, or faster so the video lasts 8 s)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="tooluse", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"tooluse {__version__}")
@@ -45,6 +53,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", metavar="PLANFILE", help="write the plan here instead of stdout")
     p.add_argument("--time-limit", type=float, metavar="S", help="search time limit in seconds")
     p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.add_argument("--graph", metavar="FILE", help="also draw the plan's causal-link graph (.svg or .png)")
     _add_world_plan_args(p)
 
     p = sub.add_parser("run", help="plan and execute in DART, write a report")
@@ -52,6 +61,30 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--goal", help="goal formula; default: the scene's")
     p.add_argument("--out", metavar="DIR", help="output folder (default runs/<timestamp>)")
     p.add_argument("--json", action="store_true", help="print the report as JSON")
+    p.add_argument(
+        "--fault",
+        action="append",
+        default=[],
+        metavar="KIND@N[:ARGS]",
+        help="inject a fault before the N-th action (repeatable): displace@N:OBJ:DX,DY,DZ|random, "
+        "drop@N, move-block@N:BLOCK:DX,DY,DZ, slip@N:METRES, block@N:PLACE",
+    )
+    p.add_argument("--max-replans", type=int, default=3, metavar="K", help="replans allowed (default 3)")
+    p.add_argument("--seed", type=int, help="seed for random faults (default: the scene's execution.seed)")
+    p.add_argument("--video", action="store_true", help="also write an animation of the run (OUT/run.gif)")
+    p.add_argument("--video-format", choices=["gif", "mp4"], default="gif", help="mp4 needs ffmpeg on PATH")
+    _add_video_args(p)
+
+    p = sub.add_parser("render", help="write the animation of a finished run (RUN_DIR/run.gif)")
+    p.add_argument("run_dir", metavar="RUN_DIR", help="the --out folder of `tooluse run`")
+    p.add_argument("--out", metavar="FILE", help="output file, .gif or .mp4 (default RUN_DIR/run.gif)")
+    p.add_argument("--scene", metavar="WORLD", help="scene file (default: the report's)")
+    p.add_argument("--graph", metavar="FILE", help="also draw the run's plan and replans as a graph (.svg or .png)")
+    _add_video_args(p)
+
+    p = sub.add_parser("view", help="replay a finished run in DART's 3-D viewer (needs a display)")
+    p.add_argument("run_dir", metavar="RUN_DIR", help="the --out folder of `tooluse run`")
+    p.add_argument("--scene", metavar="WORLD", help="scene file (default: the report's)")
 
     p = sub.add_parser("check", help="load a scene, build its DART world, print the perceived facts")
     p.add_argument("world", help="scene file (TOML)")
@@ -78,13 +111,20 @@ def _emit(data: dict[str, Any]) -> None:
 def cmd_plan(args: argparse.Namespace) -> int:
     from tooluse import planning
 
+    if args.graph:
+        from tooluse.viz.plan_graph import check_graph_path
+
+        check_graph_path(args.graph)  # fail before planning
     if args.domain or args.problem:
         if not (args.domain and args.problem) or args.world:
             raise InputError("plain PDDL mode needs both --domain and --problem, and no scene file")
         domain = planning.parse_domain(_read(args.domain, "domain"), args.domain)
         problem = planning.parse_problem(_read(args.problem, "problem"), args.problem, domain)
         task = planning.ground(domain, problem)
-        result = planning.plan(task, search=args.search, heuristic=args.heuristic, time_limit=args.time_limit)
+        result = planning.plan(task, search=args.search, heuristic=args.heuristic, time_limit=args.time_limit,
+                               **_plan_progress_kwargs(planning.plan))
+        if args.graph:
+            _draw_graph(task, result.actions, args.graph)
         text = planning.write_plan(result.actions)
         if args.output:
             Path(args.output).write_text(text, encoding="utf-8")
@@ -99,7 +139,10 @@ def cmd_plan(args: argparse.Namespace) -> int:
     from tooluse.scene import load_scene
 
     scene = load_scene(args.world)
-    planned = plan_scene(scene, args.goal, search=args.search, heuristic=args.heuristic)
+    planned = plan_scene(scene, args.goal, search=args.search, heuristic=args.heuristic,
+                         **_plan_progress_kwargs(plan_scene))
+    if args.graph:
+        _draw_graph(planned.task, planned.plan.actions, args.graph)
     if args.problem_out:
         Path(args.problem_out).write_text(planning.write_problem(planned.problem), encoding="utf-8")
     if args.output:
@@ -120,6 +163,119 @@ def cmd_plan(args: argparse.Namespace) -> int:
     return 0
 
 
+def _plan_progress_kwargs(fn: Any) -> dict[str, Any]:
+    """``progress=`` for a planning function that takes one (expanded states on stderr), else nothing."""
+    import inspect
+
+    try:
+        if "progress" not in inspect.signature(fn).parameters:
+            return {}
+    except (TypeError, ValueError):
+        return {}
+    last = [0.0]
+
+    def progress(*args: Any, **kwargs: Any) -> None:
+        now = time.perf_counter()
+        if now - last[0] < 0.5:
+            return
+        last[0] = now
+        values = [*args, *kwargs.values()]
+        expanded = next((v for v in values if isinstance(v, int) and not isinstance(v, bool)), None)
+        if expanded is None:
+            expanded = next((getattr(v, "expanded") for v in values if hasattr(v, "expanded")), None)
+        if expanded is not None:
+            print(f"planning: {expanded} states expanded", file=sys.stderr, flush=True)
+
+    return {"progress": progress}
+
+
+def _draw_graph(task: Any, actions: Any, path: str) -> None:
+    from tooluse.viz.plan_graph import draw_plan_graph, plan_graph
+
+    draw_plan_graph(plan_graph(task, actions), path)
+    print(f"graph: {path}", file=sys.stderr)
+
+
+def _video_options(args: argparse.Namespace) -> Any:
+    from tooluse.viz import parse_size
+    from tooluse.viz.render import RenderOptions
+
+    if not 0 < args.fps <= 60:
+        raise InputError(f"--fps: expected frames per second in (0, 60], got {args.fps:g}")
+    if args.speed is not None and not args.speed > 0:
+        raise InputError(f"--speed: expected a positive factor, got {args.speed:g}")
+    return RenderOptions(fps=args.fps, size=parse_size(args.size), speed=args.speed)
+
+
+def _video_request(args: argparse.Namespace, out: Path) -> tuple[Path, Any] | None:
+    """``run --video``: (file, options), checked before the run starts; None without --video."""
+    if not args.video:
+        return None
+    from tooluse.viz.render import check_video_path
+
+    options = _video_options(args)
+    path = check_video_path(out / f"run.{args.video_format}")
+    return path, options
+
+
+def _render(run_dir: Path, out: Path, options: Any, scene: Any = None, quiet: bool = False) -> None:
+    from tooluse.viz import load_run
+    from tooluse.viz.render import render_run
+
+    shown = [0]
+
+    def progress(i: int, n: int) -> None:
+        if not quiet and (i == n or i * 10 // n > shown[0]):
+            shown[0] = i * 10 // n
+            print(f"render: frame {i}/{n}", file=sys.stderr, flush=True)
+
+    result = render_run(load_run(run_dir), out, scene=scene, options=options, progress=progress)
+    if not quiet:
+        print(f"video: {result.path} ({result.frames} frames, {result.size[0]}x{result.size[1]}, "
+              f"{result.fps:g} fps, {result.speed:.3g}x real time; rendered in {result.wall_time_s:.1f} s)",
+              file=sys.stderr)
+
+
+def _video_after_failed_run(video: tuple[Path, Any] | None, out: Path, scene: Any, quiet: bool) -> None:
+    """The animation of a failed run shows where it failed; it never hides the run's error."""
+    if video is None or not (out / "trajectory.npz").is_file():
+        return
+    try:
+        _render(out, video[0], video[1], scene=scene, quiet=quiet)
+    except ToolUseError as exc:
+        print(f"tooluse: no video: {exc}", file=sys.stderr)
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+    from tooluse.viz import load_run
+    from tooluse.viz.plan_graph import check_graph_path, draw_plan_graph, run_graph
+    from tooluse.viz.render import check_video_path
+
+    options = _video_options(args)
+    run_dir = Path(args.run_dir)
+    out = check_video_path(Path(args.out) if args.out else run_dir / "run.gif")
+    if args.graph:
+        check_graph_path(args.graph)
+    run = load_run(run_dir)
+    scene = run.load_scene(args.scene)
+    if args.graph:
+        draw_plan_graph(run_graph(run, scene), args.graph, title=f"{run_dir}: plan and replans (causal links)")
+        print(f"graph: {args.graph}", file=sys.stderr)
+    _render(run_dir, out, options, scene=scene)
+    return 0
+
+
+def cmd_view(args: argparse.Namespace) -> int:
+    from tooluse.viz.viewer import display_problem, view_run
+
+    problem = display_problem()
+    if problem is not None:
+        print(problem, file=sys.stderr)
+        return 2
+    view_run(args.run_dir, args.scene)
+    return 0
+
+
 def _stats(plan: Any) -> dict[str, Any]:
     stats = getattr(plan, "stats", None)
     if stats is None:
@@ -130,21 +286,32 @@ def _stats(plan: Any) -> dict[str, Any]:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from tooluse.execution import run_scene
+    from tooluse.execution import RunOptions, parse_fault, run_scene
     from tooluse.scene import load_scene
 
     scene = load_scene(args.world)
+    if args.max_replans < 0:
+        raise InputError(f"--max-replans: expected a number >= 0, got {args.max_replans}")
+    options = RunOptions(
+        max_replans=args.max_replans,
+        faults=tuple(parse_fault(f, scene) for f in args.fault),
+        seed=args.seed,
+    )
     out = Path(args.out) if args.out else Path("runs") / time.strftime("%Y%m%d-%H%M%S")
+    video = _video_request(args, out)
 
     def progress(i: int, n: int, action: str, sim_time: float) -> None:
         if not args.json:
             print(f"[{i}/{n}] {action}  (sim t = {sim_time:.2f} s)", file=sys.stderr, flush=True)
 
     try:
-        report = run_scene(scene, args.goal, out, progress=progress)
-    except ToolUseError:
+        report = run_scene(scene, args.goal, out, progress=progress, options=options)
+    except (ToolUseError, KeyboardInterrupt):
         print(f"tooluse: report written to {out / 'report.json'}", file=sys.stderr)
+        _video_after_failed_run(video, out, scene, args.json)
         raise
+    if video is not None:
+        _render(out, video[0], video[1], scene=scene, quiet=args.json)
     if args.json:
         _emit(report.to_dict())
     else:
@@ -197,10 +364,24 @@ def cmd_validate(args: argparse.Namespace) -> int:
     return 1
 
 
-COMMANDS = {"plan": cmd_plan, "run": cmd_run, "check": cmd_check, "validate": cmd_validate}
+COMMANDS = {"plan": cmd_plan, "run": cmd_run, "check": cmd_check, "validate": cmd_validate,
+            "render": cmd_render, "view": cmd_view}
+
+
+def _interrupt_on_sigterm() -> None:
+    """SIGTERM behaves like Ctrl-C, so a run still writes its report."""
+
+    def handler(signum: int, frame: object) -> None:
+        raise KeyboardInterrupt(f"signal {signum}")
+
+    try:
+        signal.signal(signal.SIGTERM, handler)
+    except ValueError:  # not the main thread (e.g. called from a test runner thread)
+        pass
 
 
 def main(argv: list[str] | None = None) -> int:
+    _interrupt_on_sigterm()
     parser = build_parser()
     args = parser.parse_args(argv)
     logging.basicConfig(

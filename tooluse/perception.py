@@ -7,7 +7,8 @@ tolerances below are the documented meaning of each predicate:
 
 - ``(holding o)``: ``o`` is welded to the hand. ``(handempty)``: nothing is.
 - ``(at o p)``: ``o`` is not held, not in a hole, and its frame origin (a
-  screw's tip, a tool's tip) lies in the box region ``p``.
+  screw's tip, a tool's tip) lies in the box region ``p``; ``p`` is ``table``
+  (the table top up to ``TABLE_REGION_HEIGHT``) when it lies in no named place.
 - ``(aligned s h)``: the screw's axis is within ``ALIGN_ANGLE_TOL`` of the
   hole's axis, its tip within ``ALIGN_RADIAL_TOL`` of the axis, and the tip
   at least ``ENTRY_MIN_DEPTH`` inside the entry (and not past the bottom).
@@ -18,6 +19,8 @@ tolerances below are the documented meaning of each predicate:
 - ``(engaged t s)``: the tool's tip is within ``ENGAGE_DIST_TOL`` of the screw
   head's socket point and the two axes agree within ``ENGAGE_ANGLE_TOL``.
 - ``(in-use t)``: ``t`` is engaged with some screw.
+- ``(clear p)``: no loose object rests in the region ``p`` and no obstacle's
+  centre lies in it.
 - ``(fits t s)``: static: the screw's drive is among the tool's ``fits``.
 """
 
@@ -66,6 +69,7 @@ class Snapshot:
     T_world_tcp: np.ndarray
     held: str | None
     tool_welds: frozenset[tuple[str, str]] = field(default_factory=frozenset)
+    obstacles: dict[str, np.ndarray] = field(default_factory=dict)  # name -> centre (world)
 
 
 def _angle(a: np.ndarray, b: np.ndarray) -> float:
@@ -136,10 +140,19 @@ def perceive(snap: Snapshot, scene: Scene) -> frozenset[Atom]:
             if dist <= ENGAGE_DIST_TOL and angle <= ENGAGE_ANGLE_TOL:
                 facts.add(("engaged", tool.name, screw.name))
                 facts.add(("in-use", tool.name))
+    occupied_places: set[str] = set()
     for name, T in snap.poses.items():
         if name == snap.held or name in in_hole:
             continue
-        for place in scene.places:
-            if place.contains(T[:3, 3]):
-                facts.add(("at", name, place.name))
+        inside = [p.name for p in scene.places if p.contains(T[:3, 3])]
+        if not inside and scene.table_place.contains(T[:3, 3]):
+            inside = [scene.table_place.name]
+        for place in inside:
+            facts.add(("at", name, place))
+            occupied_places.add(place)
+    for place in scene.places:
+        if place.name in occupied_places:
+            continue
+        if not any(place.contains(c) for c in snap.obstacles.values()):
+            facts.add(("clear", place.name))
     return frozenset(facts)

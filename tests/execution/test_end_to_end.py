@@ -24,10 +24,20 @@ EXPECTED_PLAN = [
 ]
 
 
+PANDA = DEMO.with_name("screwdriver_panda.toml")
+SCENES = {"lwa4d": DEMO, "panda": PANDA}
+
+
+@pytest.fixture(scope="module", params=sorted(SCENES))
+def scene_file(request):
+    """The task on both arms: the LWA-4D and the Franka Panda (example-robot-data)."""
+    return SCENES[request.param]
+
+
 @pytest.fixture(scope="module")
-def demo_run(tmp_path_factory):
+def demo_run(tmp_path_factory, scene_file):
     out = tmp_path_factory.mktemp("demo")
-    report = run_scene(load_scene(DEMO), out_dir=out)
+    report = run_scene(load_scene(scene_file), out_dir=out)
     return report, out
 
 
@@ -40,9 +50,9 @@ def test_demo_succeeds_with_the_reports_sequence(demo_run) -> None:
     assert all(s.ok for s in report.steps)
 
 
-def test_demo_final_state_meets_the_done_criteria(demo_run) -> None:
+def test_demo_final_state_meets_the_done_criteria(demo_run, scene_file) -> None:
     report, _ = demo_run
-    scene = load_scene(DEMO)
+    scene = load_scene(scene_file)
     m = report.metrics
     seated = scene.hole("hole1").seated_depth
     assert abs(m.screw_depth_m["screw1"] - seated) <= 0.5e-3
@@ -87,20 +97,20 @@ def test_the_tcp_path_stays_above_the_table(demo_run) -> None:
     assert np.isfinite(traj["q"]).all()
 
 
-def test_same_scene_same_trajectory(demo_run, tmp_path) -> None:
+def test_same_scene_same_trajectory(demo_run, scene_file, tmp_path) -> None:
     _, out = demo_run
-    run_scene(load_scene(DEMO), out_dir=tmp_path)
+    run_scene(load_scene(scene_file), out_dir=tmp_path)
     a, b = np.load(out / "trajectory.npz"), np.load(tmp_path / "trajectory.npz")
     assert np.array_equal(a["q"], b["q"])
     assert np.array_equal(a["object_xyz"], b["object_xyz"])
 
 
-def test_drive_turned_the_screw_by_its_pitch(demo_run) -> None:
+def test_drive_turned_the_screw_by_its_pitch(demo_run, scene_file) -> None:
     report, out = demo_run
     traj = np.load(out / "trajectory.npz")
     depth = traj["screw_depth"][:, 0]
     seated = depth[~np.isnan(depth)]
-    assert seated[0] == pytest.approx(load_scene(DEMO).execution.insert_depth, abs=5e-4)
+    assert seated[0] == pytest.approx(load_scene(scene_file).execution.insert_depth, abs=5e-4)
     assert np.all(np.diff(seated) >= -1e-6)  # never backs out
     q = traj["object_quat_wxyz"][:, 0, :]
     assert math.isclose(float(np.linalg.norm(q[-1])), 1.0, abs_tol=1e-9)

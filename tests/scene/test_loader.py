@@ -64,7 +64,15 @@ def test_pddl_objects_types(demo: Scene) -> None:
         "tray1": "spot",
         "spot1": "spot",
         "rack1": "rack",
+        "table": "surface",
     }
+
+
+def test_table_is_a_reserved_name(tmp_path) -> None:
+    path = write_scene(tmp_path, ('name = "spot1"', 'name = "table"'))
+    with pytest.raises(SceneError, match="reserved") as info:
+        load_scene(path)
+    assert info.value.key == "place[1].name"
 
 
 def test_hole_frame_z_is_the_axis(demo: Scene) -> None:
@@ -330,3 +338,19 @@ def test_unchanged_copy_loads_like_the_demo(tmp_path: Path, demo: Scene) -> None
     assert copy.tools == demo.tools and copy.places == demo.places
     assert copy.execution == demo.execution and copy.robot == demo.robot
     assert math.isclose(copy.table.top_z, demo.table.top_z)
+
+
+def test_huge_scene_file_is_refused_before_parsing(tmp_path) -> None:
+    from tooluse.scene.loader import MAX_SCENE_BYTES
+
+    big = tmp_path / "big.toml"
+    big.write_text("# " + "x" * MAX_SCENE_BYTES + "\n")
+    with pytest.raises(SceneError, match="limit"):
+        load_scene(big)
+
+
+def test_binary_scene_file_is_a_scene_error(tmp_path) -> None:
+    bad = tmp_path / "bin.toml"
+    bad.write_bytes(b"\xff\xfe\x00garbage")
+    with pytest.raises(SceneError, match="UTF-8"):
+        load_scene(bad)

@@ -417,22 +417,22 @@ def test_driving_the_arm_into_the_table_raises(world: SimWorld) -> None:
     assert err.depth > 0.0
     assert f"'{err.body_a}'" in str(err) and "'table'" in str(err)
     assert err.exit_code == 1
-    # the step that found it was taken: the contact is there now
-    contacts = world.collisions_now()
-    assert contacts and all(c.body_b == "table" for c in contacts)
-    assert {c.body_a for c in contacts} <= set(ARM_BODIES)
+    # the arm is put back where it was before the step: not left in contact
+    assert world.collisions_now() == []
 
 
 def test_allowed_pairs_suppress_the_collision(world: SimWorld) -> None:
     err = drive_into_table(world)
-    pair = frozenset((err.body_a, "table"))
-    touching = {c.body_a for c in world.collisions_now()}
-    allowed = {frozenset((b, "table")) for b in touching}
-    assert pair in allowed
-    assert world.collisions_now(allowed) == []
-    # the same step again: no error with the pairs allowed, an error without
-    q = world.step(np.zeros(7), world.scene.execution.dt, allowed)
+    allowed = {frozenset((err.body_a, "table"))}
+    qd = np.zeros(7)
+    qd[1] = 0.4
+    # the same step again: no error with the pair allowed (the contact is made) ...
+    q = world.step(qd, world.scene.execution.dt, allowed)
     assert q.shape == (7,)
+    touching = world.collisions_now()
+    assert frozenset((err.body_a, "table")) in {frozenset((c.body_a, c.body_b)) for c in touching}
+    assert world.collisions_now(allowed) == []
+    # ... and an error without it
     with pytest.raises(CollisionError):
         world.step(np.zeros(7), world.scene.execution.dt)
 
@@ -447,21 +447,21 @@ def test_hand_pairs_allow_a_hand_contact_but_not_others(world: SimWorld) -> None
     err2 = drive_into_table(world, hand)
     pair = {err2.body_a, err2.body_b}
     assert pair & set(ARM_BODIES) and not pair & HAND_BODIES
-    assert any(c.body_b == "table" or c.body_a == "table" for c in world.collisions_now())
-    assert all(
-        frozenset((c.body_a, c.body_b)) not in hand for c in world.collisions_now(hand)
-    )
+    # the hand still rests on the table; those contacts stay allowed
+    assert any(c.body_b == "table" for c in world.collisions_now())
+    assert world.collisions_now(hand) == []
 
 
 def test_contacts_name_the_robot_side_first(world: SimWorld) -> None:
     """Contact.body_a / CollisionError.body_a is the robot side (collision.py's contract)."""
     hand = world.expand_allowed([(HAND, "table")])
-    drive_into_table(world, hand)  # link 6 meets block1
-    contacts = world.collisions_now(hand)
+    err = drive_into_table(world, hand)  # link 6 meets block1
+    assert err.body_a in ARM_BODIES, err
+    assert err.body_b in {"table", "block1", "screw1", "driver1"}, err
+    contacts = world.collisions_now()  # the hand-table contacts: robot side first too
     assert contacts
     for c in contacts:
         assert c.body_a in ARM_BODIES, c
-        assert c.body_b in {"table", "block1", "screw1", "driver1"}, c
 
 
 def test_expand_allowed_with_hand(home_world: SimWorld) -> None:

@@ -75,6 +75,10 @@ class Recorder:
             r["screw_depth"].append(self._nan)
 
     @property
+    def last_time(self) -> float:
+        return float(self._rows["time"][-1])
+
+    @property
     def n_steps(self) -> int:
         return len(self._rows["time"])
 

@@ -2,10 +2,13 @@
 
 Fields: ``success``, ``goal``, ``plan`` (action strings), ``steps`` (each:
 ``action``, ``ok``, ``sim_time_s``, ``wall_time_s``, ``position_error_m``,
-``orientation_error_rad``, ``iterations``, ``ratchet_strokes``),
+``orientation_error_rad``, ``iterations``, ``ratchet_strokes``, ``error`` of a failed
+motion, ``facts_missing`` / ``facts_unexpected`` against the action's expected effects),
 ``initial_facts``, ``final_facts``, ``objects`` (name -> ``position``,
 ``quaternion_wxyz``), ``metrics`` (see :mod:`tooluse.execution.metrics`),
-``error``, ``error_type``, ``exit_code``, timings and ``versions``.
+``replans`` (each: ``at_step``, ``sim_time_s``, ``reason``, ``facts_missing``,
+``facts_unexpected``, ``plan``), ``faults`` (as applied, with their ``effect``),
+``seed``, ``options``, ``error``, ``error_type``, ``exit_code``, timings and ``versions``.
 """
 
 from __future__ import annotations
@@ -36,6 +39,9 @@ class StepReport:
     iterations: int = 0
     ratchet_strokes: int = 0
     max_path_deviation_m: float = 0.0
+    error: str | None = None
+    facts_missing: list[str] = field(default_factory=list)
+    facts_unexpected: list[str] = field(default_factory=list)
 
     def fill(self, outcome, sim_time_s: float, wall_time_s: float) -> None:  # type: ignore[no-untyped-def]
         """Copy a skill's MotionStats and the step's timings."""
@@ -87,6 +93,10 @@ class RunReport:
     planning_time_s: float = 0.0
     sim_time_s: float = 0.0
     wall_time_s: float = 0.0
+    replans: list[dict[str, Any]] = field(default_factory=list)
+    faults: list[dict[str, Any]] = field(default_factory=list)
+    seed: int | None = None
+    options: dict[str, Any] = field(default_factory=dict)
     versions: dict[str, str] = field(default_factory=versions)
 
     def to_dict(self) -> dict[str, Any]:

@@ -2,6 +2,8 @@
 
 from tooluse.scene.loader import PLACE_KINDS, load_scene
 from tooluse.scene.model import (
+    TABLE_PLACE,
+    TABLE_REGION_HEIGHT,
     BlockSpec,
     ExecutionSpec,
     HoleSpec,
@@ -16,6 +18,8 @@ from tooluse.scene.model import (
 )
 
 __all__ = [
+    "TABLE_PLACE",
+    "TABLE_REGION_HEIGHT",
     "PLACE_KINDS",
     "load_scene",
     "BlockSpec",

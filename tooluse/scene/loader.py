@@ -13,6 +13,7 @@ from pathlib import Path
 
 from tooluse.errors import SceneError, format_choices
 from tooluse.scene.model import (
+    TABLE_PLACE,
     BlockSpec,
     ExecutionSpec,
     HoleSpec,
@@ -24,11 +25,14 @@ from tooluse.scene.model import (
     TableSpec,
     ToolSpec,
 )
+from tooluse.scene.packages import PACKAGE_SCHEME, find_package_dir
 from tooluse.scene.schema import Table
 
-__all__ = ["load_scene", "PLACE_KINDS"]
+__all__ = ["load_scene", "PLACE_KINDS", "MAX_SCENE_BYTES", "MAX_OBJECTS"]
 
 PLACE_KINDS = ("spot", "rack")
+MAX_SCENE_BYTES = 1_000_000  # a scene file larger than this is refused before parsing
+MAX_OBJECTS = 500  # screws + blocks + holes + tools + places
 
 
 def _pose(t: Table, prefix: str = "") -> Pose:
@@ -36,16 +40,30 @@ def _pose(t: Table, prefix: str = "") -> Pose:
 
 
 def _robot(t: Table, base_dir: Path) -> RobotSpec:
-    urdf = (base_dir / t.string("urdf")).resolve()
+    pkg = t.table("package_dirs", required=False)
+    dirs: dict[str, str] = {}
+    if pkg is not None:
+        for name in sorted(pkg.data):
+            d = (base_dir / pkg.string(name)).resolve()
+            if not d.is_dir():
+                raise pkg.error(name, f"package directory not found: {d}")
+            dirs[name] = str(d)
+        pkg.done()
+    text = t.string("urdf")
+    if text.startswith(PACKAGE_SCHEME):
+        # package://NAME/path: NAME from [robot.package_dirs] or an installed distribution
+        name, _, rest = text[len(PACKAGE_SCHEME):].partition("/")
+        if name not in dirs:
+            try:
+                dirs[name] = find_package_dir(name)
+            except LookupError as exc:
+                raise t.error("urdf", str(exc)) from None
+        urdf = Path(dirs[name]) / rest
+    else:
+        urdf = (base_dir / text).resolve()
     if not urdf.is_file():
         raise t.error("urdf", f"robot model file not found: {urdf}")
-    pkg = t.table("package_dirs", required=False)
-    package_dirs: tuple[tuple[str, str], ...] = ()
-    if pkg is not None:
-        package_dirs = tuple(
-            (name, str((base_dir / pkg.string(name)).resolve())) for name in sorted(pkg.data)
-        )
-        pkg.done()
+    package_dirs = tuple(sorted(dirs.items()))
     spec = RobotSpec(
         urdf=urdf,
         tip_link=t.string("tip_link", "tcp"),
@@ -169,7 +187,12 @@ def load_scene(path: str | Path) -> Scene:
     path = Path(path)
     file = str(path)
     try:
+        size = path.stat().st_size
+        if size > MAX_SCENE_BYTES:
+            raise SceneError(file, "<file>", f"scene file is {size} bytes; the limit is {MAX_SCENE_BYTES}")
         text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise SceneError(file, "<file>", f"not UTF-8 text: {exc.reason} at byte {exc.start}") from None
     except OSError as exc:
         raise SceneError(file, "<file>", f"cannot read scene file: {exc.strerror or exc}") from None
     try:
@@ -199,6 +222,9 @@ def load_scene(path: str | Path) -> Scene:
         execution=_execution(top.table("execution", required=False)),
     )
     top.done()
+    count = len(scene.screws) + len(scene.blocks) + len(scene.holes) + len(scene.tools) + len(scene.places)
+    if count > MAX_OBJECTS:
+        raise SceneError(file, "<top>", f"{count} objects; the limit is {MAX_OBJECTS}")
     _check_names(scene, file)
     _check_references(scene, file)
     return scene
@@ -214,7 +240,7 @@ def _check_names(scene: Scene, file: str) -> None:
     ]
     keyed += [(f"tool[{i}].name", t.name, "tool") for i, t in enumerate(scene.tools)]
     keyed += [(f"place[{i}].name", p.name, "place") for i, p in enumerate(scene.places)]
-    seen: dict[str, str] = {}
+    seen: dict[str, str] = {TABLE_PLACE: "the table (a reserved name)"}
     for key, name, kind in keyed:
         if name in seen:
             raise SceneError(file, key, f"name '{name}' is already used by a {seen[name]}")

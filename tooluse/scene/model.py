@@ -27,7 +27,12 @@ __all__ = [
     "ExecutionSpec",
     "Scene",
     "frame_with_z",
+    "TABLE_PLACE",
+    "TABLE_REGION_HEIGHT",
 ]
+
+TABLE_PLACE = "table"  # reserved object name: the table top as a place of type `surface`
+TABLE_REGION_HEIGHT = 0.10  # m: the table region reaches this far above the table top
 
 
 def frame_with_z(axis: tuple[float, ...] | np.ndarray) -> np.ndarray:
@@ -158,7 +163,7 @@ class PlaceSpec:
     """A named region (axis-aligned box in the world): a table spot or a tool rack."""
 
     name: str
-    kind: str  # "spot" or "rack"
+    kind: str  # "spot" or "rack" (scene files); "surface" for the table
     center: tuple[float, float, float]
     size: tuple[float, float, float]
 
@@ -207,7 +212,19 @@ class Scene:
         objects.update({t.name: "tool" for t in self.tools})
         objects.update({h.name: "hole" for h in self.holes})
         objects.update({p.name: p.kind for p in self.places})
+        objects[TABLE_PLACE] = "surface"
         return objects
+
+    @property
+    def table_place(self) -> PlaceSpec:
+        """The table top as a region: where loose objects lie outside every named place."""
+        t = self.table
+        return PlaceSpec(
+            TABLE_PLACE,
+            "surface",
+            (t.pose.xyz[0], t.pose.xyz[1], t.top_z + TABLE_REGION_HEIGHT / 2),
+            (t.size[0], t.size[1], TABLE_REGION_HEIGHT),
+        )
 
     def screw(self, name: str) -> ScrewSpec:
         return _by_name(self.screws, name, "screw", self.file)

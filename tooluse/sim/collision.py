@@ -67,6 +67,9 @@ class CollisionMonitor:
         self._robot.removeShapeFramesOf(bn)
         self._world.addShapeFramesOf(bn)
 
+    def add_world_body(self, bn) -> None:  # type: ignore[no-untyped-def]
+        self._world.addShapeFramesOf(bn)
+
     def replace_world_body(self, old, new) -> None:  # type: ignore[no-untyped-def]
         self._world.removeShapeFramesOf(old)
         self._robot.removeShapeFramesOf(old)

@@ -63,14 +63,15 @@ class SimWorld:
                 skel.getBodyNode(i).setCollidable(False)
         self.hand_bodies = self._hand_body_names()
         self.collisions = CollisionMonitor(self.arm.bodies(), self.bodies.values())
-        base = self.arm.bodies()[0].getName()
-        self.collisions.always_allowed.add(frozenset((base, "table")))
+        for name in self._base_body_names():
+            self.collisions.always_allowed.add(frozenset((name, "table")))
         self.held: str | None = None
         self._hand_weld = None
         self._tool_welds: dict[tuple[str, str], object] = {}
         self.seated_in: dict[str, str] = {}
         self.screw_joints: dict[str, object] = {}
         self.time = 0.0
+        self.obstacles: dict[str, np.ndarray] = {}  # name -> centre, added by faults
         home = np.radians(np.array(spec.home_deg))
         if home.shape != (self.arm.n_dofs,):
             raise ToolUseError(
@@ -89,12 +90,30 @@ class SimWorld:
         self._keep.append(skel)
         self.bodies[name] = bn
 
+    def _base_body_names(self) -> list[str]:
+        """Bodies that stand on the table: the root and, when the first joint turns about
+        the vertical (a base yaw joint, as on most arms), the link it turns: neither can
+        be moved into the table, so their contact with it is not a collision."""
+        root = self.arm.skeleton.getRootBodyNode()
+        names = [root.getName()]
+        chain = [self.arm.skeleton.getJoint(n) for n in self.arm.joint_names]
+        first = chain[0]
+        axis = first.getChildBodyNode().getWorldTransform().rotation() @ np.asarray(first.getAxis())
+        if first.getParentBodyNode() is not None and first.getParentBodyNode().getName() == root.getName() and abs(axis[2]) > 0.999:
+            names.append(first.getChildBodyNode().getName())
+        return names
+
     def _hand_body_names(self) -> frozenset[str]:
-        """The tip body and every body welded to it by fixed joints."""
+        """The tip body and every body attached to it by fixed or locked joints (fingers)."""
         tip = self.arm.tip_body
         names = {tip.getName()}
         bn = tip
-        while bn.getParentJoint() is not None and bn.getParentJoint().getNumDofs() == 0:
+        arm_joints = set(self.arm.joint_names)
+
+        def rigid(joint) -> bool:  # type: ignore[no-untyped-def]
+            return joint.getNumDofs() == 0 or joint.getName() not in arm_joints
+
+        while bn.getParentJoint() is not None and rigid(bn.getParentJoint()):
             parent = bn.getParentBodyNode()
             if parent is None:
                 break
@@ -106,7 +125,7 @@ class SimWorld:
             cur = frontier.pop()
             for i in range(cur.getNumChildBodyNodes()):
                 child = cur.getChildBodyNode(i)
-                if child.getParentJoint().getNumDofs() == 0:
+                if rigid(child.getParentJoint()):
                     names.add(child.getName())
                     frontier.append(child)
         return frozenset(names)
@@ -139,21 +158,27 @@ class SimWorld:
             T_world_tcp=self.arm.T_world_tip(),
             held=self.held,
             tool_welds=frozenset(self._tool_welds),
+            obstacles=dict(self.obstacles),
         )
 
     # ----------------------------------------------------------------- stepping
     def step(self, qdot: np.ndarray, dt: float, allowed=()) -> np.ndarray:  # type: ignore[no-untyped-def]
         """Command joint velocities for one step; return the measured joint positions.
 
-        Raises CollisionError on a contact no allowed pair covers.
+        Raises CollisionError on a contact no allowed pair covers; the arm is
+        then put back where it was before the step, so it is not left in
+        contact and a recovery can move away from it.
         """
         if abs(dt - self.world.getTimeStep()) > 1e-12:
             self.world.setTimeStep(dt)
+        q_before = self.arm.positions()
         self.arm.set_velocity_commands(qdot)
         self.world.step()
         self.time += dt
         hits = self.collisions.check(allowed)
         if hits:
+            self.arm.set_positions(q_before)
+            self.arm.set_velocity_commands(np.zeros(self.arm.n_dofs))
             c = max(hits, key=lambda h: h.depth)
             raise CollisionError(c.body_a, c.body_b, c.depth)
         return self.arm.positions()
@@ -209,6 +234,12 @@ class SimWorld:
             return
         skel = self.body(name).getSkeleton()
         skel.setVelocities(np.zeros(skel.getNumDofs()))
+
+    def add_obstacle(self, name: str, skel, bn, centre: np.ndarray) -> None:  # type: ignore[no-untyped-def]
+        """A fixed body that appears during the run (see tooluse.sim.faults)."""
+        self._add(skel, name, bn)
+        self.collisions.add_world_body(bn)
+        self.obstacles[name] = np.asarray(centre, dtype=float)
 
     # ----------------------------------------------------------------- screw joints
     def seat_screw(self, screw: str, hole: str) -> None:

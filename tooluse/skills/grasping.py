@@ -47,10 +47,12 @@ def grasp_object(ctx: SkillContext, name: str, support: str = "table") -> None:
     move_line(ctx, T_grip, allowed=[(HAND, name), (name, support)], speed_scale=0.5)
     T_tcp_object = ctx.world.grasp(name)
     hold_frame(ctx, name, T_object_tip, T_tcp_object)
+    # what the object rests on or touches as it is taken (table, block, a screw head)
+    touching = [(c.body_a, c.body_b) for c in ctx.world.collisions_now() if c.body_a == name]
     T_tip = ctx.arm.forward(ctx.q())
     lifted = T_tip.copy()
     lifted[2, 3] += ex.approach_distance
-    move_line(ctx, lifted, allowed=[(name, support)], speed_scale=0.5)
+    move_line(ctx, lifted, allowed=[(name, support), *touching], speed_scale=0.5)
 
 
 def put_down(ctx: SkillContext, name: str, place: str) -> None:

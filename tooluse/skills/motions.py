@@ -108,7 +108,9 @@ def transit_to(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ())
     up = T_now.copy()
     up[2, 3] = safe_z
     if np.linalg.norm(up[:3, 3] - T_now[:3, 3]) > 1e-4:
-        move_line(ctx, up, allowed)
+        # contacts present before the lift (e.g. after a fault) are left behind by it
+        touching = [(c.body_a, c.body_b) for c in ctx.world.collisions_now(ctx.world.expand_allowed(allowed))]
+        move_line(ctx, up, [*allowed, *touching])
     over = T_world_goal.copy()
     over[2, 3] = safe_z
     move_line(ctx, over, allowed)
