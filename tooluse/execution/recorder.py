@@ -12,12 +12,12 @@ Arrays in the file (N steps, n joints, M objects, S screws):
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 from scipy.spatial.transform import Rotation
+
+from tooluse.execution.atomic import write_atomically
 
 __all__ = ["Recorder", "quaternions_wxyz"]
 
@@ -106,13 +106,5 @@ class Recorder:
 
     def save(self, path: str | Path, arrays: dict[str, np.ndarray] | None = None) -> None:
         """Write ``trajectory.npz`` atomically (temporary file, then rename)."""
-        path = Path(path)
         data = arrays if arrays is not None else self.arrays()
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".trajectory-", suffix=".npz")
-        try:
-            with os.fdopen(fd, "wb") as f:
-                np.savez_compressed(f, **data)
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+        write_atomically(path, lambda f: np.savez_compressed(f, **data))

@@ -15,14 +15,13 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import platform
-import tempfile
 from dataclasses import asdict, dataclass, field
 from importlib import metadata
 from pathlib import Path
 from typing import Any
 
+from tooluse.execution.atomic import write_atomically
 from tooluse.geometry import quaternion_wxyz_from_matrix
 
 __all__ = ["StepReport", "Metrics", "RunReport", "object_poses", "versions"]
@@ -104,16 +103,8 @@ class RunReport:
 
     def write(self, path: str | Path) -> None:
         """Write atomically: a temporary file in the same folder, then rename."""
-        path = Path(path)
-        text = json.dumps(self.to_dict(), indent=2, allow_nan=False) + "\n"
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".report-", suffix=".json")
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as f:
-                f.write(text)
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+        data = (json.dumps(self.to_dict(), indent=2, allow_nan=False) + "\n").encode("utf-8")
+        write_atomically(path, lambda f: f.write(data))
 
 
 def _clean(value: Any) -> Any:
