@@ -184,3 +184,14 @@ def test_fault_option_recovers_and_reports(tmp_path) -> None:
 
 def test_bad_fault_option_is_exit_2() -> None:
     assert_one_line_error(tooluse("run", DEMO, "--fault", "melt@1"), 2, "melt", "valid choices")
+
+
+def test_validate_names_the_failing_step(tmp_path) -> None:
+    problem, plan_file = tmp_path / "p.pddl", tmp_path / "plan.txt"
+    assert tooluse("plan", DEMO, "--problem-out", problem, "-o", plan_file).returncode == 0
+    lines = plan_file.read_text().splitlines()
+    del lines[1]  # drop the insert: the release then has no aligned screw
+    plan_file.write_text("\n".join(lines) + "\n")
+    proc = tooluse("validate", DOMAIN, problem, plan_file)
+    assert proc.returncode == 1
+    assert "(release screw1 hole1)" in proc.stdout and "(aligned screw1 hole1)" in proc.stdout
