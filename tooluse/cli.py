@@ -70,6 +70,11 @@ def build_parser() -> argparse.ArgumentParser:
         "drop@N, move-block@N:BLOCK:DX,DY,DZ, slip@N:METRES, block@N:PLACE",
     )
     p.add_argument("--max-replans", type=int, default=3, metavar="K", help="replans allowed (default 3)")
+    p.add_argument(
+        "--physics",
+        action="store_true",
+        help="execute in DART dynamics (gravity, weld grasps, screw joint with friction, contacts)",
+    )
     p.add_argument("--seed", type=int, help="seed for random faults (default: the scene's execution.seed)")
     p.add_argument("--video", action="store_true", help="also write an animation of the run (OUT/run.gif)")
     p.add_argument("--video-format", choices=["gif", "mp4"], default="gif", help="mp4 needs ffmpeg on PATH")
@@ -296,6 +301,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         max_replans=args.max_replans,
         faults=tuple(parse_fault(f, scene) for f in args.fault),
         seed=args.seed,
+        physics=args.physics,
     )
     out = Path(args.out) if args.out else Path("runs") / time.strftime("%Y%m%d-%H%M%S")
     video = _video_request(args, out)

@@ -10,6 +10,7 @@ import pytest
 
 from tests.helpers import DEMO_SCENE as DEMO
 from tooluse.execution import run_scene
+from tooluse.execution.executor import RunOptions
 from tooluse.scene import load_scene
 
 EXPECTED_PLAN = [
@@ -114,3 +115,25 @@ def test_drive_turned_the_screw_by_its_pitch(demo_run, scene_file) -> None:
     assert np.all(np.diff(seated) >= -1e-6)  # never backs out
     q = traj["object_quat_wxyz"][:, 0, :]
     assert math.isclose(float(np.linalg.norm(q[-1])), 1.0, abs_tol=1e-9)
+
+
+@pytest.fixture(scope="module")
+def physics_run(tmp_path_factory, scene_file):
+    out = tmp_path_factory.mktemp("physics")
+    report = run_scene(load_scene(scene_file), out_dir=out, options=RunOptions(physics=True))
+    return report, out
+
+
+def test_the_task_succeeds_in_physics_mode(physics_run, scene_file) -> None:
+    """DART dynamics: gravity, weld grasps, the screw on a ScrewJoint with friction."""
+    report, out = physics_run
+    assert report.success and report.error is None
+    assert report.plan == EXPECTED_PLAN
+    m = report.metrics
+    seated = load_scene(scene_file).hole("hole1").seated_depth
+    assert abs(m.screw_depth_m["screw1"] - seated) <= 0.5e-3
+    assert m.screw_axis_error_deg["screw1"] <= 1.0
+    assert m.collisions == 0 and m.joint_limit_violations == 0
+    assert m.tool_offset_from_place_m["driver1"] <= 5e-3
+    data = json.loads((out / "report.json").read_text())
+    assert data["metrics"]["real_time_factor"] > 0.0

@@ -144,12 +144,15 @@ def test_screw_path_turns_by_the_angle_and_advances_by_pitch_times_turns(angle: 
     assert np.all(qs >= arm.lower) and np.all(qs <= arm.upper)
 
 
-def test_screw_blocked_by_the_wrist_names_the_joint_and_stays_in_range() -> None:
+@pytest.mark.parametrize("saturate", [True, False])
+def test_screw_blocked_by_the_wrist_names_the_joint_and_stays_in_range(saturate: bool) -> None:
+    # saturating the wrist would leave the other joints too ill-conditioned to turn the tool
+    plain = ResolvedRateParams(saturate_limits=saturate)
     arm, q0, T0 = screw_setup(2.8)  # joint 7 near its +2.94 limit
-    path = ScrewPath(T0, T0[:3, 3], -T0[:3, 2], -3.0, 0.01, PARAMS.angular_speed)  # turns joint 7 up
+    path = ScrewPath(T0, T0[:3, 3], -T0[:3, 2], -3.0, 0.01, plain.angular_speed)  # turns joint 7 up
     rec = StepRecorder(q0)
     with pytest.raises(UnreachablePose, match=r"frame 'driver_tip'.*blocked by joint 'arm_7_joint' at its range limit"):
-        follow_path(arm, q0, path, PARAMS, on_step=rec)
+        follow_path(arm, q0, path, plain, on_step=rec)
     qs = np.array(rec.qs)
     assert np.all(qs >= arm.lower) and np.all(qs <= arm.upper)
     assert qs[:, 6].max() == pytest.approx(arm.upper[6])

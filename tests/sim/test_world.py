@@ -321,17 +321,35 @@ def test_screw_joint_limits_span_entry_to_bottom(seated) -> None:  # type: ignor
     )
 
 
-def test_screw_joint_stops_at_the_bottom_when_stepped(seated) -> None:  # type: ignore[no-untyped-def]
+def test_screw_joint_is_clamped_to_its_range_when_turned_by_the_tool(seated) -> None:  # type: ignore[no-untyped-def]
+    """Kinematic mode: a screw turned through its weld stops at the hole's bottom."""
     world, _ = seated
     hole = world.scene.hole("hole1")
     joint = world.screw_joints["screw1"]
     T_hole = world.T_world("block1") @ hole.T_block_hole()
-    joint.setVelocity(0, 20.0)  # 1.6 cm/s down: would pass the bottom in under 2 s
-    for _ in range(600):  # 3 s
-        world.step(np.zeros(7), world.scene.execution.dt)
+    for _ in range(400):  # 40 rad: far more than the hole's depth allows
+        # the screw's +z points out of the hole: turning it about -z drives it in
+        world._turn_screw("screw1", world.T_world("screw1") @ _rot_z(-0.1))
     depth = float((world.T_world("screw1")[:3, 3] - T_hole[:3, 3]) @ T_hole[:3, 2])
-    assert depth == pytest.approx(hole.depth, abs=1e-6)
-    assert joint.getPosition(0) <= joint.getPositionUpperLimit(0) + 1e-6
+    assert depth == pytest.approx(hole.depth, abs=1e-9)
+    assert joint.getPosition(0) == pytest.approx(joint.getPositionUpperLimit(0))
+
+
+def test_kinematic_world_moves_nothing_by_itself(seated) -> None:  # type: ignore[no-untyped-def]
+    world, _ = seated
+    joint = world.screw_joints["screw1"]
+    q = joint.getPosition(0)
+    joint.setVelocity(0, 20.0)
+    for _ in range(100):
+        world.step(np.zeros(7), world.scene.execution.dt)
+    assert joint.getPosition(0) == q
+
+
+def _rot_z(angle: float) -> np.ndarray:
+    c, s = math.cos(angle), math.sin(angle)
+    T = np.eye(4)
+    T[:2, :2] = [[c, -s], [s, c]]
+    return T
 
 
 def test_seated_screw_cannot_be_grasped(seated) -> None:  # type: ignore[no-untyped-def]
@@ -370,28 +388,20 @@ def test_weld_tool_to_screw_and_unweld(seated) -> None:  # type: ignore[no-untyp
     assert world.snapshot().tool_welds == frozenset({("driver1", "screw1")})
     rel0 = relative(world, world.T_world("screw1"), "driver1")
     tool0 = world.T_world("driver1")
-    joint.setVelocity(0, 200.0)  # the screw alone; the weld shares it with the tool
-    for _ in range(100):
-        world.step(np.zeros(7), dt)
-    assert joint.getPosition(0) > 0.2  # the screw turned ...
+    joint.setPosition(0, joint.getPosition(0) + 1.0)  # the screw turns ...
+    world.step(np.zeros(7), dt)
     dp, dr = pose_drift(rel0, relative(world, world.T_world("screw1"), "driver1"))
-    assert dp < 1e-6 and dr < 1e-6  # ... and carried the tool with it
-    assert pose_drift(tool0, world.T_world("driver1"))[1] > 0.2
+    assert dp < 1e-9 and dr < 1e-9  # ... and carries the (not held) tool with it
+    assert pose_drift(tool0, world.T_world("driver1"))[1] > 0.5
 
     world.unweld_tool("driver1", "screw1")
     assert world.snapshot().tool_welds == frozenset()
     assert joint.getVelocity(0) == 0.0
-    q = joint.getPosition(0)
-    world.body("driver1").getSkeleton().setVelocities(np.zeros(6))
-    for _ in range(100):
-        world.step(np.zeros(7), dt)
-    assert joint.getPosition(0) == q  # the screw stays put
     # no weld any more: turning the screw leaves the tool where it is
     tool1 = world.T_world("driver1")
-    joint.setVelocity(0, 20.0)
-    for _ in range(50):
+    joint.setPosition(0, joint.getPosition(0) + 1.0)
+    for _ in range(5):
         world.step(np.zeros(7), dt)
-    assert joint.getPosition(0) > q + 1.0
     np.testing.assert_allclose(world.T_world("driver1"), tool1, atol=1e-12)
     world.unweld_tool("driver1", "screw1")  # not welded: a no-op
 

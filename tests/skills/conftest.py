@@ -1,5 +1,8 @@
-"""Prepared states for skill tests: a fresh DART world of the demo scene, with the
-canonical action sequence run up to (not including) the skill under test."""
+"""Prepared states for skill tests: a fresh DART world of a demo scene, with the
+canonical action sequence run up to (not including) the skill under test.
+
+Every skill test runs on both arms: the LWA-4D (worlds/screwdriver.toml) and the
+Franka Panda of example-robot-data (worlds/screwdriver_panda.toml)."""
 
 from __future__ import annotations
 
@@ -12,7 +15,9 @@ from tooluse.scene import load_scene
 from tooluse.sim import SimWorld
 from tooluse.skills import SKILLS, MotionStats, SkillContext
 
-DEMO = Path(__file__).resolve().parents[2] / "worlds" / "screwdriver.toml"
+WORLDS = Path(__file__).resolve().parents[2] / "worlds"
+DEMO = WORLDS / "screwdriver.toml"
+SCENES = {"lwa4d": DEMO, "panda": WORLDS / "screwdriver_panda.toml"}
 
 SEQUENCE = [
     ("pick", "screw1", "tray1"),
@@ -26,9 +31,9 @@ SEQUENCE = [
 ]
 
 
-def prepared(before: str) -> SkillContext:
+def prepared(before: str, scene_file: Path = DEMO) -> SkillContext:
     """A context whose world has run every action of SEQUENCE before ``before``."""
-    scene = load_scene(DEMO)
+    scene = load_scene(scene_file)
     world = SimWorld(scene)
     ctx = SkillContext(world, scene, control_params(scene))
     for action in SEQUENCE:
@@ -39,6 +44,8 @@ def prepared(before: str) -> SkillContext:
     return ctx
 
 
-@pytest.fixture
-def prepare():
-    return prepared
+@pytest.fixture(params=sorted(SCENES))
+def prepare(request):
+    """``prepare(before)``: a prepared context, once per arm."""
+    scene_file = SCENES[request.param]
+    return lambda before: prepared(before, scene_file)

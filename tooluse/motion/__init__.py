@@ -8,6 +8,7 @@ Jacobians are linear first, world frame, at the controlled frame's origin.
 from tooluse.motion.controller import ResolvedRateParams, rate_step
 from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.follow import OnStep, StopWhen, follow_path
+from tooluse.motion.ik import IKParams, IKResult, configuration_cost, limit_clearance, solve_ik
 from tooluse.motion.joint_moves import move_joints, quintic
 from tooluse.motion.limits import (
     JointLimits,
@@ -26,6 +27,8 @@ from tooluse.motion.result import MotionResult
 __all__ = [
     "CartesianPath",
     "DampedPinv",
+    "IKParams",
+    "IKResult",
     "JointLimits",
     "KinematicModel",
     "LinePath",
@@ -37,9 +40,11 @@ __all__ = [
     "StopWhen",
     "centering_gradient",
     "check_joint_positions",
+    "configuration_cost",
     "damped_pinv",
     "damping_lambda2",
     "follow_path",
+    "limit_clearance",
     "limit_proximity_weights",
     "limit_step_to_range",
     "move_joints",
@@ -47,4 +52,5 @@ __all__ = [
     "range_normalized_weights",
     "rate_step",
     "scale_to_velocity_limits",
+    "solve_ik",
 ]

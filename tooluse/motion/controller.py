@@ -65,6 +65,16 @@ class ResolvedRateParams:
     when joint speed limits slow the reference down (else UnreachablePose)."""
     joint_tolerance: float = 1e-3
     """Final joint residual (rad, max norm) of :func:`move_joints`."""
+    limit_barrier: bool = False
+    """Cartesian paths: the null-space pull's weights grow near a joint's limits,
+    ``W_ii · half_i² / ((q_i − lower_i)(upper_i − q_i))`` (1 at mid-range), so joints
+    are pushed back before they saturate (measured: +8 to +10 points of straight-line
+    success on random targets, tools/bench_reach.py). Off by default: it also resists
+    motions meant to go near a limit (the wrist's unwind before driving)."""
+    saturate_limits: bool = True
+    """Cartesian paths: a joint reaching its range is saturated and the others carry
+    the task (:mod:`tooluse.motion.saturation`); ``False``: the whole step is scaled
+    down (the plain method, which stalls at the first joint limit)."""
 
     def __post_init__(self) -> None:
         positive = (

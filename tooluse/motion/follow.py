@@ -11,6 +11,11 @@ joints' speed limits slow the path down, see below)::
     q      = q + qdot·dt    or    q = on_step(qdot, dt)   (the simulator applies it)
     τ     += σ·s·dt
 
+With ``params.saturate_limits`` (the default) a joint that would leave its range
+is *saturated* instead of scaling the whole step: it is held at its bound and
+the other joints carry the task (:mod:`tooluse.motion.saturation`); the step
+is scaled (and the joint reported as blocking) only when the others cannot.
+
 Two refinements of the plain loop ``t += dt; V = twist(t) + K e``:
 
 - the error compares the measured pose with the reference *at the same time*
@@ -49,6 +54,7 @@ from tooluse.motion.limits import _range_scale, check_joint_positions
 from tooluse.motion.model import KinematicModel
 from tooluse.motion.paths import CartesianPath
 from tooluse.motion.result import MotionResult
+from tooluse.motion.saturation import limited_qdot
 
 __all__ = ["OnStep", "StopWhen", "follow_path"]
 
@@ -106,8 +112,14 @@ def follow_path(
     params: ResolvedRateParams,
     on_step: OnStep | None = None,
     stop_when: StopWhen | None = None,
+    q_goal: ArrayLike | None = None,
 ) -> MotionResult:
     """Drive ``model``'s controlled frame along ``path`` from joint positions ``q0``.
+
+    ``q_goal`` (optional, e.g. from :func:`tooluse.motion.ik.solve_ik` for the
+    path's end pose) changes the null-space target: instead of mid-range, the
+    joints are pulled toward ``q0 + (τ/duration)(q_goal − q0)``, so the redundancy
+    is spent on arriving in a configuration known to be good.
 
     ``on_step`` (optional) applies each joint velocity for ``dt`` and returns the
     measured joints; exceptions it raises (e.g. :class:`~tooluse.errors.MotionError`
@@ -133,6 +145,25 @@ def follow_path(
     pose, twist = path.pose, path.twist
     path_budget = math.ceil(params.max_time_factor * duration / dt)
     T_end = np.asarray(pose(duration), dtype=float)
+    saturate = params.saturate_limits
+    vmax, gw = c.vmax, c.gain_weights
+    smin, mdamp = params.damping_sigma_min, params.max_damping
+    if q_goal is not None:
+        q_start = q.copy()
+        q_delta = check_joint_positions(q_goal, lower, upper, names) - q_start
+    else:
+        q_start, q_delta = c.mid, None
+    zero6 = np.zeros(6)
+    if params.limit_barrier:
+        half2 = (0.5 * (upper - lower)) ** 2
+
+        def posture(ref: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.float64]:
+            # W grows as 1/((q − l)(u − q)) near a limit (1 at mid-range): limit_proximity_weights
+            return gw * (ref - q) * (half2 / np.maximum((q - lower) * (upper - q), 1e-12))
+    else:
+
+        def posture(ref: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.float64]:
+            return gw * (ref - q)
 
     tau = 0.0  # reference (path) time; advances by sigma * dt
     max_dev = 0.0
@@ -164,7 +195,15 @@ def follow_path(
             V_ff = twist(tau)
             if remaining < dt:  # last, partial interval: do not overshoot the end
                 V_ff = V_ff * (remaining / dt)
-            qdot, sigma = tracking_qdot(jacobian(q), q, V_fb, V_ff, c, params)
+            if saturate:
+                ref = q_start if q_delta is None else q_start + (tau / duration) * q_delta
+                qdot, sigma, j = limited_qdot(
+                    jacobian(q), q, V_fb, V_ff, posture(ref, q), lower, upper, vmax, dt, smin, mdamp
+                )
+                if j is not None:
+                    blocked = names[j]
+            else:
+                qdot, sigma = tracking_qdot(jacobian(q), q, V_fb, V_ff, c, params)
         else:
             oerr = math.sqrt(wx * wx + wy * wy + wz * wz)
             if perr <= ptol and oerr <= otol:
@@ -174,7 +213,15 @@ def follow_path(
             elif step - settle_start >= max_settle:
                 reason = f"not within tolerance {max_settle} steps after the path's end"
                 raise unreachable(model.frame_name, T_cur, T_end, params, reason, blocked)
-            qdot = _qdot(jacobian(q), q, V_fb, c, params)
+            if saturate:
+                ref = q_start if q_delta is None else q_start + q_delta
+                qdot, _, j = limited_qdot(
+                    jacobian(q), q, V_fb, zero6, posture(ref, q), lower, upper, vmax, dt, smin, mdamp
+                )
+                if j is not None:
+                    blocked = names[j]
+            else:
+                qdot = _qdot(jacobian(q), q, V_fb, c, params)
             sigma = 0.0
         new = q + qdot * dt
         if np.count_nonzero(new > upper) or np.count_nonzero(new < lower):

@@ -60,6 +60,24 @@ def _select_svd():  # type: ignore[no-untyped-def]
 _RAW_SVD = _select_svd()
 
 
+def _select_solve():  # type: ignore[no-untyped-def]
+    """numpy's raw ``solve1`` gufunc (about 6 µs cheaper than ``np.linalg.solve``), if it works."""
+    try:
+        from numpy.linalg import _umath_linalg  # type: ignore[attr-defined]
+
+        raw = _umath_linalg.solve1
+        A = np.array([[4.0, 1.0], [1.0, 3.0]])
+        if np.allclose(raw(A, np.array([1.0, 2.0])), np.linalg.solve(A, [1.0, 2.0])):
+            return raw
+    except Exception:  # pragma: no cover - depends on the numpy build
+        pass
+    return np.linalg.solve  # pragma: no cover
+
+
+#: ``solve(A, b)`` for a square, well-conditioned ``A`` (the control-loop fast path).
+fast_solve = _select_solve()
+
+
 def thin_svd(
     J: NDArray[np.float64],
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:

@@ -3,7 +3,8 @@
 - :mod:`tooluse.sim.robot`      the arm: URDF loading and the DartArm kinematic model
 - :mod:`tooluse.sim.bodies`     table, blocks, screws and tools as DART skeletons
 - :mod:`tooluse.sim.collision`  robot-side vs world-side contact checks
-- :mod:`tooluse.sim.world`      the scene's World: stepping, grasp welds, screw joints
+- :mod:`tooluse.sim.world`      the scene's World: stepping (kinematic, or DART dynamics with
+                                ``physics=True``), grasp welds, screw joints, dry-run collision checks
 """
 
 from tooluse.sim.collision import CollisionMonitor, Contact

@@ -195,6 +195,8 @@ class DartArm:
         same = len(dependent) == self.n_dofs and bool((columns == np.arange(self.n_dofs)).all())
         self._jac_columns: np.ndarray | None = None if same else columns
 
+        self._base_link = base_link
+        self._locked = tuple(sorted(locked))
         self._q_key: bytes | None = None
         self._frame_name = tip_link
         self._T_tip_frame: np.ndarray | None = None
@@ -286,6 +288,29 @@ class DartArm:
         self._T_tip_frame = None
         self._offset = np.zeros(3)
 
+    def kinematic_copy(self) -> DartArm:
+        """A second arm on a clone of the skeleton, at the same joints and controlled frame.
+
+        For goal selection and dry runs: ``forward``/``jacobian`` set the skeleton's
+        joints, so they must never run on an arm that a World is stepping.
+        """
+        with _captured_stderr():  # clone() repeats the load's zero-mass warnings
+            skeleton = self.skeleton.clone()
+        copy = DartArm(
+            skeleton, self._base_link, self.tip_body.getName(), self._locked,
+            source=f"{self.source} (kinematic copy)",
+        )
+        copy.set_positions(self.positions())
+        copy.copy_frame_from(self)
+        return copy
+
+    def copy_frame_from(self, other: DartArm) -> None:
+        """Control the same frame as ``other`` (same tip body name assumed)."""
+        if other._T_tip_frame is None:
+            self.reset_controlled_frame()
+        else:
+            self.set_controlled_frame(other.frame_name, other._T_tip_frame)
+
     def T_world_tip(self) -> np.ndarray:
         """Pose of the tip body (the tcp) at the skeleton's current state."""
         return self.tip_body.getTransform().matrix()
@@ -361,7 +386,7 @@ def load_arm(
 
     loader = dart.utils.DartLoader()
     for package, directory in (package_dirs or {}).items():
-        loader.addPackageDirectory(package, str(directory))
+        loader.addPackageDirectory(package, str(Path(directory).resolve()))
     options = dart.utils.DartLoaderOptions()
     options.mDefaultRootJointType = dart.utils.DartLoaderRootJointType.FIXED
     loader.setOptions(options)

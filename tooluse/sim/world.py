@@ -1,12 +1,23 @@
 """The scene as a dartpy World: the arm, the table, blocks, screws and tools.
 
-Execution mode (this module): the arm's joints are VELOCITY-actuated and
-the world is stepped by DART, so grasps are real WeldJointConstraints (the
-held object follows the hand through the constraint solver) and a screw in a
-hole is a real ScrewJoint body of its block. Gravity is off and the solver
-sees no contacts: nothing moves unless the arm moves it, and contacts are
-*checked* (tooluse.sim.collision) instead of resolved. Joint ranges are
-enforced by the motion layer (DART's VELOCITY actuator ignores them).
+Two modes, the same API (``SimWorld(scene, physics=False)``):
+
+- **kinematic** (the default): each step sets the arm's joints to
+  ``q + q̇·dt`` (what DART's VELOCITY actuator does) and moves what the arm
+  carries along *kinematic welds*: a held object keeps its pose in the hand, a
+  screw welded to a held tool turns on its ScrewJoint by the tool's turn about
+  the screw axis (depth coupled by the pitch, clamped to the joint's range).
+  There is no dynamics step (it cost more than the rest of a control step);
+  nothing moves unless the arm moves it.
+- **physics** (``physics=True``): DART dynamics every step: gravity, the arm's
+  joints VELOCITY-actuated (their ranges enforced by the motion layer: DART's
+  VELOCITY actuator ignores them), grasps and tool-screw couplings are
+  WeldJointConstraints, the screw's ScrewJoint has Coulomb friction so it does
+  not back-drive, and loose objects rest on the table through contact.
+
+In both modes the contacts between the robot side and the world side are
+*checked* every step (tooluse.sim.collision): only the pairs a skill allows
+are not collisions.
 """
 
 from __future__ import annotations
@@ -29,15 +40,20 @@ log = logging.getLogger(__name__)
 
 HAND = "<hand>"  # in allowed contact pairs: any body rigidly attached to the arm's tip
 
+GRAVITY = 9.81  # m/s², physics mode
+PHYSICS_SUBSTEPS = 2  # DART steps per control step in physics mode (contacts want dt ≤ 2.5 ms)
+SCREW_FRICTION = 0.05  # N·m of Coulomb friction on a seated screw's joint (physics: no back-driving)
+
 
 class SimWorld:
     """Builds and steps the DART world of a scene; owns grasps and screw joints."""
 
-    def __init__(self, scene: Scene) -> None:
+    def __init__(self, scene: Scene, physics: bool = False) -> None:
         self.scene = scene
+        self.physics = bool(physics)
         self.world = dart.simulation.World()
-        self.world.setGravity(np.zeros(3))
-        self.world.setTimeStep(scene.execution.dt)
+        self.world.setGravity(np.array([0.0, 0.0, -GRAVITY if self.physics else 0.0]))
+        self.world.setTimeStep(scene.execution.dt / PHYSICS_SUBSTEPS if self.physics else scene.execution.dt)
         spec = scene.robot
         self.arm: DartArm = load_arm(
             spec.urdf,
@@ -60,14 +76,27 @@ class SimWorld:
             self._add_pair(build_tool(tool), tool.name)
         for skel in [self.arm.skeleton, *[s for s in self._keep if isinstance(s, dart.dynamics.Skeleton)]]:
             for i in range(skel.getNumBodyNodes()):
-                skel.getBodyNode(i).setCollidable(False)
+                # physics: only the scene's objects touch each other (the arm is checked, not resolved)
+                skel.getBodyNode(i).setCollidable(self.physics and skel is not self.arm.skeleton)
+        if not self.physics:
+            self.world.getConstraintSolver().getCollisionGroup().removeAllShapeFrames()
         self.hand_bodies = self._hand_body_names()
         self.collisions = CollisionMonitor(self.arm.bodies(), self.bodies.values())
+        # the kinematic copy for goal selection and dry runs, with its own collision check
+        self.model: DartArm = self.arm.kinematic_copy()
+        self._dry_collisions = CollisionMonitor(self.model.bodies(), self.bodies.values())
         for name in self._base_body_names():
-            self.collisions.always_allowed.add(frozenset((name, "table")))
+            self.collisions.allow_always(self.arm.skeleton.getBodyNode(name), self.bodies["table"])
+            self._dry_collisions.allow_always(self.model.skeleton.getBodyNode(name), self.bodies["table"])
         self.held: str | None = None
         self._hand_weld = None
         self._tool_welds: dict[tuple[str, str], object] = {}
+        self._T_tip_held: np.ndarray | None = None  # kinematic weld of the held object
+        # physics: an object standing in a place (tray, rack) is held there (a weld to the
+        # world) until grasped: the tray and the rack keep slender objects upright
+        self._place_welds: dict[str, object] = {}
+        self._T_tool_screw: dict[tuple[str, str], np.ndarray] = {}  # kinematic tool-screw welds
+        self._screw_frames: dict[str, tuple] = {}  # type: ignore[type-arg]  # see seat_screw
         self.seated_in: dict[str, str] = {}
         self.screw_joints: dict[str, object] = {}
         self.time = 0.0
@@ -79,6 +108,9 @@ class SimWorld:
                 f"({', '.join(self.arm.joint_names)}), got {len(home)}"
             )
         self.arm.set_positions(home)
+        if self.physics:
+            for name in [s.name for s in scene.screws] + [t.name for t in scene.tools]:
+                self._hold_in_place(name)
 
     # ----------------------------------------------------------------- building
     def _add_pair(self, pair, name: str) -> None:  # type: ignore[no-untyped-def]
@@ -169,19 +201,63 @@ class SimWorld:
         then put back where it was before the step, so it is not left in
         contact and a recovery can move away from it.
         """
-        if abs(dt - self.world.getTimeStep()) > 1e-12:
-            self.world.setTimeStep(dt)
+        sub = dt / PHYSICS_SUBSTEPS if self.physics else dt
+        if abs(sub - self.world.getTimeStep()) > 1e-12:
+            self.world.setTimeStep(sub)
         q_before = self.arm.positions()
-        self.arm.set_velocity_commands(qdot)
-        self.world.step()
+        q_new = None
+        if self.physics:
+            for _ in range(PHYSICS_SUBSTEPS):
+                self.arm.set_velocity_commands(qdot)  # World.step() clears the commands
+                self.world.step()
+        else:
+            q_new = q_before + qdot * dt  # what a VELOCITY actuator integrates
+            self.arm.set_positions(q_new)
+            self._follow_welds()
         self.time += dt
         hits = self.collisions.check(allowed)
         if hits:
             self.arm.set_positions(q_before)
             self.arm.set_velocity_commands(np.zeros(self.arm.n_dofs))
+            if not self.physics:
+                self._follow_welds()
             c = max(hits, key=lambda h: h.depth)
             raise CollisionError(c.body_a, c.body_b, c.depth)
-        return self.arm.positions()
+        return self.arm.positions() if q_new is None else q_new
+
+    def kinematic_model(self) -> DartArm:
+        """The kinematic copy, at the arm's joints and controlled frame (for IK and dry runs)."""
+        self.model.set_positions(self.arm.positions())
+        self.model.copy_frame_from(self.arm)
+        return self.model
+
+    def path_collision(self, qs, allowed=()) -> Contact | None:  # type: ignore[no-untyped-def]
+        """Dry run: the deepest contact (not in ``allowed``) of the arm, and what it holds,
+        at any of the joint configurations ``qs``; ``None`` if there is none.
+
+        Runs on the kinematic copy; the held object is moved with it for the check
+        and put back afterwards, so the executing world is left as it was.
+        """
+        held = self.held if self.held is not None and self.held not in self.seated_in else None
+        T_tip_held = None
+        if held is not None:
+            joint = self.bodies[held].getParentJoint()
+            T_saved = self.T_world(held)
+            T_tip_held = np.linalg.inv(self.arm.T_world_tip()) @ T_saved
+        worst: Contact | None = None
+        try:
+            for q in qs:
+                self.model.set_positions(q)
+                if held is not None:
+                    joint.setTransform(iso(self.model.T_world_tip() @ T_tip_held))
+                hits = self._dry_collisions.check(allowed)
+                if hits:
+                    worst = max(hits, key=lambda h: h.depth)
+                    break
+        finally:
+            if held is not None:
+                joint.setTransform(iso(T_saved))
+        return worst
 
     def collisions_now(self, allowed=()) -> list[Contact]:  # type: ignore[no-untyped-def]
         return self.collisions.check(allowed)
@@ -194,38 +270,104 @@ class SimWorld:
         if name in self.seated_in:
             raise ToolUseError(f"cannot grasp '{name}': it is screwed into {self.seated_in[name]}")
         bn = self.body(name)
-        weld = dart.constraint.WeldJointConstraint(self.arm.tip_body, bn)
-        self.world.getConstraintSolver().addConstraint(weld)
-        self._keep.append(weld)
+        T_tip_object = np.linalg.inv(self.arm.T_world_tip()) @ self.T_world(name)
+        weld: object = "kinematic"
+        if self.physics:
+            self._free_from_place(name)
+            weld = dart.constraint.WeldJointConstraint(self.arm.tip_body, bn)
+            self.world.getConstraintSolver().addConstraint(weld)
+            self._keep.append(weld)
         self._hand_weld, self.held = weld, name
-        self.collisions.move_to_robot_side(bn)
-        return np.linalg.inv(self.arm.T_world_tip()) @ self.T_world(name)
+        self._T_tip_held = T_tip_object
+        for monitor in (self.collisions, self._dry_collisions):
+            monitor.move_to_robot_side(bn)
+        return T_tip_object
 
     def release(self) -> str:
         """Remove the hand's weld; the object stays where it is (velocity zeroed)."""
         if self.held is None or self._hand_weld is None:
             raise ToolUseError("cannot release: the hand holds nothing")
         name = self.held
-        self.world.getConstraintSolver().removeConstraint(self._hand_weld)
-        self._hand_weld, self.held = None, None
+        if self.physics:
+            self.world.getConstraintSolver().removeConstraint(self._hand_weld)
+        self._hand_weld, self.held, self._T_tip_held = None, None, None
         self._stop(name)
-        self.collisions.move_to_world_side(self.body(name))
+        if self.physics:
+            self._hold_in_place(name)
+        for monitor in (self.collisions, self._dry_collisions):
+            monitor.move_to_world_side(self.body(name))
         return name
 
     def weld_tool_to_screw(self, tool: str, screw: str) -> None:
         key = (tool, screw)
         if key in self._tool_welds:
             return
-        weld = dart.constraint.WeldJointConstraint(self.body(tool), self.body(screw))
-        self.world.getConstraintSolver().addConstraint(weld)
-        self._keep.append(weld)
+        weld: object = "kinematic"
+        if self.physics:
+            weld = dart.constraint.WeldJointConstraint(self.body(tool), self.body(screw))
+            self.world.getConstraintSolver().addConstraint(weld)
+            self._keep.append(weld)
         self._tool_welds[key] = weld
+        self._T_tool_screw[key] = np.linalg.inv(self.T_world(tool)) @ self.T_world(screw)
 
     def unweld_tool(self, tool: str, screw: str) -> None:
         weld = self._tool_welds.pop((tool, screw), None)
-        if weld is not None:
+        self._T_tool_screw.pop((tool, screw), None)
+        if weld is not None and self.physics:
             self.world.getConstraintSolver().removeConstraint(weld)
         self._stop(screw)
+
+    def _in_place(self, name: str) -> bool:
+        p = self.T_world(name)[:3, 3]
+        for place in self.scene.places:
+            half = 0.5 * np.asarray(place.size)
+            if np.all(np.abs(p - np.asarray(place.center)) <= half):
+                return True
+        return False
+
+    def _hold_in_place(self, name: str) -> None:
+        """Physics: weld ``name`` to the world if it stands in a place region."""
+        if name in self._place_welds or name in self.seated_in or not self._in_place(name):
+            return
+        weld = dart.constraint.WeldJointConstraint(self.body(name))
+        self.world.getConstraintSolver().addConstraint(weld)
+        self._keep.append(weld)
+        self._place_welds[name] = weld
+
+    def _free_from_place(self, name: str) -> None:
+        weld = self._place_welds.pop(name, None)
+        if weld is not None:
+            self.world.getConstraintSolver().removeConstraint(weld)
+
+    def _follow_welds(self) -> None:
+        """Kinematic mode: move the held object with the hand, turn welded screws with their tool."""
+        T_world_held = None
+        held = self.held
+        if self._T_tip_held is not None and held is not None and held not in self.seated_in:
+            T_world_held = self.arm.T_world_tip() @ self._T_tip_held
+            self.bodies[held].getParentJoint().setTransform(dart.math.Isometry3(T_world_held))
+        for (tool, screw), T_tool_screw in self._T_tool_screw.items():
+            if screw not in self.screw_joints:
+                continue
+            if tool == held:
+                T_tool = T_world_held if T_world_held is not None else self.T_world(tool)
+                self._turn_screw(screw, T_tool @ T_tool_screw)
+            elif tool not in self.seated_in:  # a tool left in the head follows the screw
+                self.bodies[tool].getParentJoint().setTransform(
+                    iso(self.T_world(screw) @ np.linalg.inv(T_tool_screw))
+                )
+
+    def _turn_screw(self, screw: str, T_world_wanted: np.ndarray) -> None:
+        """Set the screw's joint to the turn about its axis closest to ``T_world_wanted``."""
+        joint, block_bn, R_block_joint, axis, lower, upper = self._screw_frames[screw]
+        # the wanted rotation relative to the joint's zero frame: a turn about ``axis``
+        R = (block_bn.getTransform().matrix()[:3, :3] @ R_block_joint).T @ T_world_wanted[:3, :3]
+        ax, ay, az = axis
+        sin = 0.5 * (ax * (R[2, 1] - R[1, 2]) + ay * (R[0, 2] - R[2, 0]) + az * (R[1, 0] - R[0, 1]))
+        theta = math.atan2(sin, 0.5 * (R[0, 0] + R[1, 1] + R[2, 2] - 1.0))
+        q_prev = joint.getPosition(0)
+        q = q_prev + (theta - q_prev + math.pi) % (2 * math.pi) - math.pi
+        joint.setPosition(0, lower if q < lower else (upper if q > upper else q))
 
     def _stop(self, name: str) -> None:
         """Zero the velocities of the skeleton that carries ``name`` (not the arm's)."""
@@ -238,7 +380,8 @@ class SimWorld:
     def add_obstacle(self, name: str, skel, bn, centre: np.ndarray) -> None:  # type: ignore[no-untyped-def]
         """A fixed body that appears during the run (see tooluse.sim.faults)."""
         self._add(skel, name, bn)
-        self.collisions.add_world_body(bn)
+        for monitor in (self.collisions, self._dry_collisions):
+            monitor.add_world_body(bn)
         self.obstacles[name] = np.asarray(centre, dtype=float)
 
     # ----------------------------------------------------------------- screw joints
@@ -258,6 +401,7 @@ class SimWorld:
         axis_block = T_block_hole[:3, 2]
         axis_screw = T_block_screw[:3, :3].T @ axis_block
         depth = float((T_block_screw[:3, 3] - T_block_hole[:3, 3]) @ axis_block)
+        self._free_from_place(screw)
         self.world.removeSkeleton(old.getSkeleton())
         props = dart.dynamics.ScrewJointProperties()
         props.mName = f"{screw}_in_{hole}"
@@ -273,8 +417,17 @@ class SimWorld:
         add_screw_shapes(bn, spec)
         bn.setCollidable(False)
         joint.setActuatorType(dart.dynamics.ActuatorType.FORCE)
+        if self.physics:
+            joint.setCoulombFriction(0, SCREW_FRICTION)
+            bn.setCollidable(False)  # the thread is the joint; the shaft would fight the block
+        unit = np.asarray(axis_screw, dtype=float) / np.linalg.norm(axis_screw)
+        self._screw_frames[screw] = (
+            joint, block_bn, T_block_screw[:3, :3].copy(), tuple(unit.tolist()),
+            float(joint.getPositionLowerLimit(0)), float(joint.getPositionUpperLimit(0)),
+        )
         self.bodies[screw] = bn
-        self.collisions.replace_world_body(old, bn)
+        for monitor in (self.collisions, self._dry_collisions):
+            monitor.replace_world_body(old, bn)
         self.seated_in[screw] = hole
         self.screw_joints[screw] = joint
         log.info("%s seated in %s on a ScrewJoint (pitch %.4g m/rev, depth %.4g m)", screw, hole, spec.pitch, depth)

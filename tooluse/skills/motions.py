@@ -3,16 +3,29 @@
 Every motion runs the resolved-rate loop of :mod:`tooluse.motion` on the DART
 arm, stepping the DART world each control step (``SimWorld.step``), checking
 contacts against the pairs the skill allows, and calling the recorder hook.
+
+- Straight lines (approach, insertion, retreat) are first *dry-run* on the
+  world's kinematic copy: a line the arm cannot follow fails before the arm
+  moves, with the joint that blocks it named in the UnreachablePose.
+- Free-space transits go in joint space when they can: goal selection
+  (:func:`tooluse.motion.solve_ik`, seeded at the current joints) picks the
+  configuration, the straight joint path to it is checked for collisions on
+  the kinematic copy, and a quintic joint move (speed-limited, zero velocity
+  and acceleration at both ends) executes it. When that path collides (or no
+  configuration is found) the transit lifts to the safe height, crosses over
+  and goes down in straight lines instead.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterable
+from dataclasses import replace
 
 import numpy as np
 
-from tooluse.motion import LinePath, ScrewPath, follow_path
+from tooluse.motion import LinePath, ScrewPath, follow_path, move_joints
+from tooluse.motion.ik import IKParams, solve_ik
 from tooluse.skills.base import SkillContext
 
 __all__ = [
@@ -26,6 +39,13 @@ __all__ = [
 ]
 
 Pairs = Iterable[tuple[str, str]]
+
+#: Joint-space transits are checked for collisions every this many radians (max norm).
+TRANSIT_CHECK_STEP = 0.01
+#: The dry run of a line uses this many control periods per step.
+DRY_RUN_STRIDE = 4
+#: Goal selection for transits: up to 3 solutions, the cheapest (far from limits, near q).
+TRANSIT_IK = IKParams(min_solutions=3, max_attempts=60)
 
 
 def _runner(ctx: SkillContext, allowed: Pairs) -> Callable[[np.ndarray, float], np.ndarray]:
@@ -50,6 +70,8 @@ def move_line(
     arm, p = ctx.arm, ctx.params
     q0 = arm.positions()
     path = LinePath(arm.forward(q0), T_world_goal, p.linear_speed * speed_scale, p.angular_speed * speed_scale)
+    if stop_when is None:
+        dry_run_line(ctx, path)
     result = follow_path(arm, q0, path, p, on_step=_runner(ctx, allowed), stop_when=stop_when)
     ctx.stats.add(result)
     return result
@@ -96,12 +118,47 @@ def offset_along_z(T: np.ndarray, distance: float) -> np.ndarray:
     return out
 
 
+def dry_run_line(ctx: SkillContext, path: LinePath) -> None:
+    """Follow ``path`` on the kinematic copy (coarser steps); raises UnreachablePose if it fails."""
+    p = ctx.params
+    dry = replace(p, dt=p.dt * DRY_RUN_STRIDE, max_settle_steps=max(1, p.max_settle_steps // DRY_RUN_STRIDE))
+    model = ctx.world.kinematic_model()
+    dry = replace(dry, position_tolerance=max(p.position_tolerance, 1e-3),
+                  orientation_tolerance=max(p.orientation_tolerance, 1e-2))
+    follow_path(model, model.positions(), path, dry)
+
+
+def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> bool:
+    """Go to ``T_world_goal`` in joint space if a collision-free joint path is found (else False)."""
+    world = ctx.world
+    model = world.kinematic_model()
+    q0 = ctx.q()
+    ik = solve_ik(model, T_world_goal, q0, TRANSIT_IK)
+    if not ik.success:
+        return False
+    delta = ik.q - q0
+    n = max(2, math.ceil(float(np.abs(delta).max()) / TRANSIT_CHECK_STEP) + 1)
+    qs = q0 + np.linspace(0.0, 1.0, n)[:, None] * delta
+    pairs = world.expand_allowed(allowed)
+    if world.path_collision(qs, pairs) is not None:
+        return False
+    result = move_joints(world.kinematic_model(), q0, ik.q, ctx.params, on_step=_runner(ctx, allowed))
+    ctx.stats.add(result)
+    # finish on the exact pose (the joint move ends within its joint tolerance)
+    move_line(ctx, T_world_goal, allowed)
+    return True
+
+
 def transit_to(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> None:
-    """Lift straight up to the safe height, cross over, then go down to ``T_world_goal``.
+    """Go to ``T_world_goal`` through free space: in joint space when the path is
+    collision-free (:func:`joint_transit`), else lift straight up to the safe
+    height, cross over, then go down.
 
     The safe height is ``lift_height`` above the table plus the goal's own
     height above the table, so held objects clear the blocks and the rack.
     """
+    if joint_transit(ctx, T_world_goal, allowed):
+        return
     ex = ctx.scene.execution
     T_now = ctx.arm.forward(ctx.arm.positions())
     safe_z = max(T_now[2, 3], T_world_goal[2, 3], ctx.scene.table.top_z + ex.lift_height)
