@@ -13,7 +13,7 @@ import pytest
 
 from tests.helpers import DEMO_DOMAIN as DOMAIN
 from tests.helpers import DEMO_SCENE as DEMO
-from tests.helpers import DEMO_URDF, write_scene
+from tests.helpers import DEMO_URDF, ROOT, write_scene
 
 
 def tooluse(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
@@ -195,3 +195,29 @@ def test_validate_names_the_failing_step(tmp_path) -> None:
     proc = tooluse("validate", DOMAIN, problem, plan_file)
     assert proc.returncode == 1
     assert "(release screw1 hole1)" in proc.stdout and "(aligned screw1 hole1)" in proc.stdout
+
+
+def _generated_problem(tmp_path, n: int) -> Path:
+    out = tmp_path / f"tooluse-{n}.pddl"
+    proc = subprocess.run([sys.executable, str(ROOT / "tools" / "gen_problem.py"), str(n), "-o", str(out)],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    return out
+
+
+def test_planner_time_limit_is_exit_4(tmp_path) -> None:
+    problem = _generated_problem(tmp_path, 32)  # takes our planner well over a second
+    proc = tooluse("plan", "--domain", DOMAIN, "--problem", problem, "--time-limit", "0.3")
+    assert_one_line_error(proc, 4, "time limit")
+
+
+def test_plan_stats_and_config(tmp_path) -> None:
+    problem = _generated_problem(tmp_path, 2)
+    proc = tooluse("plan", "--domain", DOMAIN, "--problem", problem, "--config", "lama-first", "--stats")
+    assert proc.returncode == 0, proc.stderr
+    stats = json.loads(proc.stderr.split("stats: ", 1)[1])
+    assert stats["expanded"] > 0 and stats["length"] == len([l for l in proc.stdout.splitlines() if l.startswith("(")])
+
+
+def test_bad_limit_is_exit_2() -> None:
+    assert_one_line_error(tooluse("plan", DEMO, "--memory-limit", "-5"), 2, "--memory-limit")

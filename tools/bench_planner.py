@@ -127,7 +127,7 @@ def run_process(cmd: list[str], cwd: Path, limit: float, env: dict[str, str] | N
     with open(out_path, "w") as out:
         proc = subprocess.Popen(cmd, cwd=cwd, stdout=out, stderr=subprocess.STDOUT,
                                 preexec_fn=limits, env=env)
-        deadline = start + 2 * limit + 5
+        deadline = start + 4 * limit + 10  # a loaded machine stretches wall time
         status = rusage = None
         while True:
             pid, status, rusage = os.wait4(proc.pid, os.WNOHANG)
@@ -170,7 +170,7 @@ def run_one(planner: str, task: tuple[str, Path, Path], limit: float, work: Path
         env["PYTHONHASHSEED"] = hash_seed
         if planner in CONFIGS:
             cmd = [sys.executable, "-m", "tooluse.planning", str(d), str(p), "--config", planner,
-                   "-o", str(plan_file), "--json", "--time-limit", str(limit)]
+                   "-o", str(plan_file), "--json"]
             env["PYTHONPATH"] = str(REPO)
         elif PEERS[planner][0] == "fd":
             driver = fd_driver()

@@ -24,11 +24,29 @@ __all__ = ["main", "build_parser"]
 log = logging.getLogger("tooluse")
 
 
-def _add_world_plan_args(p: argparse.ArgumentParser) -> None:
-    from tooluse.planning import HEURISTICS, SEARCHES
+def _add_world_plan_args(p: argparse.ArgumentParser, time_limit: bool = True) -> None:
+    from tooluse.planning import CONFIGS, HEURISTICS, SEARCHES
 
     p.add_argument("--search", default="gbfs", choices=sorted(SEARCHES), help="search algorithm")
     p.add_argument("--heuristic", default="hff", choices=sorted(HEURISTICS), help="heuristic")
+    p.add_argument("--config", choices=sorted(CONFIGS), help="a named planner configuration (replaces --search/--heuristic)")
+    if time_limit:
+        p.add_argument("--time-limit", type=float, metavar="S", help="planner time limit in seconds (exit 4 when reached)")
+    p.add_argument("--memory-limit", type=float, metavar="MIB", help="planner memory limit in MiB (exit 4 when reached)")
+
+
+def _planner_limits(args: argparse.Namespace) -> dict[str, Any]:
+    """Keyword arguments for tooluse.planning.plan from the command line."""
+    for name in ("time_limit", "memory_limit"):
+        value = getattr(args, name, None)
+        if value is not None and not value > 0:
+            raise InputError(f"--{name.replace('_', '-')}: expected a positive number, got {value}")
+    return {
+        "config": args.config,
+        "time_limit": args.time_limit,
+        "memory_limit": args.memory_limit,
+        "progress": _plan_progress(),
+    }
 
 
 def _add_video_args(p: argparse.ArgumentParser) -> None:
@@ -51,7 +69,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--domain", help="PDDL domain file (plain PDDL mode, with --problem)")
     p.add_argument("--problem", help="PDDL problem file (plain PDDL mode, with --domain)")
     p.add_argument("-o", "--output", metavar="PLANFILE", help="write the plan here instead of stdout")
-    p.add_argument("--time-limit", type=float, metavar="S", help="search time limit in seconds")
+    p.add_argument("--stats", action="store_true", help="print search statistics on stderr")
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p.add_argument("--graph", metavar="FILE", help="also draw the plan's causal-link graph (.svg or .png)")
     _add_world_plan_args(p)
@@ -76,6 +94,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="execute in DART dynamics (gravity, weld grasps, screw joint with friction, contacts)",
     )
     p.add_argument("--seed", type=int, help="seed for random faults (default: the scene's execution.seed)")
+    _add_world_plan_args(p)
     p.add_argument("--video", action="store_true", help="also write an animation of the run (OUT/run.gif)")
     p.add_argument("--video-format", choices=["gif", "mp4"], default="gif", help="mp4 needs ffmpeg on PATH")
     _add_video_args(p)
@@ -123,18 +142,19 @@ def cmd_plan(args: argparse.Namespace) -> int:
     if args.domain or args.problem:
         if not (args.domain and args.problem) or args.world:
             raise InputError("plain PDDL mode needs both --domain and --problem, and no scene file")
-        domain = planning.parse_domain(_read(args.domain, "domain"), args.domain)
-        problem = planning.parse_problem(_read(args.problem, "problem"), args.problem, domain)
-        task = planning.ground(domain, problem)
-        result = planning.plan(task, search=args.search, heuristic=args.heuristic, time_limit=args.time_limit,
-                               **_plan_progress_kwargs(planning.plan))
+        for path in (args.domain, args.problem):
+            _read(path, "PDDL file")  # a missing file is one line naming it
+        task, result = planning.solve_files(
+            args.domain, args.problem, search=args.search, heuristic=args.heuristic, **_planner_limits(args)
+        )
+        _print_stats(args, result)
         if args.graph:
             _draw_graph(task, result.actions, args.graph)
         text = planning.write_plan(result.actions)
         if args.output:
             Path(args.output).write_text(text, encoding="utf-8")
         if args.json:
-            _emit({"plan": [op.name for op in result.actions], "cost": result.cost, "stats": _stats(result)})
+            _emit({"plan": [op.name for op in result.actions], "cost": result.cost, "stats": result.summary()})
         elif not args.output:
             sys.stdout.write(text)
         return 0
@@ -144,8 +164,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
     from tooluse.scene import load_scene
 
     scene = load_scene(args.world)
-    planned = plan_scene(scene, args.goal, search=args.search, heuristic=args.heuristic,
-                         **_plan_progress_kwargs(plan_scene))
+    planned = plan_scene(scene, args.goal, search=args.search, heuristic=args.heuristic, **_planner_limits(args))
+    _print_stats(args, planned.plan)
     if args.graph:
         _draw_graph(planned.task, planned.plan.actions, args.graph)
     if args.problem_out:
@@ -160,7 +180,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
                 "plan": [op.name for op in planned.plan.actions],
                 "cost": planned.plan.cost,
                 "planning_time_s": planned.planning_time_s,
-                "stats": _stats(planned.plan),
+                "stats": planned.plan.summary(),
             }
         )
     else:
@@ -168,30 +188,24 @@ def cmd_plan(args: argparse.Namespace) -> int:
     return 0
 
 
-def _plan_progress_kwargs(fn: Any) -> dict[str, Any]:
-    """``progress=`` for a planning function that takes one (expanded states on stderr), else nothing."""
-    import inspect
+def _plan_progress() -> Any:
+    """A progress callback for the planner: expanded states on stderr, at most twice a second."""
+    last = [time.perf_counter()]
 
-    try:
-        if "progress" not in inspect.signature(fn).parameters:
-            return {}
-    except (TypeError, ValueError):
-        return {}
-    last = [0.0]
-
-    def progress(*args: Any, **kwargs: Any) -> None:
+    def progress(expanded: int, generated: int) -> None:
         now = time.perf_counter()
-        if now - last[0] < 0.5:
-            return
-        last[0] = now
-        values = [*args, *kwargs.values()]
-        expanded = next((v for v in values if isinstance(v, int) and not isinstance(v, bool)), None)
-        if expanded is None:
-            expanded = next((getattr(v, "expanded") for v in values if hasattr(v, "expanded")), None)
-        if expanded is not None:
-            print(f"planning: {expanded} states expanded", file=sys.stderr, flush=True)
+        if now - last[0] >= 0.5:
+            last[0] = now
+            print(f"planning: {expanded} states expanded, {generated} generated", file=sys.stderr, flush=True)
 
-    return {"progress": progress}
+    return progress
+
+
+def _print_stats(args: argparse.Namespace, plan: Any) -> None:
+    if getattr(args, "stats", False):
+        summary = plan.summary()
+        summary.pop("plan", None)
+        print("stats: " + json.dumps(summary), file=sys.stderr)
 
 
 def _draw_graph(task: Any, actions: Any, path: str) -> None:
@@ -281,15 +295,6 @@ def cmd_view(args: argparse.Namespace) -> int:
     return 0
 
 
-def _stats(plan: Any) -> dict[str, Any]:
-    stats = getattr(plan, "stats", None)
-    if stats is None:
-        return {}
-    if isinstance(stats, dict):
-        return dict(stats)
-    return {k: v for k, v in vars(stats).items() if not k.startswith("_")} if hasattr(stats, "__dict__") else dict(stats._asdict())
-
-
 def cmd_run(args: argparse.Namespace) -> int:
     from tooluse.execution import RunOptions, parse_fault, run_scene
     from tooluse.scene import load_scene
@@ -302,6 +307,11 @@ def cmd_run(args: argparse.Namespace) -> int:
         faults=tuple(parse_fault(f, scene) for f in args.fault),
         seed=args.seed,
         physics=args.physics,
+        search=args.search,
+        heuristic=args.heuristic,
+        config=args.config,
+        time_limit=args.time_limit,
+        memory_limit=args.memory_limit,
     )
     out = Path(args.out) if args.out else Path("runs") / time.strftime("%Y%m%d-%H%M%S")
     video = _video_request(args, out)
@@ -402,3 +412,6 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("tooluse: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # stdout closed early (e.g. piped into head)
+        sys.stderr.close()
+        return 141

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from dataclasses import replace
+from tooluse.planning.values import replace
 
 import pytest
 
@@ -79,11 +79,12 @@ def test_exact_values_on_gripper_init(gripper2):
     assert HFFHeuristic(gripper2)(s) == 5  # pick, pick, move, drop, drop
 
 
-def test_relaxation_ignores_negative_preconditions_and_detects_dead_ends():
+def test_relaxation_sees_negative_preconditions_and_detects_dead_ends():
     task = load_task("locks.pddl", "locks-unsolvable.pddl")
     used = task.state_from_atoms([("used",), ("open", "l1")])
-    # a real dead end, but (open l2) is reachable when (not (used)) is ignored
-    assert HMaxHeuristic(task)(used) == 1
+    # (not (used)) is a complement fact no action adds: the dead end is seen
+    for name in ("hmax", "hadd", "hff", "lmcut"):
+        assert HEURISTICS[name](task)(used) == math.inf, name
     unreachable = load_task("locks.pddl", "locks-unreachable.pddl")
     for name in ("hmax", "hadd", "hff"):
         assert HEURISTICS[name](unreachable)(unreachable.init) == math.inf, name

@@ -111,8 +111,8 @@ def test_incompatible_variable_type():
         parse_domain(bad, "d.pddl")
 
 
-@pytest.mark.parametrize("requirement", [":adl", ":conditional-effects", ":action-costs",
-                                         ":derived-predicates", ":fluents"])
+@pytest.mark.parametrize("requirement", [":fluents", ":numeric-fluents", ":durative-actions",
+                                         ":timed-initial-literals", ":preferences"])
 def test_unsupported_requirement(requirement):
     bad = lines_of(GOOD, 2, ":typing", f":typing {requirement}")
     with pytest.raises(PDDLSemanticError) as info:
@@ -121,9 +121,9 @@ def test_unsupported_requirement(requirement):
 
 
 @pytest.mark.parametrize("construct,keyword,requirement", [
-    ("(or (p ?x) (q ?x))", "or", ":disjunctive-preconditions"),
-    ("(exists (?y - a) (p ?y))", "exists", ":existential-preconditions"),
-    ("(forall (?y - a) (p ?y))", "forall", ":universal-preconditions"),
+    ("(< (f) 2)", "<", ":numeric-fluents"),
+    ("(>= (f) 2)", ">=", ":numeric-fluents"),
+    ("(preference p1 (p ?x))", "preference", ":preferences"),
 ])
 def test_unsupported_connective_in_precondition(construct, keyword, requirement):
     bad = lines_of(GOOD, 7, "(and (p ?x))", construct)
@@ -133,13 +133,16 @@ def test_unsupported_connective_in_precondition(construct, keyword, requirement)
 
 
 def test_unsupported_effects_and_sections():
-    bad = lines_of(GOOD, 8, "(q ?x)", "(when (p ?x) (q ?x))")
-    with pytest.raises(PDDLSemanticError, match=r"^d.pddl:8:18: 'when' needs the requirement "
-                                                r":conditional-effects"):
+    bad = lines_of(GOOD, 8, "(q ?x)", "(decrease (total-cost) 1)")
+    with pytest.raises(PDDLSemanticError, match=r"^d.pddl:8:18: 'decrease' needs the requirement "
+                                                r":numeric-fluents"):
         parse_domain(bad, "d.pddl")
-    bad = lines_of(GOOD, 4, "(:predicates", "(:functions (f)) (:predicates")
-    with pytest.raises(PDDLSemanticError, match=r"^d.pddl:4:3: ':functions' needs the "
-                                                r"requirement :numeric-fluents"):
+    bad = lines_of(GOOD, 8, "(q ?x)", "(increase (fuel) 1)")
+    with pytest.raises(PDDLSemanticError, match=r"^d.pddl:8:28: only '\(increase \(total-cost\)"):
+        parse_domain(bad, "d.pddl")
+    bad = lines_of(GOOD, 4, "(:predicates", "(:durative-action x) (:predicates")
+    with pytest.raises(PDDLSemanticError, match=r"^d.pddl:4:3: ':durative-action' needs the "
+                                                r"requirement :durative-actions"):
         parse_domain(bad, "d.pddl")
 
 
@@ -183,7 +186,7 @@ def test_problem_parses():
                             r"'x2' is of type b \(objects of type a: x1\)"),
     (3, "x2 - b", "x2 - bb", r"^p.pddl:3:25: unknown type 'bb' in :objects"),
     (5, "(q x1)", "(r x1)", r"^p.pddl:5:16: unknown predicate 'r' in goal; valid choices: p, q"),
-    (5, "(:goal", "(:metric minimize (total-cost)) (:goal", r"^p.pddl:5:3: ':metric' needs"),
+    (5, "(:goal", "(:metric maximize (total-cost)) (:goal", r"^p.pddl:5:3: only '\(:metric minimize"),
 ])
 def test_problem_errors(line, old, new, pattern):
     d = parse_domain(GOOD, "d.pddl")

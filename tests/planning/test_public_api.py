@@ -21,7 +21,8 @@ def test_every_exported_name_exists():
     for name in planning.__all__:
         assert hasattr(planning, name), name
     assert set(SEARCHES) >= {"bfs", "astar", "wastar", "gbfs", "lazy-gbfs"}
-    assert set(HEURISTICS) == {"blind", "hmax", "hadd", "hff"}
+    assert set(HEURISTICS) >= {"blind", "hmax", "hadd", "hff", "lmcut", "lmcount", "lama"}
+    assert set(SEARCHES) >= {"ucs", "ehc"}
 
 
 def test_format_atom():
@@ -72,10 +73,14 @@ def test_plans_do_not_depend_on_the_hash_seed():
 
 
 def test_planning_imports_only_the_standard_library():
+    # modules a site .pth file imports at start-up (e.g. another package's hook) are not ours
+    base = ("import sys, json; print(json.dumps(sorted(sys.modules)))")
+    proc = subprocess.run([sys.executable, "-c", base], capture_output=True, text=True, check=True)
+    at_startup = set(json.loads(proc.stdout))
     code = ("import sys, json; import tooluse.planning; "
             "print(json.dumps(sorted(sys.modules)))")
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    modules = json.loads(proc.stdout)
+    modules = [m for m in json.loads(proc.stdout) if m not in at_startup]
     stdlib = set(sys.stdlib_module_names)
     foreign = [m for m in modules if m.split(".")[0] not in stdlib
                and not (m.startswith("tooluse.planning") or m in ("tooluse", "tooluse.errors"))

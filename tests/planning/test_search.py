@@ -112,12 +112,12 @@ def test_time_limit_raises_limit_reached():
 def test_unknown_search_and_heuristic_list_choices(gripper2):
     with pytest.raises(UnknownName, match=r"unknown search 'dfs'; valid choices: astar, bfs"):
         plan(gripper2, search="dfs")
-    with pytest.raises(UnknownName, match=r"unknown heuristic 'lmcut'; valid choices: blind, hadd, hff, hmax"):
-        plan(gripper2, heuristic="lmcut")
+    with pytest.raises(UnknownName, match=r"unknown heuristic 'pdb'; valid choices: blind, hadd, hff, hmax, lama, lmcount, lmcut"):
+        plan(gripper2, heuristic="pdb")
 
 
 def test_goal_already_true_gives_empty_plan(gripper2):
-    from dataclasses import replace
+    from tooluse.planning.values import replace
     goal_state = gripper2.state_from_atoms(
         [("at-robby", "roomb"), ("at", "ball1", "roomb"), ("at", "ball2", "roomb"),
          ("free", "left"), ("free", "right")])

@@ -68,6 +68,9 @@ class RunOptions:
     physics: bool = False
     search: str = "gbfs"
     heuristic: str = "hff"
+    config: str | None = None  # a planning.CONFIGS name; replaces search and heuristic
+    time_limit: float | None = None  # seconds per planner call
+    memory_limit: float | None = None  # MiB of peak memory per planner call
 
 
 def control_params(scene: Scene) -> ResolvedRateParams:
@@ -76,10 +79,15 @@ def control_params(scene: Scene) -> ResolvedRateParams:
 
 
 class _Planner:
-    """Parses the domain and goal once; plans from any perceived set of facts."""
+    """Parses the domain and goal once; plans from any perceived set of facts.
 
-    def __init__(self, scene: Scene, goal: str | None, search: str, heuristic: str) -> None:
+    ``limits`` are keyword arguments of :func:`tooluse.planning.plan`
+    (``config``, ``time_limit``, ``memory_limit``, ``progress``).
+    """
+
+    def __init__(self, scene: Scene, goal: str | None, search: str, heuristic: str, **limits: object) -> None:
         self.scene, self.search, self.heuristic = scene, search, heuristic
+        self.limits = {k: v for k, v in limits.items() if v is not None}
         self.domain = planning.parse_domain(scene.domain.read_text(encoding="utf-8"), str(scene.domain))
         self.goal_text = goal if goal is not None else scene.goal
         source = "--goal" if goal is not None else f"{scene.file}: goal"
@@ -90,7 +98,7 @@ class _Planner:
         problem = planning.make_problem(self.domain, self.scene.name, objects, facts, self.goal)
         task = planning.ground(self.domain, problem)
         t0 = time.perf_counter()
-        plan = planning.plan(task, search=self.search, heuristic=self.heuristic)
+        plan = planning.plan(task, search=self.search, heuristic=self.heuristic, **self.limits)  # type: ignore[arg-type]
         return PlannedTask(self.domain, problem, task, plan, facts, self.goal_text, time.perf_counter() - t0)
 
 
@@ -100,10 +108,14 @@ def plan_scene(
     world: SimWorld | None = None,
     search: str = "gbfs",
     heuristic: str = "hff",
+    **limits: object,
 ) -> PlannedTask:
-    """Perceive the scene's world, build the PDDL problem, plan."""
+    """Perceive the scene's world, build the PDDL problem, plan.
+
+    ``limits``: ``config``, ``time_limit``, ``memory_limit``, ``progress`` for the planner.
+    """
     world = world or SimWorld(scene)
-    return _Planner(scene, goal, search, heuristic).plan(perceive(world.snapshot(), scene))
+    return _Planner(scene, goal, search, heuristic, **limits).plan(perceive(world.snapshot(), scene))
 
 
 def _refresh_grasp(ctx: SkillContext) -> None:
@@ -122,7 +134,15 @@ class _Execution:
     def __init__(self, scene: Scene, goal: str | None, options: RunOptions, report: RunReport, progress) -> None:  # type: ignore[no-untyped-def]
         self.scene, self.options, self.report, self.progress = scene, options, report, progress
         self.world = SimWorld(scene, physics=True) if options.physics else SimWorld(scene)
-        self.planner = _Planner(scene, goal, options.search, options.heuristic)
+        self.planner = _Planner(
+            scene,
+            goal,
+            options.search,
+            options.heuristic,
+            config=options.config,
+            time_limit=options.time_limit,
+            memory_limit=options.memory_limit,
+        )
         self.recorder: Recorder | None = None
         seed = options.seed if options.seed is not None else scene.execution.seed
         self.rng = np.random.default_rng(seed)
@@ -249,7 +269,8 @@ def run_scene(
         out.mkdir(parents=True, exist_ok=True)
     report = RunReport(scene=str(scene.file), goal=goal if goal is not None else scene.goal)
     report.options = {"max_replans": options.max_replans, "physics": options.physics,
-                      "search": options.search, "heuristic": options.heuristic}
+                      "search": options.search, "heuristic": options.heuristic, "config": options.config,
+                      "time_limit": options.time_limit, "memory_limit": options.memory_limit}
     run: _Execution | None = None
     wall0 = time.perf_counter()
     try:

@@ -12,26 +12,43 @@ Typical use::
 
 from __future__ import annotations
 
-from .api import Plan, plan, solve_files
+from .api import CONFIGS, Config, Plan, plan, solve_files
 from .exceptions import PDDLFileError, ProblemDefinitionError, UnknownPDDLName
-from .goals import parse_goal
 from .grounding import ground
 from .heuristics import HEURISTICS
 from .pddl.ast import Atom, Domain, Formula, Problem, format_atom
 from .pddl.parser import SUPPORTED_REQUIREMENTS, parse_domain, parse_problem
 from .plan_io import read_plan, write_plan
-from .problem_builder import make_problem
-from .problem_writer import write_problem
 from .search import SEARCHES, SearchStats
 from .task import Operator, State, Task
-from .validate import ValidationResult, validate_plan
 
 __all__ = [
     "Atom", "format_atom", "Domain", "Problem", "Formula",
     "parse_domain", "parse_problem", "parse_goal", "make_problem", "write_problem",
     "SUPPORTED_REQUIREMENTS",
     "ground", "Task", "Operator", "State",
-    "SEARCHES", "HEURISTICS", "plan", "Plan", "SearchStats",
+    "SEARCHES", "HEURISTICS", "CONFIGS", "Config", "plan", "Plan", "SearchStats",
     "write_plan", "read_plan", "validate_plan", "ValidationResult", "solve_files",
     "UnknownPDDLName", "PDDLFileError", "ProblemDefinitionError",
 ]
+
+#: Names imported on first use (PEP 562), so ``python -m tooluse.planning`` starts fast.
+_LAZY = {
+    "parse_goal": ".goals", "make_problem": ".problem_builder",
+    "write_problem": ".problem_writer", "validate_plan": ".validate",
+    "ValidationResult": ".validate",
+}
+
+
+def __getattr__(name: str) -> object:
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'tooluse.planning' has no attribute '{name}'")
+    import importlib
+    value = getattr(importlib.import_module(module, __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))

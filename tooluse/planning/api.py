@@ -4,35 +4,84 @@ from __future__ import annotations
 
 import logging
 import time
-from dataclasses import dataclass
+from collections.abc import Mapping
+from .values import field, frozen, replace
 
-from tooluse.errors import InputError, NoPlanFound, UnknownName
+from tooluse.errors import InputError, LimitReached, NoPlanFound, UnknownName
 
 from .exceptions import PDDLFileError
 from .grounding import ground
 from .heuristics import HEURISTICS, reachable_facts
 from .pddl.ast import format_atom
 from .pddl.parser import parse_domain, parse_problem
-from .search import SEARCHES, USES_HEURISTIC, SearchOptions, SearchStats
+from .heuristics import ADMISSIBLE
+from .search import SEARCHES, USES_HEURISTIC, Progress, SearchOptions, SearchStats
 from .task import Operator, Task
 
-__all__ = ["Plan", "plan", "solve_files", "read_text", "explain_unreachable_goal"]
+__all__ = ["Plan", "plan", "solve_files", "read_text", "explain_unreachable_goal", "CONFIGS",
+           "Config"]
+
+
+@frozen
+class Config:
+    """A named search configuration: ``plan(task, config="lama-first")``."""
+
+    search: str
+    heuristic: str
+    weight: float = 2.0
+    preferred: bool = True
+    description: str = ""
+
+    @property
+    def optimal(self) -> bool:
+        """Whether plans are cost-optimal (A* with an admissible heuristic, or UCS)."""
+        return self.search == "ucs" or (self.search == "astar" and self.heuristic in ADMISSIBLE)
+
+
+#: Named configurations (the CLI's ``--config`` choices).
+CONFIGS: dict[str, Config] = {
+    "lama-first": Config("lazy-gbfs", "lama", description="lazy greedy search with h^FF and "
+                         "the landmark count, preferred operators (LAMA's first iteration)"),
+    "lazy-ff": Config("lazy-gbfs", "hff", description="lazy greedy search, h^FF, preferred "
+                      "operators"),
+    "ff": Config("gbfs", "hff", description="eager greedy search, h^FF, preferred operators"),
+    "ehc": Config("ehc", "hff", description="FF: enforced hill-climbing with helpful actions, "
+                  "then lazy greedy search"),
+    "wastar": Config("wastar", "hff", 2.0, description="weighted A* (w=2), h^FF"),
+    "optimal": Config("astar", "lmcut", description="A* with LM-cut: cost-optimal plans"),
+    "ucs": Config("ucs", "blind", description="uniform-cost search: cost-optimal, blind"),
+}
 
 _log = logging.getLogger(__name__)
 
 
-@dataclass(frozen=True)
+@frozen
 class Plan:
     """A plan found by :func:`plan`: its operators, total cost and search statistics."""
 
     actions: tuple[Operator, ...]
-    cost: int
+    cost: float
     stats: SearchStats
     search: str = ""
     heuristic: str = ""
+    #: Seconds per phase: ``heuristic`` (building it), ``search``; :func:`solve_files`
+    #: adds ``parse`` and ``ground``.
+    times: Mapping[str, float] = field(default_factory=dict)
 
     def __len__(self) -> int:
         return len(self.actions)
+
+    def summary(self) -> dict[str, object]:
+        """Plan and statistics as a JSON-ready dict (for ``--stats`` / ``--json``)."""
+        s = self.stats
+        return {
+            "search": self.search, "heuristic": self.heuristic, "length": len(self.actions),
+            "cost": self.cost, "expanded": s.expanded, "generated": s.generated,
+            "evaluated": s.evaluated, "reopened": s.reopened, "dead_ends": s.dead_ends,
+            "initial_h": s.initial_h,
+            "times_s": {k: round(v, 6) for k, v in self.times.items()},
+            "plan": [op.name for op in self.actions],
+        }
 
 
 def explain_unreachable_goal(task: Task) -> str | None:
@@ -51,14 +100,28 @@ def explain_unreachable_goal(task: Task) -> str | None:
 
 
 def plan(task: Task, search: str = "gbfs", heuristic: str = "hff",
-         time_limit: float | None = None, weight: float = 2.0) -> Plan:
+         time_limit: float | None = None, weight: float = 2.0, *,
+         config: str | None = None, memory_limit: float | None = None,
+         progress: Progress | None = None, progress_every: int = 1000,
+         preferred: bool = True) -> Plan:
     """Find a plan for ``task``.
 
-    Raises :class:`~tooluse.errors.UnknownName` for a bad ``search``/``heuristic``,
-    :class:`~tooluse.errors.NoPlanFound` (saying why) when no plan exists, and
-    :class:`~tooluse.errors.LimitReached` when ``time_limit`` (seconds) runs out.
-    ``weight`` is used by ``wastar`` only.
+    ``config`` (a name of :data:`CONFIGS`) replaces ``search``, ``heuristic``, ``weight``
+    and ``preferred``. Raises :class:`~tooluse.errors.UnknownName` for a bad
+    ``search``/``heuristic``/``config``, :class:`~tooluse.errors.NoPlanFound` (saying
+    why) when no plan exists, and :class:`~tooluse.errors.LimitReached` when
+    ``time_limit`` (seconds) or ``memory_limit`` (MiB of peak resident memory) is
+    reached. ``weight`` is used by ``wastar`` only. ``progress(expanded, generated)`` is
+    called every ``progress_every`` expansions.
     """
+    if config is not None:
+        if config not in CONFIGS:
+            raise UnknownName("configuration", config, CONFIGS)
+        chosen = CONFIGS[config]
+        search, heuristic, weight, preferred = (chosen.search, chosen.heuristic,
+                                                chosen.weight, chosen.preferred)
+    if memory_limit is not None and not memory_limit > 0:
+        raise InputError(f"memory limit must be a positive number of MiB, got {memory_limit!r}")
     if search not in SEARCHES:
         raise UnknownName("search", search, SEARCHES)
     if heuristic not in HEURISTICS:
@@ -72,7 +135,12 @@ def plan(task: Task, search: str = "gbfs", heuristic: str = "hff",
         raise NoPlanFound(f"no plan for problem '{task.name}': {reason}")
     start = time.perf_counter()
     h = HEURISTICS[heuristic](task) if USES_HEURISTIC[search] else None
-    options = SearchOptions(weight=weight, time_limit=time_limit)
+    built = time.perf_counter()
+    if time_limit is not None:
+        time_limit = max(time_limit - (built - start), 1e-3)
+    options = SearchOptions(weight=weight, time_limit=time_limit, preferred=preferred,
+                            memory_limit=memory_limit, progress=progress,
+                            progress_every=progress_every)
     result = SEARCHES[search](task, h, options)
     if result.path is None:
         raise NoPlanFound(
@@ -84,7 +152,8 @@ def plan(task: Task, search: str = "gbfs", heuristic: str = "hff",
     cost = sum(op.cost for op in actions)
     _log.info("%s/%s: plan of %d actions (cost %d) in %.3fs, %d expanded", search, heuristic,
               len(actions), cost, time.perf_counter() - start, result.stats.expanded)
-    return Plan(actions, cost, result.stats, search, heuristic)
+    times = {"heuristic": built - start, "search": time.perf_counter() - built}
+    return Plan(actions, cost, result.stats, search, heuristic, times)
 
 
 def read_text(path: str) -> str:
@@ -99,9 +168,21 @@ def read_text(path: str) -> str:
 
 
 def solve_files(domain_path: str, problem_path: str, search: str = "gbfs",
-                heuristic: str = "hff", time_limit: float | None = None) -> tuple[Task, Plan]:
-    """Read, ground and solve a domain/problem file pair."""
+                heuristic: str = "hff", time_limit: float | None = None,
+                **options: object) -> tuple[Task, Plan]:
+    """Read, ground and solve a domain/problem file pair; ``options`` go to :func:`plan`
+    (``config``, ``memory_limit``, ``progress`` ...). The plan's ``times`` include
+    ``parse`` and ``ground``; ``time_limit`` counts grounding too."""
+    start = time.perf_counter()
     domain = parse_domain(read_text(domain_path), domain_path)
     problem = parse_problem(read_text(problem_path), problem_path, domain)
+    parsed = time.perf_counter()
     task = ground(domain, problem)
-    return task, plan(task, search, heuristic, time_limit)
+    grounded = time.perf_counter()
+    if time_limit is not None:
+        if grounded - start >= time_limit:
+            raise LimitReached(f"time limit of {time_limit:g} s reached while grounding")
+        time_limit -= grounded - start
+    result = plan(task, search, heuristic, time_limit, **options)  # type: ignore[arg-type]
+    times = {"parse": parsed - start, "ground": grounded - parsed, **result.times}
+    return task, replace(result, times=times)

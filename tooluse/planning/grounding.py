@@ -1,5 +1,11 @@
 """Domain + problem -> :class:`~.task.Task` by relaxed reachability.
 
+Every action (and derived-predicate rule) is first normalized into conjunctive
+variants (:mod:`.normalize`: quantifiers expanded over typed objects,
+disjunctions split into copies), then grounded as below. Conditional effects
+become ``(condition, adds, deletes)`` triples of the operator; a disjunctive
+goal becomes a derived fact ``(__goal)``.
+
 Only operators whose preconditions are reachable from the initial state when
 delete effects are ignored are built (a semi-naive fixpoint: a binding is found
 when the last of its precondition facts is reached). Static facts (of
@@ -14,24 +20,68 @@ import logging
 import time
 from collections import deque
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass
 
-from .instantiate import Literals, flatten, substitute
-from .pddl.ast import Action, Atom, AtomFormula, Domain, Problem, format_atom
-from .task import Operator, Task
+from tooluse.errors import LimitReached
 
-__all__ = ["ground"]
+from .instantiate import Literals, substitute
+from .normalize import Conj, EffectEntry, conj_literals, dnf, effect_entries
+from .pddl.ast import (EQUALITY, Atom, AtomFormula, Domain, Formula, Increase, Problem,
+                       TypedName)
+from .build_task import Schema as _Schema
+from .build_task import build_task as _build_task
+from .task import Task
+
+__all__ = ["ground", "MAX_OPERATORS", "GOAL_PREDICATE"]
 
 _log = logging.getLogger(__name__)
 
 
-@dataclass(frozen=True)
-class _Schema:
-    action: Action
-    params: tuple[str, ...]
-    pre: Literals
-    adds: tuple[AtomFormula, ...]
-    dels: tuple[AtomFormula, ...]
+#: Most ground operators (and axiom rules) a task may have before grounding gives up.
+MAX_OPERATORS = 2_000_000
+
+GOAL_PREDICATE = "__goal"
+
+
+def _variants(name: str, kind: str, params: tuple[TypedName, ...], pre: Formula,
+              effects: list[EffectEntry], costs: list[Increase],
+              members: Mapping[str, list[str]]) -> list[_Schema]:
+    where = f"the precondition of action '{name}'" if kind == "action" else \
+        f"derived predicate '{name}'"
+    out = []
+    adds = tuple(AtomFormula(e.predicate, e.args) for e in effects if e.positive)
+    for conj in dnf(pre, {}, members, where):
+        pos, neg, eqs = conj_literals(conj)
+        out.append(_Schema(name, kind, tuple(p.name for p in params),
+                           tuple(p.types for p in params), Literals(tuple(pos), tuple(neg),
+                                                                     tuple(eqs)),
+                           tuple(effects), adds, tuple(costs)))
+    return out
+
+
+def _schemas(domain: Domain, problem: Problem, members: Mapping[str, list[str]]
+             ) -> tuple[list[_Schema], list[Conj]]:
+    schemas: list[_Schema] = []
+    for action in domain.actions:
+        effects, costs = effect_entries(action.effect, {}, members,
+                                        f"the effect of action '{action.name}'")
+        schemas.extend(_variants(action.name, "action", action.params, action.precondition,
+                                 effects, costs, members))
+    for axiom in domain.axioms:
+        head = EffectEntry((), True, axiom.predicate, tuple(p.name for p in axiom.params))
+        schemas.extend(_variants(axiom.predicate, "axiom", axiom.params, axiom.body, [head],
+                                 [], members))
+    goal = dnf(problem.goal, {}, members, "the goal")
+    if len(goal) > 1 or any(any(lit[1] == EQUALITY and lit[2][0] == lit[2][1] for lit in c)
+                            for c in goal):
+        # a disjunctive goal becomes one derived fact with a rule per disjunct
+        head = EffectEntry((), True, GOAL_PREDICATE, ())
+        for conj in goal:
+            pos, neg, eqs = conj_literals(conj)
+            schemas.append(_Schema(GOAL_PREDICATE, "axiom", (), (),
+                                   Literals(tuple(pos), tuple(neg), tuple(eqs)), (head,),
+                                   (AtomFormula(GOAL_PREDICATE, ()),), ()))
+        goal = [((True, GOAL_PREDICATE, ()),)]
+    return schemas, goal
 
 
 def _objects_by_type(domain: Domain, objects: Mapping[str, str]) -> dict[str, frozenset[str]]:
@@ -78,25 +128,25 @@ def _join(schema: _Schema, remaining: list[AtomFormula], binding: dict[str, str]
             yield from _join(schema, rest, extended, reached, allowed)
 
 
-def ground(domain: Domain, problem: Problem) -> Task:
-    """Ground ``problem`` of ``domain`` into a compact :class:`Task`."""
+def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS) -> Task:
+    """Ground ``problem`` of ``domain`` into a compact :class:`Task`.
+
+    Raises :class:`~tooluse.errors.LimitReached` when more than ``max_operators``
+    ground operators (or a formula expanding into too many disjuncts) would be built.
+    """
     start = time.perf_counter()
     objects = problem.all_objects(domain)
     members = _objects_by_type(domain, objects)
-    schemas = []
-    for action in domain.actions:
-        pre = flatten(action.precondition, f"the precondition of action '{action.name}'")
-        eff = flatten(action.effect, f"the effect of action '{action.name}'")
-        schemas.append(_Schema(action, tuple(p.name for p in action.params), pre,
-                               eff.positive, eff.negative))
-    fluent_preds = {a.predicate for s in schemas for a in s.adds + s.dels}
+    sorted_members = {t: sorted(m) for t, m in members.items()}
+    schemas, goal = _schemas(domain, problem, sorted_members)
+    fluent_preds = {e.predicate for s in schemas for e in s.effects}
     static_atoms = frozenset(a for a in problem.init if a[0] not in fluent_preds)
 
     allowed_of: list[dict[str, frozenset[str]]] = []
     for s in schemas:
         allowed: dict[str, frozenset[str]] = {}
-        for p in s.action.params:
-            allowed[p.name] = frozenset().union(*(members.get(t, frozenset()) for t in p.types))
+        for name, types in zip(s.params, s.param_types):
+            allowed[name] = frozenset().union(*(members.get(t, frozenset()) for t in types))
         allowed_of.append(allowed)
     triggers: dict[str, list[tuple[int, int]]] = {}
     for si, s in enumerate(schemas):
@@ -131,6 +181,10 @@ def ground(domain: Domain, problem: Problem) -> Task:
                    for a in s.pre.negative):
                 continue
             raw_ops.append((si, args))
+            if len(raw_ops) > max_operators:
+                raise LimitReached(
+                    f"grounding '{problem.name}': more than {max_operators} ground operators "
+                    f"(grounding limit); the task is too large")
             for a in s.adds:
                 push(substitute(a, full))
 
@@ -151,52 +205,5 @@ def ground(domain: Domain, problem: Problem) -> Task:
             for binding in _join(s, rest, first, done, allowed_of[si]):
                 emit(si, binding)
 
-    return _build_task(domain, problem, schemas, raw_ops, reached, static_atoms, fluent_preds,
-                       objects, start)
-
-
-def _build_task(domain: Domain, problem: Problem, schemas: list[_Schema],
-                raw_ops: list[tuple[int, tuple[str, ...]]], reached: set[Atom],
-                static_atoms: frozenset[Atom], fluent_preds: set[str], objects: Mapping[str, str],
-                start: float) -> Task:
-    goal = flatten(problem.goal, "the goal")
-    contradictions: list[str] = []
-    goal_pos: set[Atom] = set()
-    goal_neg: set[Atom] = set()
-    for a in goal.positive:
-        g = substitute(a, {})
-        if g[0] in fluent_preds or g not in static_atoms:
-            goal_pos.add(g)
-    for a in goal.negative:
-        g = substitute(a, {})
-        if g[0] not in fluent_preds and g in static_atoms:
-            contradictions.append(f"goal requires (not {format_atom(g)}) but {format_atom(g)} "
-                                  f"is a static fact of the initial state")
-        elif g in reached:
-            goal_neg.add(g)
-    for left, right, equal in goal.equalities:
-        if (left == right) != equal:
-            text = f"(= {left} {right})" if equal else f"(not (= {left} {right}))"
-            contradictions.append(f"goal requires {text}, which is false")
-    fluents = {a for a in reached if a[0] in fluent_preds}
-    facts = sorted(fluents | goal_pos)
-    fact_set = set(facts)
-    ops: list[Operator] = []
-    for si, args in raw_ops:
-        s = schemas[si]
-        binding = dict(zip(s.params, args))
-        pre = frozenset(g for g in (substitute(a, binding) for a in s.pre.positive)
-                        if g[0] in fluent_preds)
-        neg = frozenset(g for g in (substitute(a, binding) for a in s.pre.negative)
-                        if g in fact_set)
-        adds = frozenset(substitute(a, binding) for a in s.adds)
-        dels = frozenset(g for g in (substitute(a, binding) for a in s.dels)
-                         if g in fact_set) - adds
-        ops.append(Operator(s.action.name, args, 1, pre, adds, dels, neg))
-    ops.sort(key=lambda o: (o.schema, o.args))
-    init = [a for a in problem.init if a in fact_set]
-    task = Task.build(problem.name, facts, init, sorted(goal_pos), sorted(goal_neg), ops,
-                      static_atoms, domain, problem, tuple(contradictions))
-    _log.info("grounded %s: %d facts, %d operators in %.3fs", problem.name, len(facts),
-              len(ops), time.perf_counter() - start)
-    return task
+    return _build_task(domain, problem, schemas, goal, raw_ops, reached, static_atoms,
+                       fluent_preds, start)

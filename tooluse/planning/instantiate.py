@@ -6,17 +6,21 @@ which must judge any well-typed action against the real state.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+import itertools
+import re
+from collections.abc import Iterable, Mapping, Sequence
+from .values import frozen
 
 from tooluse.errors import PDDLSemanticError
 
-from .pddl.ast import EQUALITY, Action, And, Atom, AtomFormula, Formula, Not, format_atom
+from .pddl.ast import (EQUALITY, Action, And, Atom, AtomFormula, Exists, Forall, Formula, Increase,
+                       Not, Or, Problem, When)
 
-__all__ = ["Literals", "flatten", "substitute", "unsatisfied", "ground_effects"]
+__all__ = ["Literals", "flatten", "substitute", "holds", "unsatisfied", "ground_effects",
+           "action_cost", "apply_to_atoms", "ground_text"]
 
 
-@dataclass(frozen=True)
+@frozen
 class Literals:
     """A conjunction split by kind: positive atoms, negated atoms, (in)equalities."""
 
@@ -56,34 +60,115 @@ def substitute(atom: AtomFormula, binding: Mapping[str, str]) -> Atom:
     return (atom.predicate, *(binding.get(a, a) for a in atom.args))
 
 
-def unsatisfied(formula: Formula, binding: Mapping[str, str], atoms: frozenset[Atom] | set[Atom]
-                ) -> list[str]:
-    """The literals of ``formula`` that are false in ``atoms`` (closed world), as PDDL text."""
-    lits = flatten(formula)
+Members = Mapping[str, Sequence[str]]
+
+
+def _bindings(params, binding: Mapping[str, str], members: Members) -> Iterable[dict[str, str]]:
+    domains = []
+    for p in params:
+        objs: set[str] = set()
+        for t in p.types:
+            objs.update(members.get(t, ()))
+        domains.append(sorted(objs))
+    for values in itertools.product(*domains):
+        b = dict(binding)
+        b.update(zip((p.name for p in params), values))
+        yield b
+
+
+def holds(formula: Formula, binding: Mapping[str, str], atoms: frozenset[Atom] | set[Atom],
+          members: Members) -> bool:
+    """Whether ``formula`` is true in ``atoms`` (closed world), quantifiers over ``members``."""
+    if isinstance(formula, AtomFormula):
+        args = tuple(binding.get(a, a) for a in formula.args)
+        if formula.predicate == EQUALITY:
+            return args[0] == args[1]
+        return (formula.predicate, *args) in atoms
+    if isinstance(formula, Not):
+        return not holds(formula.arg, binding, atoms, members)
+    if isinstance(formula, And):
+        return all(holds(p, binding, atoms, members) for p in formula.parts)
+    if isinstance(formula, Or):
+        return any(holds(p, binding, atoms, members) for p in formula.parts)
+    if isinstance(formula, Forall):
+        return all(holds(formula.body, b, atoms, members)
+                   for b in _bindings(formula.params, binding, members))
+    if isinstance(formula, Exists):
+        return any(holds(formula.body, b, atoms, members)
+                   for b in _bindings(formula.params, binding, members))
+    raise TypeError(f"not a formula: {formula!r}")
+
+
+def ground_text(formula: Formula, binding: Mapping[str, str]) -> str:
+    """``formula`` as PDDL text with the variables of ``binding`` replaced."""
+    return _VAR.sub(lambda m: binding.get(m.group(), m.group()), formula.to_pddl())
+
+
+_VAR = re.compile(r"\?[^\s()]+")
+
+
+def unsatisfied(formula: Formula, binding: Mapping[str, str], atoms: frozenset[Atom] | set[Atom],
+                members: Members | None = None) -> list[str]:
+    """The conjuncts of ``formula`` that are false in ``atoms`` (closed world), as PDDL text."""
+    members = members or {}
+    parts = formula.parts if isinstance(formula, And) else (formula,)
     missing: list[str] = []
-    for a in lits.positive:
-        g = substitute(a, binding)
-        if g not in atoms:
-            missing.append(format_atom(g))
-    for a in lits.negative:
-        g = substitute(a, binding)
-        if g in atoms:
-            missing.append(f"(not {format_atom(g)})")
-    for left, right, equal in lits.equalities:
-        lv, rv = binding.get(left, left), binding.get(right, right)
-        if (lv == rv) != equal:
-            text = f"(= {lv} {rv})"
-            missing.append(text if equal else f"(not {text})")
+    for part in parts:
+        if isinstance(part, And):
+            missing.extend(unsatisfied(part, binding, atoms, members))
+        elif not holds(part, binding, atoms, members):
+            missing.append(ground_text(part, binding))
     return missing
 
 
-def ground_effects(action: Action, binding: Mapping[str, str]) -> tuple[set[Atom], set[Atom]]:
-    """``(adds, deletes)`` of ``action`` under ``binding``; an atom both added and deleted
-    is added (deletes apply first)."""
-    lits = flatten(action.effect, f"the effect of action '{action.name}'")
-    adds = {substitute(a, binding) for a in lits.positive}
-    dels = {substitute(a, binding) for a in lits.negative} - adds
-    return adds, dels
+def ground_effects(action: Action, binding: Mapping[str, str],
+                   atoms: frozenset[Atom] | set[Atom] = frozenset(), members: Members | None = None
+                   ) -> tuple[set[Atom], set[Atom]]:
+    """``(adds, deletes)`` of ``action`` under ``binding`` in the state ``atoms`` (which
+    decides ``when`` conditions); an atom both added and deleted is added."""
+    members = members or {}
+    adds: set[Atom] = set()
+    dels: set[Atom] = set()
+
+    def walk(eff: Formula, b: Mapping[str, str]) -> None:
+        if isinstance(eff, And):
+            for part in eff.parts:
+                walk(part, b)
+        elif isinstance(eff, Forall):
+            for nb in _bindings(eff.params, b, members):
+                walk(eff.body, nb)
+        elif isinstance(eff, When):
+            if holds(eff.condition, b, atoms, members):
+                walk(eff.effect, b)
+        elif isinstance(eff, Not):
+            dels.add(substitute(eff.arg, b))
+        elif isinstance(eff, AtomFormula):
+            adds.add(substitute(eff, b))
+
+    walk(action.effect, binding)
+    return adds, dels - adds
+
+
+def action_cost(action: Action, binding: Mapping[str, str], problem: Problem) -> float:
+    """The ``total-cost`` increase of ``action`` (1 when the problem has no cost metric)."""
+    if not problem.metric:
+        return 1
+    total = 0.0
+
+    def walk(eff: Formula) -> None:
+        nonlocal total
+        if isinstance(eff, And):
+            for part in eff.parts:
+                walk(part)
+        elif isinstance(eff, Increase):
+            value = eff.value
+            if isinstance(value, tuple):
+                key = (value[0], *(binding.get(a, a) for a in value[1:]))
+                value = problem.numeric_init.get(key, 0.0)
+            total += value
+
+    walk(action.effect)
+    return int(total) if total == int(total) else total
 
 
 def apply_to_atoms(atoms: Iterable[Atom], adds: set[Atom], dels: set[Atom]) -> frozenset[Atom]:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Iterable, Iterator, Mapping
-from dataclasses import dataclass, field
+from .values import field, frozen
 from typing import NewType
 
 from tooluse.errors import UnknownName
@@ -32,7 +32,7 @@ def bits(mask: int) -> Iterator[int]:
         mask ^= low
 
 
-@dataclass(frozen=True)
+@frozen
 class Operator:
     """A ground action. Equal (and hashed) by schema, arguments and cost.
 
@@ -48,11 +48,18 @@ class Operator:
     add_effects: frozenset[Atom] = field(default=frozenset(), compare=False, repr=False)
     del_effects: frozenset[Atom] = field(default=frozenset(), compare=False, repr=False)
     negative_preconditions: frozenset[Atom] = field(default=frozenset(), compare=False, repr=False)
+    #: ``(condition atoms, negated condition atoms, adds, deletes)`` of each ``when``.
+    conditional_effects: tuple[tuple[frozenset[Atom], frozenset[Atom], frozenset[Atom],
+                                     frozenset[Atom]], ...] = field(default=(), compare=False,
+                                                                    repr=False)
     index: int = field(default=-1, compare=False, repr=False)
     pre_mask: int = field(default=0, compare=False, repr=False)
     neg_mask: int = field(default=0, compare=False, repr=False)
     add_mask: int = field(default=0, compare=False, repr=False)
     keep_mask: int = field(default=-1, compare=False, repr=False)  # ~del_mask
+    #: ``conditional_effects`` as ``(pre_mask, neg_mask, add_mask, del_mask)``.
+    cond_masks: tuple[tuple[int, int, int, int], ...] = field(default=(), compare=False,
+                                                              repr=False)
 
     @property
     def name(self) -> str:
@@ -63,7 +70,7 @@ class Operator:
         return self.name
 
 
-@dataclass(frozen=True, eq=False)
+@frozen(eq=False)
 class Task:
     """A grounded planning task (see :func:`tooluse.planning.ground`)."""
 
@@ -83,12 +90,21 @@ class Task:
     _neg_goal_mask: int = field(default=0, repr=False)
     _by_key: Mapping[int, tuple[Operator, ...]] = field(default_factory=dict, repr=False)
     _unkeyed: tuple[Operator, ...] = field(default=(), repr=False)
+    #: Ground derived-predicate rules ``(head, body, negated body)``, by stratum.
+    axioms: tuple[tuple[Atom, frozenset[Atom], frozenset[Atom]], ...] = field(default=(),
+                                                                            repr=False)
+    #: ``(head_bit, pre_mask, neg_mask)`` of the axioms, grouped by stratum.
+    axiom_layers: tuple[tuple[tuple[int, int, int], ...], ...] = field(default=(), repr=False)
+    derived_mask: int = field(default=0, repr=False)
+    has_conditional_effects: bool = field(default=False, repr=False)
 
     @staticmethod
     def build(name: str, facts: Iterable[Atom], init: Iterable[Atom], goal: Iterable[Atom],
               negative_goal: Iterable[Atom], operators: Iterable[Operator],
               static_atoms: frozenset[Atom], domain: Domain, problem: Problem,
-              goal_contradictions: tuple[str, ...] = ()) -> "Task":
+              goal_contradictions: tuple[str, ...] = (),
+              axioms: Iterable[tuple[Atom, frozenset[Atom], frozenset[Atom]]] = (),
+              strata: Mapping[str, int] | None = None) -> "Task":
         """Number the facts (in the given order) and compile operators to masks."""
         fact_list = tuple(facts)
         index = {f: i for i, f in enumerate(fact_list)}
@@ -101,15 +117,31 @@ class Task:
 
         ops = []
         for i, op in enumerate(operators):
+            cond = tuple((mask(c), mask(n), mask(a), mask(d))
+                         for c, n, a, d in op.conditional_effects)
             ops.append(Operator(
                 op.schema, op.args, op.cost, op.preconditions, op.add_effects, op.del_effects,
-                op.negative_preconditions, i, mask(op.preconditions),
-                mask(op.negative_preconditions), mask(op.add_effects), ~mask(op.del_effects)))
+                op.negative_preconditions, op.conditional_effects, i, mask(op.preconditions),
+                mask(op.negative_preconditions), mask(op.add_effects), ~mask(op.del_effects),
+                cond))
         goal_set, neg_set = frozenset(goal), frozenset(negative_goal)
         by_key, unkeyed = _successor_index(fact_list, ops)
-        return Task(name, fact_list, State(mask(init)), goal_set, neg_set, tuple(ops),
+        axiom_list = tuple(axioms)
+        strata = strata or {}
+        layers: dict[int, list[tuple[int, int, int]]] = {}
+        derived = 0
+        for head, body, neg in axiom_list:
+            layers.setdefault(strata.get(head[0], 0), []).append(
+                (1 << index[head], mask(body), mask(neg)))
+            derived |= 1 << index[head]
+        axiom_layers = tuple(tuple(layers[k]) for k in sorted(layers))
+        task = Task(name, fact_list, State(mask(init)), goal_set, neg_set, tuple(ops),
                     static_atoms, domain, problem, goal_contradictions, index, mask(goal_set),
-                    mask(neg_set), dict(by_key), unkeyed)
+                    mask(neg_set), dict(by_key), unkeyed, axiom_list, axiom_layers, derived,
+                    any(op.cond_masks for op in ops))
+        if axiom_layers:
+            object.__setattr__(task, "init", task.derive(task.init))
+        return task
 
     def __repr__(self) -> str:
         return (f"Task(name={self.name!r}, facts={len(self.facts)}, "
@@ -138,12 +170,40 @@ class Task:
         return result
 
     def apply(self, op: Operator, state: State) -> State:
-        """The successor of ``state`` by ``op`` (deletes first, then adds)."""
-        return State((state & op.keep_mask) | op.add_mask)
+        """The successor of ``state`` by ``op``: the effects whose conditions hold in
+        ``state`` are applied, deletes first, then adds; derived facts are recomputed."""
+        if op.cond_masks:
+            add, keep = op.add_mask, op.keep_mask
+            for pre, neg, a, d in op.cond_masks:
+                if state & pre == pre and not state & neg:
+                    add |= a
+                    keep &= ~d
+            succ = (state & keep) | add
+        else:
+            succ = (state & op.keep_mask) | op.add_mask
+        if self.axiom_layers:
+            succ = self.derive(succ)
+        return State(succ)
 
     def successors(self, state: State) -> list[tuple[Operator, State]]:
         """``(operator, successor)`` for every applicable operator."""
+        if self.has_conditional_effects or self.axiom_layers:
+            apply = self.apply
+            return [(op, apply(op, state)) for op in self.applicable(state)]
         return [(op, State((state & op.keep_mask) | op.add_mask)) for op in self.applicable(state)]
+
+    def derive(self, state: int) -> State:
+        """``state`` with its derived facts recomputed (a fixpoint per stratum)."""
+        state &= ~self.derived_mask
+        for layer in self.axiom_layers:
+            changed = True
+            while changed:
+                changed = False
+                for head, pre, neg in layer:
+                    if not state & head and state & pre == pre and not state & neg:
+                        state |= head
+                        changed = True
+        return State(state)
 
     # -- atom views ----------------------------------------------------------------------
     def atoms(self, state: State) -> frozenset[Atom]:

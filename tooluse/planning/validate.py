@@ -9,18 +9,18 @@ checked (and rejected for the right reason).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from .values import frozen
 
 from tooluse.errors import format_choices
 
-from .instantiate import apply_to_atoms, ground_effects, unsatisfied
+from .instantiate import action_cost, apply_to_atoms, ground_effects, unsatisfied
 from .pddl.ast import Atom, format_atom
 from .task import Task
 
 __all__ = ["ValidationResult", "validate_plan"]
 
 
-@dataclass(frozen=True)
+@frozen
 class ValidationResult:
     """``failed_step`` is 0-based (``None`` if every step applied); ``final_atoms`` are all
     atoms (static ones included) true after the last applied step."""
@@ -29,6 +29,7 @@ class ValidationResult:
     failed_step: int | None
     reason: str
     final_atoms: frozenset[Atom]
+    cost: float = 0
 
 
 def _plural(items: list[str], one: str, many: str) -> str:
@@ -39,7 +40,13 @@ def validate_plan(task: Task, steps: Sequence[tuple[str, tuple[str, ...]]]) -> V
     """Check that ``steps`` apply in order from the initial state and reach the goal."""
     domain, problem = task.domain, task.problem
     objects = problem.all_objects(domain)
-    atoms: frozenset[Atom] = frozenset(problem.init)
+    members: dict[str, list[str]] = {}
+    for obj in sorted(objects):
+        for t in domain.ancestors(objects[obj]):
+            members.setdefault(t, []).append(obj)
+    derive = _deriver(task)
+    atoms: frozenset[Atom] = derive(frozenset(problem.init))
+    cost: float = 0
     for i, (name, args) in enumerate(steps):
         name = name.lower()
         args = tuple(a.lower() for a in args)
@@ -61,17 +68,35 @@ def validate_plan(task: Task, steps: Sequence[tuple[str, tuple[str, ...]]]) -> V
                     False, i, f"step {i} {text}: argument {k + 1} '{arg}' is of type "
                     f"{objects[arg]} but {param.name} must be of type {param.type_text}", atoms)
         binding = {p.name: a for p, a in zip(action.params, args)}
-        missing = unsatisfied(action.precondition, binding, atoms)
+        missing = unsatisfied(action.precondition, binding, atoms, members)
         if missing:
             what = _plural(missing, "precondition", "preconditions")
             verb = "is" if len(missing) == 1 else "are"
             return ValidationResult(False, i, f"step {i} {text}: {what} {verb} not satisfied",
                                     atoms)
-        adds, dels = ground_effects(action, binding)
-        atoms = apply_to_atoms(atoms, adds, dels)
-    unmet = unsatisfied(problem.goal, {}, atoms)
+        adds, dels = ground_effects(action, binding, atoms, members)
+        atoms = derive(apply_to_atoms(atoms, adds, dels))
+        cost += action_cost(action, binding, problem)
+    unmet = unsatisfied(problem.goal, {}, atoms, members)
     if unmet or task.goal_contradictions:
         facts = unmet or list(task.goal_contradictions)
         return ValidationResult(False, None, f"after {len(steps)} steps the goal is not reached: "
-                                f"unmet goal {_plural(facts, 'fact', 'facts')}", atoms)
-    return ValidationResult(True, None, f"plan valid: {len(steps)} steps reach the goal", atoms)
+                                f"unmet goal {_plural(facts, 'fact', 'facts')}", atoms, cost)
+    return ValidationResult(True, None, f"plan valid: {len(steps)} steps (cost {cost:g}) reach "
+                                        f"the goal", atoms, cost)
+
+
+def _deriver(task: Task):
+    """Atom set -> the same with its derived facts recomputed (by the task's ground rules,
+    which cover every reachable state)."""
+    if not task.axioms:
+        return lambda atoms: atoms
+    derived = {a[0] for a, _, _ in task.axioms}
+
+    def derive(atoms: frozenset[Atom]) -> frozenset[Atom]:
+        base = {a for a in atoms if a[0] not in derived}
+        state = task.derive(task.state_from_atoms(a for a in base if a not in task.static_atoms
+                                                  and task.fact_index(a) is not None))
+        return frozenset(base | task.atoms(state))
+
+    return derive

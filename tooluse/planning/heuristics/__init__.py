@@ -7,11 +7,13 @@ from .blind import BlindHeuristic
 from .hadd import HAddHeuristic
 from .hff import HFFHeuristic
 from .hmax import HMaxHeuristic
+from .landmarks import LamaHeuristic, LandmarkCountHeuristic
+from .lmcut import LMCutHeuristic
 from .relaxed import RelaxedTask, reachable_facts
 
 __all__ = [
-    "HEURISTICS", "Heuristic", "HeuristicFactory", "PreferredHeuristic", "supports_preferred",
-    "BlindHeuristic", "HMaxHeuristic", "HAddHeuristic", "HFFHeuristic", "RelaxedTask",
+    "HEURISTICS", "ADMISSIBLE", "Heuristic", "HeuristicFactory", "PreferredHeuristic", "supports_preferred",
+    "BlindHeuristic", "HMaxHeuristic", "LMCutHeuristic", "LandmarkCountHeuristic", "LamaHeuristic", "HAddHeuristic", "HFFHeuristic", "RelaxedTask",
     "reachable_facts",
 ]
 
@@ -21,4 +23,10 @@ HEURISTICS: dict[str, HeuristicFactory] = {
     "hmax": HMaxHeuristic,
     "hadd": HAddHeuristic,
     "hff": HFFHeuristic,
+    "lmcut": LMCutHeuristic,
+    "lmcount": LandmarkCountHeuristic,
+    "lama": LamaHeuristic,
 }
+
+#: Heuristics that never overestimate: with ``astar`` they give cost-optimal plans.
+ADMISSIBLE: frozenset[str] = frozenset({"blind", "hmax", "lmcut"})

@@ -1,9 +1,16 @@
 """The delete relaxation of a task, compiled to integer lists for fast exploration.
 
-:meth:`RelaxedTask.explore` runs a generalized Dijkstra over facts (as in Fast
-Downward's additive/max heuristics): an operator fires when its last
-precondition is popped, at the sum (``additive=True``) or the max of its
-precondition costs plus its own cost. Negative preconditions are ignored.
+Every operator becomes one *unary-effect group* (its unconditional adds) plus one
+per conditional effect (its precondition and the condition, the effect's adds);
+every derived-predicate rule becomes a zero-cost group (its negative conditions
+ignored). Other negative conditions are
+compiled away: a fact ``f`` tested false somewhere gets a complement fact
+``not-f`` (bit ``n + f``), true in a state where ``f`` is false, added by the
+operators that delete ``f`` (so dead ends such as "the hole is occupied for
+ever" are seen by every relaxed heuristic). :meth:`RelaxedTask.explore` runs a generalized Dijkstra over facts (as
+Fast Downward's additive/max heuristics do): a group fires when its last
+precondition is settled, at the sum (``additive=True``) or the max of its
+precondition costs plus its cost. Integer costs use a bucket queue (no heap).
 """
 
 from __future__ import annotations
@@ -14,13 +21,13 @@ from collections.abc import Sequence
 
 from ..task import State, Task, bits
 
-__all__ = ["RelaxedTask", "Exploration", "reachable_facts"]
+__all__ = ["RelaxedTask", "Exploration", "reachable_facts", "INF"]
 
 INF = math.inf
 
 
 class Exploration:
-    """Fact costs and best supporters of one exploration (``-1``: none or in the state)."""
+    """Fact costs and best supporters (relaxed group indices; ``-1``: none or in the state)."""
 
     __slots__ = ("cost", "supporter")
 
@@ -29,36 +36,160 @@ class Exploration:
 
 
 class RelaxedTask:
-    """Operators as index lists; ``pre_of[f]`` lists operators with precondition ``f``."""
+    """Relaxed groups as index lists; ``pre_of[f]`` lists the groups with precondition ``f``;
+    ``owner[g]`` is the operator index of group ``g`` (``-1`` for an axiom)."""
 
     def __init__(self, task: Task) -> None:
         self.task = task
-        self.n_facts = len(task.facts)
-        ops = task.operators
-        self.pre: list[tuple[int, ...]] = [tuple(bits(op.pre_mask)) for op in ops]
-        self.add: list[tuple[int, ...]] = [tuple(bits(op.add_mask)) for op in ops]
-        self.op_cost: list[int] = [op.cost for op in ops]
-        self.n_pre: list[int] = [len(p) for p in self.pre]
-        self.pre_of: list[list[int]] = [[] for _ in range(self.n_facts)]
-        for o, pre in enumerate(self.pre):
-            for f in pre:
+        base = len(task.facts)
+        negmask = task._neg_goal_mask
+        for op in task.operators:
+            negmask |= op.neg_mask
+            for _c, cneg, _a, _d in op.cond_masks:
+                negmask |= cneg
+        negmask &= ~task.derived_mask
+        #: Base facts with a complement fact at bit ``n_base + f``.
+        self.negmask = negmask
+        self.n_base = base
+        self.n_facts = n = 2 * base if negmask else base
+        full = (1 << base) - 1
+
+        def pos(mask: int, neg: int) -> int:
+            return mask | ((neg & negmask) << base)
+
+        pre: list[tuple[int, ...]] = []
+        add: list[tuple[int, ...]] = []
+        cost: list[float] = []
+        owner: list[int] = []
+        pre_mask: list[int] = []
+        for op in task.operators:
+            op_pre = pos(op.pre_mask, op.neg_mask)
+            op_add = pos(op.add_mask, ~op.keep_mask & full)
+            if op_add or not op.cond_masks:
+                pre.append(tuple(bits(op_pre)))
+                add.append(tuple(bits(op_add)))
+                cost.append(op.cost)
+                owner.append(op.index)
+                pre_mask.append(op_pre)
+            for cpre, cneg, cadd, cdel in op.cond_masks:
+                c_add = pos(cadd, cdel)
+                if c_add:
+                    m = op_pre | pos(cpre, cneg)
+                    pre.append(tuple(bits(m)))
+                    add.append(tuple(bits(c_add)))
+                    cost.append(op.cost)
+                    owner.append(op.index)
+                    pre_mask.append(m)
+        for layer in task.axiom_layers:
+            for head, body, _neg in layer:
+                pre.append(tuple(bits(body)))
+                add.append((head.bit_length() - 1,))
+                cost.append(0)
+                owner.append(-1)
+                pre_mask.append(body)
+        self.pre, self.add, self.op_cost, self.owner, self.pre_mask = pre, add, cost, owner, pre_mask
+        self.n_pre: list[int] = [len(p) for p in pre]
+        self.pre_of: list[list[int]] = [[] for _ in range(n)]
+        for o, p in enumerate(pre):
+            for f in p:
                 self.pre_of[f].append(o)
-        self.no_pre: list[int] = [o for o, n in enumerate(self.n_pre) if n == 0]
-        self.goal: tuple[int, ...] = tuple(bits(task.goal_mask))
-        is_goal = bytearray(self.n_facts)
+        self.no_pre: list[int] = [o for o, k in enumerate(self.n_pre) if k == 0]
+        self.goal_mask = pos(task.goal_mask, task._neg_goal_mask)
+        self.goal: tuple[int, ...] = tuple(bits(self.goal_mask))
+        is_goal = bytearray(n)
         for g in self.goal:
             is_goal[g] = 1
         self.is_goal = bytes(is_goal)
+        self.integer_costs = all(isinstance(c, int) or float(c).is_integer() for c in cost)
+        if self.integer_costs:
+            self.op_cost = [int(c) for c in cost]
+
+    def extend(self, state: int) -> int:
+        """``state`` with its complement facts set."""
+        negmask = self.negmask
+        return state | ((~state & negmask) << self.n_base) if negmask else state
 
     def explore(self, state: State, additive: bool, goals: Sequence[int] | None = None
                 ) -> Exploration:
-        """Costs of reaching facts from ``state``; stops once every goal fact is settled
-        (``goals=()`` explores everything)."""
+        """Costs of reaching facts from ``state`` (a task state; complement facts are
+        added here); stops once every goal fact is settled (``goals=()`` explores
+        everything)."""
+        state = self.extend(state)
+        if goals is None:
+            is_goal, remaining = self.is_goal, len(self.goal)
+        else:
+            marks = bytearray(self.n_facts)
+            for g in goals:
+                marks[g] = 1
+            is_goal, remaining = bytes(marks), len(set(goals))
+        if remaining == 0 and goals is None:
+            return Exploration([0 if state >> f & 1 else INF for f in range(self.n_facts)],
+                               [-1] * self.n_facts)
+        if remaining == 0:
+            remaining = -1  # explore everything
+        if self.integer_costs:
+            return self._buckets(state, additive, is_goal, remaining)
+        return self._heap(state, additive, is_goal, remaining)
+
+    def _buckets(self, state: int, additive: bool, is_goal: bytes, remaining: int
+                 ) -> Exploration:
         n = self.n_facts
         cost: list[float] = [INF] * n
         supporter = [-1] * n
         unsat = self.n_pre[:]
         acc = [0] * len(unsat)
+        add, op_cost, pre_of = self.add, self.op_cost, self.pre_of
+        first: list[int] = []
+        for f in bits(state):
+            cost[f] = 0
+            first.append(f)
+        buckets: list[list[int]] = [first] + [[] for _ in range(63)]
+        for o in self.no_pre:
+            c = op_cost[o]
+            for a in add[o]:
+                if c < cost[a]:
+                    cost[a] = c
+                    supporter[a] = o
+                    while len(buckets) <= c:
+                        buckets.append([])
+                    buckets[c].append(a)
+        c = 0
+        while c < len(buckets):
+            for f in buckets[c]:
+                if cost[f] != c:
+                    continue
+                if is_goal[f]:
+                    remaining -= 1
+                    if remaining == 0:
+                        return Exploration(cost, supporter)
+                for o in pre_of[f]:
+                    if additive:
+                        acc[o] += c
+                    elif c > acc[o]:
+                        acc[o] = c
+                    u = unsat[o] - 1
+                    unsat[o] = u
+                    if not u:
+                        nc = acc[o] + op_cost[o]
+                        for a in add[o]:
+                            if nc < cost[a]:
+                                cost[a] = nc
+                                supporter[a] = o
+                                try:
+                                    buckets[nc].append(a)
+                                except IndexError:
+                                    while len(buckets) <= nc:
+                                        buckets.append([])
+                                    buckets[nc].append(a)
+            c += 1
+        return Exploration(cost, supporter)
+
+    def _heap(self, state: int, additive: bool, is_goal: bytes, remaining: int) -> Exploration:
+        n = self.n_facts
+        cost: list[float] = [INF] * n
+        supporter = [-1] * n
+        unsat = self.n_pre[:]
+        acc = [0.0] * len(unsat)
         heap: list[tuple[float, int]] = []
         for f in bits(state):
             cost[f] = 0
@@ -72,20 +203,16 @@ class RelaxedTask:
                     cost[a] = c
                     supporter[a] = o
                     push(heap, (c, a))
-        if goals is None:
-            is_goal, remaining = self.is_goal, len(self.goal)
-        else:
-            marks = bytearray(n)
-            for g in goals:
-                marks[g] = 1
-            is_goal, remaining = bytes(marks), len(set(goals))
-        explore_all = remaining == 0 and goals is not None
-        while heap and (remaining or explore_all):
+        settled = bytearray(n)
+        while heap:
             c, f = pop(heap)
-            if c > cost[f]:
+            if c > cost[f] or settled[f]:
                 continue
+            settled[f] = 1
             if is_goal[f]:
                 remaining -= 1
+                if remaining == 0:
+                    break
             for o in pre_of[f]:
                 if additive:
                     acc[o] += c
@@ -106,4 +233,4 @@ def reachable_facts(task: Task, state: State | None = None) -> frozenset[int]:
     """Indices of the facts reachable from ``state`` (default: init) ignoring deletes."""
     relaxed = RelaxedTask(task)
     result = relaxed.explore(task.init if state is None else state, additive=False, goals=())
-    return frozenset(i for i, c in enumerate(result.cost) if c < INF)
+    return frozenset(i for i, c in enumerate(result.cost[:relaxed.n_base]) if c < INF)

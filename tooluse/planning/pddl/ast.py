@@ -8,18 +8,20 @@ Positions (:class:`Loc`) are kept for error messages and never compared.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from ..values import field, frozen
 from functools import cached_property
 from typing import Union
 
 __all__ = [
     "Atom", "format_atom", "Loc", "NOWHERE", "TypedName", "Predicate", "AtomFormula", "Not",
-    "And", "Formula", "TRUE", "Action", "Domain", "Problem", "ROOT_TYPE", "EQUALITY",
+    "And", "Or", "Exists", "Forall", "When", "Increase", "Axiom", "Formula", "TRUE", "Action",
+    "Domain", "Problem", "ROOT_TYPE", "EQUALITY", "TOTAL_COST",
 ]
 
 Atom = tuple[str, ...]
 ROOT_TYPE = "object"
 EQUALITY = "="
+TOTAL_COST = "total-cost"
 
 
 def format_atom(atom: Atom) -> str:
@@ -27,7 +29,7 @@ def format_atom(atom: Atom) -> str:
     return "(" + " ".join(atom) + ")"
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Loc:
     """Where a node starts in its source."""
 
@@ -42,7 +44,7 @@ class Loc:
 NOWHERE = Loc("<generated>", 0, 0)
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class TypedName:
     """A typed parameter or object: ``?s - screw``; ``types`` has several names for ``either``."""
 
@@ -61,7 +63,7 @@ class TypedName:
         return f"{self.name} - {self.type_text}"
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Predicate:
     """A predicate declaration ``(at ?m - movable ?p - place)``."""
 
@@ -79,7 +81,7 @@ class Predicate:
         return f"({inner})"
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class AtomFormula:
     """``(pred arg ...)``; an argument is a variable (``?x``) or an object/constant name."""
 
@@ -91,7 +93,7 @@ class AtomFormula:
         return format_atom((self.predicate, *self.args))
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Not:
     """``(not arg)``."""
 
@@ -102,7 +104,7 @@ class Not:
         return f"(not {self.arg.to_pddl()})"
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class And:
     """``(and part ...)``; ``And(())`` is the empty (true) formula."""
 
@@ -113,11 +115,84 @@ class And:
         return "(and" + "".join(" " + p.to_pddl() for p in self.parts) + ")"
 
 
-Formula = Union[AtomFormula, Not, And]
+@frozen
+class Or:
+    """``(or part ...)`` (``(imply a b)`` is read as ``(or (not a) b)``)."""
+
+    parts: tuple["Formula", ...]
+    loc: Loc = field(default=NOWHERE, compare=False)
+
+    def to_pddl(self) -> str:
+        return "(or" + "".join(" " + p.to_pddl() for p in self.parts) + ")"
+
+
+@frozen
+class Exists:
+    """``(exists (?v - t ...) body)``."""
+
+    params: tuple[TypedName, ...]
+    body: "Formula"
+    loc: Loc = field(default=NOWHERE, compare=False)
+
+    def to_pddl(self) -> str:
+        return (f"(exists ({' '.join(p.to_pddl() for p in self.params)}) "
+                f"{self.body.to_pddl()})")
+
+
+@frozen
+class Forall:
+    """``(forall (?v - t ...) body)``: a universal precondition or a universal effect."""
+
+    params: tuple[TypedName, ...]
+    body: "Formula"
+    loc: Loc = field(default=NOWHERE, compare=False)
+
+    def to_pddl(self) -> str:
+        return (f"(forall ({' '.join(p.to_pddl() for p in self.params)}) "
+                f"{self.body.to_pddl()})")
+
+
+@frozen
+class When:
+    """A conditional effect ``(when condition effect)``."""
+
+    condition: "Formula"
+    effect: "Formula"
+    loc: Loc = field(default=NOWHERE, compare=False)
+
+    def to_pddl(self) -> str:
+        return f"(when {self.condition.to_pddl()} {self.effect.to_pddl()})"
+
+
+@frozen
+class Increase:
+    """``(increase (total-cost) value)``: ``value`` is a number or a function term
+    ``(name arg ...)`` (a tuple) looked up in the problem's numeric :init."""
+
+    value: float | tuple[str, ...]
+    loc: Loc = field(default=NOWHERE, compare=False)
+
+    def to_pddl(self) -> str:
+        v = self.value
+        text = format_atom(v) if isinstance(v, tuple) else f"{v:g}"
+        return f"(increase (total-cost) {text})"
+
+
+Formula = Union[AtomFormula, Not, And, Or, Exists, Forall, When, Increase]
 TRUE = And(())
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
+class Axiom:
+    """A derived predicate rule ``(:derived (head ?x ...) body)``."""
+
+    predicate: str
+    params: tuple[TypedName, ...]
+    body: Formula
+    loc: Loc = field(default=NOWHERE, compare=False)
+
+
+@frozen
 class Action:
     """An action schema. ``effect`` uses the formula nodes (a conjunction of literals)."""
 
@@ -131,7 +206,7 @@ class Action:
         return "(" + " ".join([self.name] + [p.to_pddl() for p in self.params]) + ")"
 
 
-@dataclass(frozen=True, eq=False)
+@frozen(eq=False)
 class Domain:
     """A parsed domain. ``types`` maps every type to its parent (``object`` maps to ``None``)."""
 
@@ -142,6 +217,13 @@ class Domain:
     predicates: Mapping[str, Predicate]
     actions: tuple[Action, ...]
     filename: str = "<string>"
+    #: Declared functions (``total-cost`` and static cost functions), name -> Predicate.
+    functions: Mapping[str, Predicate] = field(default_factory=dict)
+    axioms: tuple[Axiom, ...] = ()
+
+    @cached_property
+    def derived_predicates(self) -> frozenset[str]:
+        return frozenset(a.predicate for a in self.axioms)
 
     @cached_property
     def _ancestors(self) -> dict[str, tuple[str, ...]]:
@@ -173,7 +255,7 @@ class Domain:
         return any(self.is_subtype(x, y) or self.is_subtype(y, x) for x in a for y in b)
 
 
-@dataclass(frozen=True, eq=False)
+@frozen(eq=False)
 class Problem:
     """A parsed (or built) problem. ``objects`` holds the problem's own objects only."""
 
@@ -184,6 +266,11 @@ class Problem:
     goal: Formula
     requirements: tuple[str, ...] = ()
     filename: str = "<string>"
+    #: ``(= (f a b) 3)`` facts of :init, ``("f", "a", "b") -> 3``.
+    numeric_init: Mapping[tuple[str, ...], float] = field(default_factory=dict)
+    #: Whether the problem says ``(:metric minimize (total-cost))``: only then do
+    #: action costs count (as in Fast Downward); otherwise every action costs 1.
+    metric: bool = False
 
     def all_objects(self, domain: Domain) -> dict[str, str]:
         """Domain constants and problem objects, name -> type."""

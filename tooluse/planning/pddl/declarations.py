@@ -14,9 +14,13 @@ from .lexer import Token
 from .sexpr import SECTION_KEYWORDS, SExpr, SList
 
 __all__ = ["SUPPORTED_REQUIREMENTS", "err", "sem", "name_token", "typed_list", "check_types",
-           "requirements", "types", "objects", "predicates"]
+           "requirements", "types", "objects", "predicates", "functions"]
 
-SUPPORTED_REQUIREMENTS = (":strips", ":typing", ":negative-preconditions", ":equality")
+SUPPORTED_REQUIREMENTS = (
+    ":strips", ":typing", ":negative-preconditions", ":equality", ":disjunctive-preconditions",
+    ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions",
+    ":conditional-effects", ":adl", ":derived-predicates", ":action-costs",
+)
 
 
 def err(file: str, node: SExpr, message: str) -> PDDLSyntaxError:
@@ -151,3 +155,33 @@ def predicates(file: str, section: SList, domain: Domain) -> dict[str, Predicate
         params = tuple(TypedName(t.text, types, Loc(file, t.line, t.column)) for t, types, _ in entries)
         preds[name] = Predicate(name, params, Loc(file, item.line, item.column))
     return preds
+
+
+def functions(file: str, section: SList, domain: Domain) -> dict[str, Predicate]:
+    """``(:functions (total-cost) - number (road-length ?a ?b - place) - number)``: only
+    costs (numbers) are supported; ``- number`` after a function is optional."""
+    funcs: dict[str, Predicate] = {}
+    items = section.items[1:]
+    i = 0
+    while i < len(items):
+        item = items[i]
+        if isinstance(item, Token):
+            raise err(file, item, f"expected '(' and a function name in :functions but found "
+                                   f"{item.describe()}")
+        if item.head is None:
+            raise err(file, item, "expected a function name after '(' in :functions")
+        name = item.head
+        entries = typed_list(file, item.items[1:], True, f"function '{name}'")
+        check_types(file, domain, entries, f"function '{name}'")
+        params = tuple(TypedName(t.text, types, Loc(file, t.line, t.column)) for t, types, _ in entries)
+        funcs[name] = Predicate(name, params, Loc(file, item.line, item.column))
+        i += 1
+        if i < len(items) and isinstance(items[i], Token) and items[i].text == "-":
+            if i + 1 >= len(items) or not isinstance(items[i + 1], Token):
+                raise err(file, items[i], "expected 'number' after '-' in :functions")
+            if items[i + 1].text != "number":
+                raise sem(file, items[i + 1], f"function type '{items[i + 1].text}' needs the "
+                                               f"requirement :object-fluents, which is not "
+                                               f"supported (use 'number')")
+            i += 2
+    return funcs

@@ -12,26 +12,26 @@ Constructs of a requirement we do not support raise a
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from ..values import frozen
 from typing import Literal
 
 from tooluse.errors import PDDLSemanticError, PDDLSyntaxError, format_choices
 
 from ..exceptions import UnknownPDDLName
-from .ast import EQUALITY, And, AtomFormula, Domain, Formula, Loc, Not, Predicate, TRUE
+from .ast import (EQUALITY, TOTAL_COST, TRUE, And, AtomFormula, Domain, Exists, Forall, Formula,
+                  Increase, Loc, Not, Or, Predicate, TypedName, When)
+from .declarations import typed_list
 from .lexer import Token
 from .sexpr import SExpr, SList
 
 __all__ = ["Scope", "parse_formula", "parse_effect", "parse_atom", "UNSUPPORTED_CONNECTIVES"]
 
-#: Connectives we can read the name of but not handle yet -> the requirement they need.
+#: Connectives we can read the name of but do not handle -> the requirement they need
+#: (``or``/``exists``/``imply`` are listed for effects, where they are never allowed).
 UNSUPPORTED_CONNECTIVES: dict[str, str] = {
     "or": ":disjunctive-preconditions",
-    "imply": ":disjunctive-preconditions",
     "exists": ":existential-preconditions",
-    "forall": ":universal-preconditions",
-    "when": ":conditional-effects",
-    "increase": ":action-costs",
+    "imply": ":disjunctive-preconditions",
     "decrease": ":numeric-fluents",
     "assign": ":numeric-fluents",
     "scale-up": ":numeric-fluents",
@@ -46,7 +46,7 @@ UNSUPPORTED_CONNECTIVES: dict[str, str] = {
 Part = Literal["precondition", "effect", "goal", "init"]
 
 
-@dataclass(frozen=True)
+@frozen
 class Scope:
     """What a formula may mention. ``terms`` maps variables and objects to their types."""
 
@@ -136,39 +136,111 @@ def parse_atom(node: SList, scope: Scope) -> AtomFormula:
     return AtomFormula(name, terms, scope.loc(node))
 
 
+def _quantifier_scope(lst: SList, scope: Scope, keyword: str) -> tuple[tuple[TypedName, ...], Scope]:
+    if len(lst.items) != 3:
+        raise scope.fail(lst, f"'{keyword}' takes a variable list and a formula but got "
+                              f"{len(lst.items) - 1} arguments")
+    var_node = _expect_list(scope, lst.items[1], f"the variables of '{keyword}'")
+    entries = typed_list(scope.file, var_node.items, True, f"the variables of '{keyword}'")
+    for token, types, type_node in entries:
+        for t in types:
+            if t not in scope.domain.types:
+                node = type_node if type_node is not None else token
+                raise UnknownPDDLName(scope.file, node.line, node.column, "type", t,
+                                      scope.domain.types, scope.context)
+    params = tuple(TypedName(t.text, types, Loc(scope.file, t.line, t.column))
+                   for t, types, _ in entries)
+    terms = dict(scope.terms)
+    terms.update({p.name: p.types for p in params})
+    return params, Scope(scope.file, scope.domain, terms, scope.context)
+
+
 def parse_formula(node: SExpr, scope: Scope) -> Formula:
-    """A precondition or goal: a conjunction of (possibly negated) atoms and equalities."""
+    """A precondition, goal or axiom body: ``and or not imply exists forall``, atoms, ``=``."""
     lst = _expect_list(scope, node, "a formula")
     if not lst.items:
         return TRUE
     head = lst.head
+    loc = scope.loc(lst)
     if head == "and":
-        return And(tuple(parse_formula(p, scope) for p in lst.items[1:]), scope.loc(lst))
+        return And(tuple(parse_formula(p, scope) for p in lst.items[1:]), loc)
+    if head == "or":
+        return Or(tuple(parse_formula(p, scope) for p in lst.items[1:]), loc)
     if head == "not":
         if len(lst.items) != 2:
             raise scope.fail(lst, f"'not' takes 1 argument but got {len(lst.items) - 1}")
-        inner = _expect_list(scope, lst.items[1], "the formula under 'not'")
-        if inner.head in ("and", "not") or inner.head in UNSUPPORTED_CONNECTIVES:
-            raise scope.fail(inner, "'not' of a compound formula needs the requirement "
-                                    ":disjunctive-preconditions, which is not supported")
-        return Not(parse_atom(inner, scope), scope.loc(lst))
+        return Not(parse_formula(lst.items[1], scope), loc)
+    if head == "imply":
+        if len(lst.items) != 3:
+            raise scope.fail(lst, f"'imply' takes 2 arguments but got {len(lst.items) - 1}")
+        return Or((Not(parse_formula(lst.items[1], scope), loc),
+                   parse_formula(lst.items[2], scope)), loc)
+    if head in ("exists", "forall"):
+        params, inner = _quantifier_scope(lst, scope, head)
+        body = parse_formula(lst.items[2], inner)
+        return (Exists if head == "exists" else Forall)(params, body, loc)
     if head in UNSUPPORTED_CONNECTIVES:
         raise _unsupported(scope, lst, head)
     return parse_atom(lst, scope)
 
 
+def _cost_value(lst: SList, scope: Scope) -> Increase:
+    if len(lst.items) != 3:
+        raise scope.fail(lst, f"'increase' takes 2 arguments but got {len(lst.items) - 1}")
+    target = lst.items[1]
+    if not isinstance(target, SList) or target.head != TOTAL_COST or len(target.items) != 1:
+        raise scope.fail(target, "only '(increase (total-cost) ...)' is supported (other "
+                                 "numeric effects need the requirement :numeric-fluents, which "
+                                 "is not supported)")
+    value = lst.items[2]
+    if isinstance(value, Token):
+        try:
+            number = float(value.text)
+        except ValueError:
+            raise scope.fail(value, f"expected a number or a function term as the cost but "
+                                    f"found '{value.text}'") from None
+        if number < 0:
+            raise scope.fail(value, f"an action cost must not be negative, got {value.text}")
+        return Increase(number, scope.loc(lst))
+    fname = value.head
+    func = scope.domain.functions.get(fname) if fname is not None else None
+    if func is None:
+        raise UnknownPDDLName(scope.file, value.line, value.column, "function", fname or "(",
+                              scope.domain.functions, scope.context)
+    args = value.items[1:]
+    if len(args) != func.arity:
+        raise scope.fail(value, f"function '{fname}' takes {func.arity} arguments but got "
+                                f"{len(args)}")
+    terms = tuple(_check_term(scope, a, i, func) for i, a in enumerate(args))
+    return Increase((fname, *terms), scope.loc(lst))
+
+
 def parse_effect(node: SExpr, scope: Scope) -> Formula:
-    """An effect: a conjunction of atoms (adds) and negated atoms (deletes)."""
+    """An effect: ``and``, atoms (adds), ``not`` atoms (deletes), ``forall``, ``when`` and
+    ``(increase (total-cost) ...)``."""
     lst = _expect_list(scope, node, "an effect")
     if not lst.items:
         return TRUE
     head = lst.head
+    loc = scope.loc(lst)
     if head == "and":
-        return And(tuple(parse_effect(p, scope) for p in lst.items[1:]), scope.loc(lst))
+        return And(tuple(parse_effect(p, scope) for p in lst.items[1:]), loc)
+    if head == "forall":
+        params, inner = _quantifier_scope(lst, scope, head)
+        return Forall(params, parse_effect(lst.items[2], inner), loc)
+    if head == "when":
+        if len(lst.items) != 3:
+            raise scope.fail(lst, f"'when' takes 2 arguments but got {len(lst.items) - 1}")
+        cond = parse_formula(lst.items[1], scope)
+        effect = parse_effect(lst.items[2], scope)
+        if _has_nested_when(effect):
+            raise scope.fail(lst, "a 'when' inside a 'when' is not allowed")
+        return When(cond, effect, loc)
+    if head == "increase":
+        return _cost_value(lst, scope)
     if head in UNSUPPORTED_CONNECTIVES:
-        if head == "forall":
-            raise scope.fail(lst, "'forall' effects need the requirement :conditional-effects, "
-                                  "which is not supported")
+        if head in ("or", "exists", "imply"):
+            raise scope.fail(lst, f"'{head}' cannot be an effect")
         raise _unsupported(scope, lst, head)
     if head == EQUALITY:
         raise scope.fail(lst, "'=' cannot be an effect")
@@ -176,7 +248,20 @@ def parse_effect(node: SExpr, scope: Scope) -> Formula:
         if len(lst.items) != 2:
             raise scope.fail(lst, f"'not' takes 1 argument but got {len(lst.items) - 1}")
         inner = _expect_list(scope, lst.items[1], "the atom under 'not'")
-        if inner.head == EQUALITY or inner.head in ("and", "not"):
+        if inner.head == EQUALITY or inner.head in ("and", "not", "or", "forall", "when"):
             raise scope.fail(inner, "only an atom can be deleted by an effect")
-        return Not(parse_atom(inner, scope), scope.loc(lst))
-    return parse_atom(lst, scope)
+        return Not(parse_atom(inner, scope), loc)
+    atom = parse_atom(lst, scope)
+    if atom.predicate in scope.domain.derived_predicates:
+        raise scope.fail(lst, f"derived predicate '{atom.predicate}' cannot be an effect")
+    return atom
+
+
+def _has_nested_when(effect: Formula) -> bool:
+    if isinstance(effect, When):
+        return True
+    if isinstance(effect, And):
+        return any(_has_nested_when(p) for p in effect.parts)
+    if isinstance(effect, Forall):
+        return _has_nested_when(effect.body)
+    return False

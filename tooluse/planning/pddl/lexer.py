@@ -7,7 +7,6 @@ from ``;`` to the end of the line.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 from typing import Literal
 
 __all__ = ["Token", "TokenKind", "tokenize"]
@@ -17,14 +16,28 @@ TokenKind = Literal["(", ")", "name"]
 _TOKEN = re.compile(r"(?P<ws>[ \t\r\f\v]+)|(?P<nl>\n)|(?P<comment>;[^\n]*)|(?P<paren>[()])|(?P<name>[^\s();]+)")
 
 
-@dataclass(frozen=True, slots=True)
 class Token:
-    """One token: ``kind`` is ``"("``, ``")"`` or ``"name"``; ``text`` is lowercased."""
+    """One token: ``kind`` is ``"("``, ``")"`` or ``"name"``; ``text`` is lowercased.
+    Immutable by convention (a plain slotted class: tokens are made by the thousand)."""
 
+    __slots__ = ("kind", "text", "line", "column")
     kind: TokenKind
     text: str
     line: int
     column: int
+
+    def __init__(self, kind: TokenKind, text: str, line: int, column: int) -> None:
+        self.kind, self.text, self.line, self.column = kind, text, line, column
+
+    def __eq__(self, other: object) -> bool:
+        return (isinstance(other, Token) and (self.kind, self.text, self.line, self.column)
+                == (other.kind, other.text, other.line, other.column))
+
+    def __hash__(self) -> int:
+        return hash((self.kind, self.text, self.line, self.column))
+
+    def __repr__(self) -> str:
+        return f"Token({self.kind!r}, {self.text!r}, {self.line}, {self.column})"
 
     def describe(self) -> str:
         """The token as an error message quotes it."""

@@ -1,34 +1,40 @@
 """PDDL text -> :class:`~.ast.Domain` and :class:`~.ast.Problem`.
 
-Supported now: ``:strips :typing :negative-preconditions :equality`` (types with
-inheritance and ``either``, constants, ``and``/``not``/``=``). Anything else
-raises :class:`~tooluse.errors.PDDLSemanticError` at its position, naming it.
+Supported: every requirement of :data:`SUPPORTED_REQUIREMENTS` (``:adl`` with
+quantifiers, disjunctions and conditional effects, ``:derived-predicates``,
+``:action-costs`` with static cost functions and ``(:metric minimize
+(total-cost))``), types with inheritance and ``either``, constants. Anything else
+raises :class:`~tooluse.errors.PDDLSemanticError` at its position, naming the
+requirement it needs.
 """
 
 from __future__ import annotations
 
 import logging
-from dataclasses import replace
+from ..values import replace
 
 from tooluse.errors import PDDLSyntaxError
 
-from .ast import ROOT_TYPE, TRUE, Action, Atom, AtomFormula, Domain, Loc, Problem, TypedName
+from .ast import (ROOT_TYPE, TOTAL_COST, TRUE, Action, Atom, AtomFormula, Axiom, Domain, Loc,
+                  Problem, TypedName)
 from .declarations import SUPPORTED_REQUIREMENTS, check_types, err, name_token, sem, typed_list
+from .declarations import functions as read_functions
 from .declarations import objects as read_objects
 from .declarations import predicates as read_predicates
 from .declarations import requirements as read_requirements
 from .declarations import types as read_types
 from .formulas import Scope, parse_atom, parse_effect, parse_formula
+from .lexer import Token
 from .sexpr import SECTION_KEYWORDS, SExpr, SList, read_sexprs
+from ..exceptions import UnknownPDDLName
 
 __all__ = ["parse_domain", "parse_problem", "SUPPORTED_REQUIREMENTS"]
 
 _log = logging.getLogger(__name__)
 
 _UNSUPPORTED_SECTIONS = {
-    ":functions": ":numeric-fluents", ":derived": ":derived-predicates",
     ":axiom": ":derived-predicates", ":durative-action": ":durative-actions",
-    ":constraints": ":constraints", ":metric": ":action-costs",
+    ":constraints": ":constraints",
 }
 
 
@@ -70,6 +76,31 @@ def _action(file: str, section: SList, domain: Domain) -> Action:
     return Action(name, params, pre or TRUE, eff or TRUE, Loc(file, section.line, section.column))
 
 
+def _axiom(file: str, section: SList, domain: Domain) -> Axiom:
+    """``(:derived (head ?x - t ...) body)``; the head must be a declared predicate."""
+    if len(section.items) != 3 or not isinstance(section.items[1], SList):
+        raise err(file, section, "expected '(:derived (predicate ?x ...) formula)'")
+    head = section.items[1]
+    name = head.head
+    pred = domain.predicates.get(name) if name is not None else None
+    if pred is None:
+        raise UnknownPDDLName(file, head.line, head.column, "predicate", name or "(",
+                              domain.predicates, "a :derived head")
+    entries = typed_list(file, head.items[1:], True, f"the head of derived predicate '{name}'")
+    check_types(file, domain, entries, f"derived predicate '{name}'")
+    if len(entries) != pred.arity:
+        raise sem(file, head, f"derived predicate '{name}' takes {pred.arity} arguments "
+                              f"{pred.signature()} but its head has {len(entries)}")
+    params = tuple(TypedName(t.text, types if type_node is not None else declared.types,
+                             Loc(file, t.line, t.column))
+                   for (t, types, type_node), declared in zip(entries, pred.params))
+    terms: dict[str, tuple[str, ...]] = {c: (t,) for c, t in domain.constants.items()}
+    terms.update({p.name: p.types for p in params})
+    body = parse_formula(section.items[2], Scope(file, domain, terms,
+                                                   f"derived predicate '{name}'"))
+    return Axiom(name, params, body, Loc(file, section.line, section.column))
+
+
 def _root(file: str, text: str, kind: str) -> tuple[SList, str, list[SList]]:
     exprs = read_sexprs(text, file)
     if not exprs:
@@ -99,20 +130,24 @@ def parse_domain(text: str, filename: str = "<string>") -> Domain:
     """Read a domain; errors name ``filename:line:column``."""
     _, name, sections = _root(filename, text, "domain")
     domain = Domain(name, (), {ROOT_TYPE: None}, {}, {}, (), filename)
-    allowed = (":requirements", ":types", ":constants", ":predicates")
+    allowed = (":requirements", ":types", ":constants", ":predicates", ":functions")
     seen: set[str] = set()
     actions: list[SList] = []
+    derived: list[SList] = []
     for section in sections:
         key = section.head
         if key == ":action":
             actions.append(section)
+            continue
+        if key == ":derived":
+            derived.append(section)
             continue
         if key in _UNSUPPORTED_SECTIONS:
             raise sem(filename, section, f"'{key}' needs the requirement "
                                           f"{_UNSUPPORTED_SECTIONS[key]}, which is not supported")
         if key not in allowed:
             raise sem(filename, section, f"unknown domain section '{key}'; valid choices: "
-                                          f":action, {', '.join(allowed)}")
+                                          f":action, :derived, {', '.join(allowed)}")
         if key in seen:
             raise sem(filename, section, f"section '{key}' appears twice")
         seen.add(key)
@@ -122,8 +157,11 @@ def parse_domain(text: str, filename: str = "<string>") -> Domain:
             domain = replace(domain, types=read_types(filename, section))
         elif key == ":constants":
             domain = replace(domain, constants=read_objects(filename, section, domain, {}, ":constants"))
+        elif key == ":functions":
+            domain = replace(domain, functions=read_functions(filename, section, domain))
         else:
             domain = replace(domain, predicates=read_predicates(filename, section, domain))
+    domain = replace(domain, axioms=tuple(_axiom(filename, d, domain) for d in derived))
     parsed = [_action(filename, a, domain) for a in actions]
     names = [a.name for a in parsed]
     for a, node in zip(parsed, actions):
@@ -143,7 +181,9 @@ def parse_problem(text: str, filename: str, domain: Domain) -> Problem:
     init: set[Atom] = set()
     goal = None
     seen: set[str] = set()
-    allowed = (":domain", ":requirements", ":objects", ":init", ":goal")
+    allowed = (":domain", ":requirements", ":objects", ":init", ":goal", ":metric")
+    numeric: dict[tuple[str, ...], float] = {}
+    metric = False
     for section in sections:
         key = section.head
         if key in _UNSUPPORTED_SECTIONS:
@@ -166,13 +206,19 @@ def parse_problem(text: str, filename: str, domain: Domain) -> Problem:
             reqs = read_requirements(filename, section)
         elif key == ":objects":
             objects = read_objects(filename, section, domain, dict(domain.constants), ":objects")
+        elif key == ":metric":
+            metric = _metric(filename, section)
         else:
             terms = {c: (t,) for c, t in domain.constants.items()}
             terms.update({o: (t,) for o, t in objects.items()})
             if key == ":init":
                 scope = Scope(filename, domain, terms, ":init")
                 for item in section.items[1:]:
-                    init.add(_init_atom(filename, item, scope))
+                    if isinstance(item, SList) and item.head == "=":
+                        fluent, value = _numeric_init(filename, item, scope)
+                        numeric[fluent] = value
+                    else:
+                        init.add(_init_atom(filename, item, scope))
             else:
                 if len(section.items) != 2:
                     raise err(filename, section, "expected exactly one formula in :goal")
@@ -181,7 +227,43 @@ def parse_problem(text: str, filename: str, domain: Domain) -> Problem:
         raise err(filename, root, "the problem has no '(:domain name)'")
     if goal is None:
         raise err(filename, root, "the problem has no ':goal'")
-    return Problem(name, domain_name, objects, frozenset(init), goal, reqs, filename)
+    return Problem(name, domain_name, objects, frozenset(init), goal, reqs, filename, numeric,
+                   metric)
+
+
+def _metric(file: str, section: SList) -> bool:
+    items = section.items[1:]
+    if (len(items) == 2 and isinstance(items[0], Token) and items[0].text == "minimize"
+            and isinstance(items[1], SList) and items[1].head == TOTAL_COST
+            and len(items[1].items) == 1):
+        return True
+    raise sem(file, section, "only '(:metric minimize (total-cost))' is supported (other "
+                              "metrics need the requirement :numeric-fluents, which is not "
+                              "supported)")
+
+
+def _numeric_init(file: str, item: SList, scope: Scope) -> tuple[tuple[str, ...], float]:
+    """``(= (road-length a b) 7)`` or ``(= (total-cost) 0)`` in :init."""
+    if len(item.items) != 3 or not isinstance(item.items[1], SList) \
+            or not isinstance(item.items[2], Token):
+        raise sem(file, item, "expected '(= (function obj ...) number)' in :init")
+    fterm, value = item.items[1], item.items[2]
+    fname = fterm.head
+    if fname != TOTAL_COST and fname not in scope.domain.functions:
+        raise UnknownPDDLName(file, fterm.line, fterm.column, "function", fname or "(",
+                              scope.domain.functions, ":init")
+    args = []
+    for a in fterm.items[1:]:
+        tok = name_token(file, a, "an object")
+        if tok.text not in scope.terms:
+            raise UnknownPDDLName(file, tok.line, tok.column, "object", tok.text,
+                                  scope.terms, ":init")
+        args.append(tok.text)
+    try:
+        number = float(value.text)
+    except ValueError:
+        raise sem(file, value, f"expected a number but found '{value.text}'") from None
+    return (fname, *args), number
 
 
 def _init_atom(file: str, item: SExpr, scope: Scope) -> Atom:

@@ -8,7 +8,6 @@ section may, and reports ``expected ')' but found '(:action'`` there.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Union
 
 from tooluse.errors import PDDLSyntaxError
@@ -27,13 +26,26 @@ SECTION_KEYWORDS = frozenset(
 )
 
 
-@dataclass(frozen=True, slots=True)
 class SList:
     """A parenthesised list; ``line``/``column`` are those of its ``(``."""
 
+    __slots__ = ("items", "line", "column")
     items: tuple["SExpr", ...]
     line: int
     column: int
+
+    def __init__(self, items: tuple["SExpr", ...], line: int, column: int) -> None:
+        self.items, self.line, self.column = items, line, column
+
+    def __eq__(self, other: object) -> bool:
+        return (isinstance(other, SList) and (self.items, self.line, self.column)
+                == (other.items, other.line, other.column))
+
+    def __hash__(self) -> int:
+        return hash((self.items, self.line, self.column))
+
+    def __repr__(self) -> str:
+        return f"SList({self.items!r}, {self.line}, {self.column})"
 
     @property
     def head(self) -> str | None:

@@ -2,16 +2,17 @@
 
 from __future__ import annotations
 
-from .astar import astar_search, weighted_astar_search
+from .astar import astar_search, uniform_cost_search, weighted_astar_search
 from .bfs import breadth_first_search
+from .ehc import enforced_hill_climbing
 from .gbfs import greedy_best_first_search
 from .lazy import lazy_greedy_search
-from .space import Search, SearchOptions, SearchProblem, SearchResult, SearchStats
+from .space import Progress, Search, SearchOptions, SearchProblem, SearchResult, SearchStats
 
 __all__ = [
-    "SEARCHES", "Search", "SearchOptions", "SearchProblem", "SearchResult", "SearchStats",
+    "SEARCHES", "Progress", "Search", "SearchOptions", "SearchProblem", "SearchResult", "SearchStats",
     "astar_search", "weighted_astar_search", "breadth_first_search", "greedy_best_first_search",
-    "lazy_greedy_search", "USES_HEURISTIC",
+    "lazy_greedy_search", "USES_HEURISTIC", "enforced_hill_climbing", "uniform_cost_search",
 ]
 
 #: name -> search function. The CLI's ``--search`` choices.
@@ -21,7 +22,9 @@ SEARCHES: dict[str, Search] = {
     "wastar": weighted_astar_search,
     "gbfs": greedy_best_first_search,
     "lazy-gbfs": lazy_greedy_search,
+    "ehc": enforced_hill_climbing,
+    "ucs": uniform_cost_search,
 }
 
 #: Whether a search uses its heuristic (``bfs`` does not).
-USES_HEURISTIC: dict[str, bool] = {name: name != "bfs" for name in SEARCHES}
+USES_HEURISTIC: dict[str, bool] = {name: name not in ("bfs", "ucs") for name in SEARCHES}

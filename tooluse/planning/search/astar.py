@@ -16,7 +16,7 @@ from tooluse.errors import InputError
 
 from .space import Counters, SearchOptions, SearchProblem, SearchResult, extract_path
 
-__all__ = ["astar_search", "weighted_astar_search"]
+__all__ = ["astar_search", "weighted_astar_search", "uniform_cost_search"]
 
 _log = logging.getLogger(__name__)
 
@@ -25,7 +25,8 @@ def _astar(problem: SearchProblem, heuristic: Callable[[Any], float] | None,
            options: SearchOptions, weight: float) -> SearchResult:
     if not weight >= 1:
         raise InputError(f"A* weight must be >= 1, got {weight!r}")
-    counters = Counters("astar" if weight == 1 else f"wastar(w={weight:g})", options)
+    name = "ucs" if heuristic is None else "astar" if weight == 1 else f"wastar(w={weight:g})"
+    counters = Counters(name, options)
     h = heuristic if heuristic is not None else (lambda _s: 0)
     init = problem.initial_state
     h0 = h(init)
@@ -77,6 +78,12 @@ def astar_search(problem: SearchProblem, heuristic: Callable[[Any], float] | Non
                  options: SearchOptions = SearchOptions()) -> SearchResult:
     """Plain A* (``options.weight`` is ignored); ``heuristic=None`` is uniform-cost search."""
     return _astar(problem, heuristic, options, 1.0)
+
+
+def uniform_cost_search(problem: SearchProblem, heuristic: Callable[[Any], float] | None = None,
+                        options: SearchOptions = SearchOptions()) -> SearchResult:
+    """Uniform-cost search (Dijkstra): cost-optimal, ``heuristic`` is ignored."""
+    return _astar(problem, None, options, 1.0)
 
 
 def weighted_astar_search(problem: SearchProblem, heuristic: Callable[[Any], float] | None,

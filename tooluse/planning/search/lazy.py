@@ -2,7 +2,10 @@
 
 A successor is queued with its parent's h and evaluated only when popped, so a
 state's children are never all evaluated; preferred operators of the parent go
-into a boosted second queue.
+into a boosted second queue. A heuristic offering ``evaluate_all(state) ->
+(values, preferred)`` gets one queue (and one preferred queue) per value, as in
+LAMA; one offering ``notify(parent, state)`` is told each new transition before
+the state is evaluated (path-dependent heuristics such as the landmark count).
 """
 
 from __future__ import annotations
@@ -13,7 +16,7 @@ from collections.abc import Callable
 from typing import Any
 
 from .gbfs import evaluator
-from .open_lists import AlternatingOpenList
+from .open_lists import AlternatingOpenList, TieredOpenList
 from .space import Counters, SearchOptions, SearchProblem, SearchResult, extract_path
 
 __all__ = ["lazy_greedy_search"]
@@ -24,8 +27,11 @@ _log = logging.getLogger(__name__)
 def lazy_greedy_search(problem: SearchProblem, heuristic: Callable[[Any], float] | None,
                        options: SearchOptions = SearchOptions()) -> SearchResult:
     """Lazy GBFS; not optimal, few evaluations."""
+    if heuristic is not None and callable(getattr(heuristic, "evaluate_all", None)):
+        return _lazy_tiered(problem, heuristic, options)
     counters = Counters("lazy-gbfs", options)
     evaluate, use_pref = evaluator(heuristic, options.preferred)
+    notify = getattr(heuristic, "notify", None)
     init = problem.initial_state
     parents: dict[Any, tuple[Any, Any] | None] = {init: None}
     open_list = AlternatingOpenList(use_pref)
@@ -38,6 +44,8 @@ def lazy_greedy_search(problem: SearchProblem, heuristic: Callable[[Any], float]
             if state in parents:
                 continue
             parents[state] = (parent, op)
+            if notify is not None:
+                notify(parent, state)
         if is_goal(state):
             _log.debug("lazy-gbfs: goal after %d expansions", counters.expanded)
             return counters.result(extract_path(parents, state))
@@ -56,4 +64,45 @@ def lazy_greedy_search(problem: SearchProblem, heuristic: Callable[[Any], float]
             if succ in parents:
                 continue
             open_list.push(h, (state, succ_op, succ), succ_op in preferred)
+    return counters.result(None)
+
+
+def _lazy_tiered(problem: SearchProblem, heuristic: Any, options: SearchOptions) -> SearchResult:
+    counters = Counters("lazy-gbfs", options)
+    evaluate_all = heuristic.evaluate_all
+    notify = getattr(heuristic, "notify", None)
+    use_pref = options.preferred
+    init = problem.initial_state
+    parents: dict[Any, tuple[Any, Any] | None] = {init: None}
+    hs0, pref0 = evaluate_all(init)
+    counters.evaluated += 1
+    counters.initial_h = hs0[0]
+    open_list = TieredOpenList(len(hs0), use_pref)
+    open_list.push(hs0, (None, None, init, hs0, pref0))
+    is_goal, successors = problem.is_goal, problem.successors
+    while open_list:
+        _h, (parent, op, state, hs, preferred) = open_list.pop()
+        if parent is not None:
+            if state in parents:
+                continue
+            parents[state] = (parent, op)
+            if notify is not None:
+                notify(parent, state)
+            if is_goal(state):
+                return counters.result(extract_path(parents, state))
+            hs, preferred = evaluate_all(state)
+            counters.evaluated += 1
+        elif is_goal(state):
+            return counters.result(())
+        if math.inf in hs:
+            counters.dead_ends += 1
+            continue
+        open_list.report(hs)
+        counters.tick()
+        for succ_op, succ in successors(state):
+            counters.generated += 1
+            if succ in parents:
+                continue
+            open_list.push(hs, (state, succ_op, succ, None, None),
+                           use_pref and succ_op in preferred)
     return counters.result(None)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import heapq
 from typing import Any
 
-__all__ = ["AlternatingOpenList", "BOOST"]
+__all__ = ["AlternatingOpenList", "TieredOpenList", "BOOST"]
 
 BOOST = 1000
 
@@ -56,6 +56,55 @@ class AlternatingOpenList:
             which = 1
         else:
             which = 0 if priority[0] <= priority[1] else 1
+        priority[which] += 1
+        h, _, payload = heapq.heappop(heaps[which])
+        return h, payload
+
+
+class TieredOpenList:
+    """One heap per evaluator plus one preferred heap per evaluator (LAMA's lazy search):
+    ``push(hs, payload, preferred)`` orders the payload in heap ``i`` by ``hs[i]``; all
+    preferred heaps are boosted whenever some evaluator reaches a new best value."""
+
+    __slots__ = ("_heaps", "_priority", "_counter", "_best", "_n")
+
+    def __init__(self, n_evaluators: int, use_preferred: bool) -> None:
+        self._n = n_evaluators
+        count = n_evaluators * (2 if use_preferred else 1)
+        self._heaps: list[list[tuple[float, int, Any]]] = [[] for _ in range(count)]
+        self._priority = [0] * count
+        self._counter = 0
+        self._best = [float("inf")] * n_evaluators
+
+    def __bool__(self) -> bool:
+        return any(self._heaps)
+
+    def push(self, hs: tuple[float, ...], payload: Any, preferred: bool = False) -> None:
+        self._counter += 1
+        c, heaps, n = self._counter, self._heaps, self._n
+        push = heapq.heappush
+        for i in range(n):
+            push(heaps[i], (hs[i], c, payload))
+        if preferred and len(heaps) > n:
+            for i in range(n):
+                push(heaps[n + i], (hs[i], c, payload))
+
+    def report(self, hs: tuple[float, ...]) -> None:
+        progress = False
+        for i, h in enumerate(hs):
+            if h < self._best[i]:
+                self._best[i] = h
+                progress = True
+        if progress and len(self._heaps) > self._n:
+            for i in range(self._n, len(self._heaps)):
+                self._priority[i] -= BOOST
+
+    def pop(self) -> tuple[float, Any]:
+        heaps, priority = self._heaps, self._priority
+        which = -1
+        for i, heap in enumerate(heaps):
+            if heap and (which < 0 or priority[i] < priority[which]):
+                which = i
         priority[which] += 1
         h, _, payload = heapq.heappop(heaps[which])
         return h, payload

@@ -8,16 +8,18 @@ never depend on hashing.
 
 from __future__ import annotations
 
+import resource
+import sys
 import time
 from collections.abc import Callable, Hashable, Iterable
-from dataclasses import dataclass
+from ..values import frozen
 from typing import Any, Protocol
 
 from tooluse.errors import LimitReached
 
 __all__ = [
     "SearchProblem", "SearchOptions", "SearchStats", "SearchResult", "Counters", "Search",
-    "extract_path",
+    "extract_path", "Progress",
 ]
 
 
@@ -32,17 +34,26 @@ class SearchProblem(Protocol):
     def successors(self, state: Any) -> Iterable[tuple[Any, Any]]: ...
 
 
-@dataclass(frozen=True)
+#: ``progress(expanded, generated)``, called every ``progress_every`` expansions.
+Progress = Callable[[int, int], None]
+
+
+@frozen
 class SearchOptions:
-    """``weight`` for weighted A*; ``time_limit`` in seconds (``None``: no limit);
-    ``preferred`` lets greedy searches use the heuristic's preferred operators."""
+    """``weight`` for weighted A*; ``time_limit`` in seconds and ``memory_limit`` in MiB of
+    peak resident memory (``None``: no limit); ``preferred`` lets greedy searches use the
+    heuristic's preferred operators; ``progress`` is called every ``progress_every``
+    expansions with ``(expanded, generated)``."""
 
     weight: float = 1.0
     time_limit: float | None = None
     preferred: bool = True
+    memory_limit: float | None = None
+    progress: Progress | None = None
+    progress_every: int = 1000
 
 
-@dataclass(frozen=True)
+@frozen
 class SearchStats:
     """What a search did. ``initial_h`` is ``None`` for blind searches."""
 
@@ -55,7 +66,7 @@ class SearchStats:
     initial_h: float | None = None
 
 
-@dataclass(frozen=True)
+@frozen
 class SearchResult:
     """``path`` is the operator sequence, or ``None`` when the space was exhausted."""
 
@@ -67,7 +78,8 @@ class Counters:
     """Mutable counters plus the deadline; ``tick()`` raises :class:`LimitReached`."""
 
     __slots__ = ("expanded", "generated", "evaluated", "reopened", "dead_ends", "initial_h",
-                 "_start", "_deadline", "_name")
+                 "_start", "_deadline", "_name", "_memory_kb", "_progress", "_every",
+                 "_next_check")
 
     def __init__(self, name: str, options: SearchOptions) -> None:
         self.expanded = self.generated = self.evaluated = self.reopened = self.dead_ends = 0
@@ -76,15 +88,40 @@ class Counters:
         self._start = time.perf_counter()
         limit = options.time_limit
         self._deadline = None if limit is None else self._start + limit
+        self._memory_kb = None if options.memory_limit is None else options.memory_limit * 1024
+        self._progress = options.progress
+        self._every = max(1, int(options.progress_every))
+        checks = [256] if (self._deadline is not None or self._memory_kb is not None) else []
+        if self._progress is not None:
+            checks.append(self._every)
+        self._next_check = min(checks) if checks else sys.maxsize
 
     def tick(self) -> None:
-        """Count one expansion; every 256, check the time limit."""
+        """Count one expansion; now and then check the limits and report progress."""
         self.expanded += 1
-        if self._deadline is not None and not self.expanded & 255:
-            if time.perf_counter() > self._deadline:
+        if self.expanded >= self._next_check:
+            self._check()
+
+    def _check(self) -> None:
+        n = self.expanded
+        if self._progress is not None and n % self._every == 0:
+            self._progress(n, self.generated)
+        if self._deadline is not None and time.perf_counter() > self._deadline:
+            raise LimitReached(
+                f"{self._name}: time limit of {self._deadline - self._start:.3g} s reached "
+                f"after {self.expanded} expansions and {self.generated} generated states")
+        if self._memory_kb is not None:
+            peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+            if peak > self._memory_kb:
                 raise LimitReached(
-                    f"{self._name}: time limit of {self._deadline - self._start:.3g} s reached "
-                    f"after {self.expanded} expansions and {self.generated} generated states")
+                    f"{self._name}: memory limit of {self._memory_kb / 1024:.0f} MiB reached "
+                    f"after {self.expanded} expansions (peak {peak / 1024:.0f} MiB)")
+        nxt = []
+        if self._deadline is not None or self._memory_kb is not None:
+            nxt.append(n + 256)
+        if self._progress is not None:
+            nxt.append(n - n % self._every + self._every)
+        self._next_check = min(nxt) if nxt else sys.maxsize
 
     def result(self, path: tuple[Any, ...] | None) -> SearchResult:
         stats = SearchStats(self.expanded, self.generated, self.evaluated, self.reopened,

@@ -1,0 +1,6 @@
+(define (problem move-two)
+  (:domain briefcase)
+  (:objects home park - location dict - book hammer - tool)
+  (:init (at-case home) (at dict home) (at hammer home) (open))
+  (:goal (and (at dict office) (at hammer office) (not (in dict)) (not (in hammer))
+              (forall (?p - portable) (not (in ?p))))))

@@ -1,0 +1,5 @@
+(define (problem chain)
+  (:domain network)
+  (:objects n1 n2 n3 n4 - node)
+  (:init (source n1) (link n1 n2) (link n2 n3) (link n3 n4) (broken n2) (broken n4))
+  (:goal (and (on n3) (or (on n4) (isolated n4)))))

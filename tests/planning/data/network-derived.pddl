@@ -1,0 +1,22 @@
+; :derived-predicates: recursive reachability, negation of a derived predicate (stratified)
+(define (domain network)
+  (:requirements :typing :derived-predicates :negative-preconditions)
+  (:types node)
+  (:predicates (link ?a ?b - node) (source ?n - node) (powered ?n - node)
+               (broken ?n - node) (isolated ?n - node) (on ?n - node))
+  (:derived (powered ?n - node)
+    (and (not (broken ?n))
+         (or (source ?n) (exists (?m - node) (and (link ?m ?n) (powered ?m))))))
+  (:derived (isolated ?n - node) (not (powered ?n)))
+  (:action repair
+    :parameters (?n - node)
+    :precondition (broken ?n)
+    :effect (not (broken ?n)))
+  (:action switch-on
+    :parameters (?n - node)
+    :precondition (and (powered ?n) (not (on ?n)))
+    :effect (on ?n))
+  (:action cut
+    :parameters (?n - node)
+    :precondition (and (not (broken ?n)) (isolated ?n))
+    :effect (broken ?n)))

@@ -1,0 +1,8 @@
+(define (problem detour)
+  (:domain roads)
+  (:objects a b c d e - city)
+  (:init (at a) (road a b) (road b c) (road c e) (road a d) (road d e)
+         (= (length a b) 2) (= (length b c) 2) (= (length c e) 2)
+         (= (length a d) 9) (= (length d e) 9) (= (total-cost) 0))
+  (:goal (at e))
+  (:metric minimize (total-cost)))

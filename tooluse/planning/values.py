@@ -1,0 +1,124 @@
+"""``@frozen``: immutable value classes without :mod:`dataclasses`.
+
+The planner is started once per task by scripts and benchmarks, so its import
+time counts: :mod:`dataclasses` costs a third of it (it imports :mod:`inspect`
+and compiles code for every class). ``@frozen`` gives the same frozen, typed
+values with generic methods: fields come from the class annotations, in order,
+with defaults or :func:`field` (``default``, ``default_factory``, ``compare``,
+``repr``); ``eq=False`` keeps identity equality. :func:`replace` copies a value
+with some fields changed.
+"""
+
+from __future__ import annotations
+
+__all__ = ["frozen", "field", "replace", "FrozenInstanceError"]
+
+_MISSING = object()
+
+
+class FrozenInstanceError(AttributeError):
+    """Assigning to a field of a frozen value."""
+
+
+class _Field:
+    __slots__ = ("default", "factory", "compare", "repr")
+
+    def __init__(self, default, factory, compare, show) -> None:
+        self.default, self.factory, self.compare, self.repr = default, factory, compare, show
+
+
+def field(*, default=_MISSING, default_factory=None, compare: bool = True,
+          repr: bool = True):  # noqa: A002 - the dataclasses spelling
+    """A field with options, as :func:`dataclasses.field`."""
+    return _Field(default, default_factory, compare, repr)
+
+
+def _setattr(self, name, value):
+    raise FrozenInstanceError(f"cannot assign to field '{name}' of a frozen "
+                              f"{type(self).__name__}")
+
+
+def frozen(cls=None, *, eq: bool = True):
+    """Make ``cls`` a frozen value class (see the module docstring)."""
+
+    def wrap(cls):
+        names = tuple(cls.__dict__.get("__annotations__", {}))
+        defaults: dict[str, tuple[bool, object]] = {}
+        compare, shown = [], []
+        for n in names:
+            v = cls.__dict__.get(n, _MISSING)
+            if isinstance(v, _Field):
+                if v.default is not _MISSING:
+                    defaults[n] = (False, v.default)
+                elif v.factory is not None:
+                    defaults[n] = (True, v.factory)
+                if v.compare:
+                    compare.append(n)
+                if v.repr:
+                    shown.append(n)
+                delattr(cls, n)
+            else:
+                if v is not _MISSING:
+                    defaults[n] = (False, v)
+                compare.append(n)
+                shown.append(n)
+        count = len(names)
+
+        def __init__(self, *args, **kwargs):
+            if len(args) > count:
+                raise TypeError(f"{cls.__name__}() takes {count} arguments but "
+                                f"{len(args)} were given")
+            d = self.__dict__
+            for i, n in enumerate(names):
+                if i < len(args):
+                    d[n] = args[i]
+                elif n in kwargs:
+                    d[n] = kwargs.pop(n)
+                else:
+                    spec = defaults.get(n)
+                    if spec is None:
+                        raise TypeError(f"{cls.__name__}() missing argument '{n}'")
+                    d[n] = spec[1]() if spec[0] else spec[1]
+            if kwargs:
+                raise TypeError(f"{cls.__name__}() got unexpected arguments "
+                                f"{', '.join(sorted(kwargs))}")
+
+        def __repr__(self):
+            inner = ", ".join(f"{n}={self.__dict__[n]!r}" for n in shown)
+            return f"{cls.__name__}({inner})"
+
+        key_names = tuple(compare)
+
+        def _key(self):
+            d = self.__dict__
+            return tuple(d[n] for n in key_names)
+
+        cls.__init__ = __init__
+        cls.__setattr__ = _setattr
+        cls.__delattr__ = _setattr
+        if "__repr__" not in cls.__dict__:
+            cls.__repr__ = __repr__
+        cls._fields = names
+        if eq:
+            def __eq__(self, other):
+                if other.__class__ is not self.__class__:
+                    return NotImplemented
+                return _key(self) == _key(other)
+
+            def __hash__(self):
+                return hash(_key(self))
+
+            cls.__eq__ = __eq__
+            cls.__hash__ = __hash__
+        return cls
+
+    return wrap if cls is None else wrap(cls)
+
+
+def replace(obj, **changes):
+    """A copy of the frozen value ``obj`` with ``changes`` applied."""
+    d = obj.__dict__
+    values = {n: changes.pop(n) if n in changes else d[n] for n in type(obj)._fields}
+    if changes:
+        raise TypeError(f"{type(obj).__name__} has no fields {', '.join(sorted(changes))}")
+    return type(obj)(**values)
