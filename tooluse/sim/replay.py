@@ -17,7 +17,7 @@ import numpy as np
 
 from tooluse.scene import Scene
 from tooluse.sim.bodies import build_block, build_screw, build_table, build_tool, iso
-from tooluse.sim.robot import DartArm, load_arm
+from tooluse.sim.robot import DartArm, load_scene_arm
 
 __all__ = ["ShapeView", "ReplayWorld"]
 
@@ -61,14 +61,7 @@ class ReplayWorld:
         self.world = dart.simulation.World()
         self.world.setGravity(np.zeros(3))
         spec = scene.robot
-        self.arm: DartArm = load_arm(
-            spec.urdf,
-            spec.pose.matrix(),
-            base_link=spec.base_link,
-            tip_link=spec.tip_link,
-            package_dirs=dict(spec.package_dirs),
-            locked_joints=spec.locked_joints,
-        )
+        self.arm: DartArm = load_scene_arm(spec)
         self.world.addSkeleton(self.arm.skeleton)
         self._keep: list[object] = [self.arm.skeleton]  # dartpy lifetimes: keep skeletons alive
         self.bodies: dict[str, object] = {}

@@ -32,7 +32,7 @@ import numpy as np
 
 from tooluse.errors import InputError, UnknownName
 
-__all__ = ["RobotModelError", "DartArm", "load_arm"]
+__all__ = ["RobotModelError", "DartArm", "load_arm", "load_scene_arm"]
 
 _LOG = logging.getLogger(__name__)
 
@@ -399,3 +399,15 @@ def load_arm(
         raise RobotModelError(f"{path}: DART could not load the robot model: {reason}")
     skeleton.getRootJoint().setTransformFromParentBodyNode(dart.math.Isometry3(T))
     return DartArm(skeleton, base_link, tip_link, locked_joints, source=str(path))
+
+
+def load_scene_arm(spec) -> DartArm:  # type: ignore[no-untyped-def]
+    """The arm a scene's ``[robot]`` section describes (a :class:`~tooluse.scene.RobotSpec`)."""
+    return load_arm(
+        spec.urdf,
+        spec.pose.matrix(),
+        base_link=spec.base_link,
+        tip_link=spec.tip_link,
+        package_dirs=dict(spec.package_dirs),
+        locked_joints=spec.locked_joints,
+    )

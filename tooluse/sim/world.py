@@ -32,7 +32,7 @@ from tooluse.perception import Snapshot
 from tooluse.scene import Scene
 from tooluse.sim.bodies import add_screw_shapes, build_block, build_screw, build_table, build_tool, iso
 from tooluse.sim.collision import CollisionMonitor, Contact
-from tooluse.sim.robot import DartArm, load_arm
+from tooluse.sim.robot import DartArm, load_scene_arm
 
 __all__ = ["SimWorld", "HAND"]
 
@@ -55,14 +55,7 @@ class SimWorld:
         self.world.setGravity(np.array([0.0, 0.0, -GRAVITY if self.physics else 0.0]))
         self.world.setTimeStep(scene.execution.dt / PHYSICS_SUBSTEPS if self.physics else scene.execution.dt)
         spec = scene.robot
-        self.arm: DartArm = load_arm(
-            spec.urdf,
-            spec.pose.matrix(),
-            base_link=spec.base_link,
-            tip_link=spec.tip_link,
-            package_dirs=dict(spec.package_dirs),
-            locked_joints=spec.locked_joints,
-        )
+        self.arm: DartArm = load_scene_arm(spec)
         self.world.addSkeleton(self.arm.skeleton)
         self._keep: list[object] = []  # every skeleton/constraint stays alive (dartpy lifetimes)
         self.bodies: dict[str, object] = {}
