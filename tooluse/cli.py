@@ -122,10 +122,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _read(path: str, what: str) -> str:
+    from tooluse.planning.api import read_text
+
     try:
-        return Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read {what}: {exc.strerror or exc}") from None
+        return read_text(path)
+    except InputError as exc:
+        raise InputError(f"{path}: cannot read {what}: {getattr(exc, 'reason', exc)}") from None
 
 
 def _emit(data: dict[str, Any]) -> None:

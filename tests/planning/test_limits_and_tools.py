@@ -125,3 +125,13 @@ def test_bench_finds_tasks_and_numbers(tmp_path):
     found = [(n, d.name) for n, d, _ in find_tasks([tmp_path], task_numbers("01-10"))]
     assert found == [("a/01", "domain.pddl"), ("a/02", "domain.pddl"), ("b/01", "domain01.pddl")]
     assert task_numbers("11,13") == {"11", "13"}
+
+
+def test_oversized_pddl_file_is_refused(tmp_path, monkeypatch):
+    from tooluse.planning import api
+
+    monkeypatch.setattr(api, "MAX_PDDL_BYTES", 100)
+    big = tmp_path / "big.pddl"
+    big.write_text("(define (domain d)" + " " * 200 + ")")
+    with pytest.raises(api.PDDLFileError, match="limit"):
+        api.read_text(str(big))

@@ -156,11 +156,18 @@ def plan(task: Task, search: str = "gbfs", heuristic: str = "hff",
     return Plan(actions, cost, result.stats, search, heuristic, times)
 
 
+MAX_PDDL_BYTES = 64 * 1024 * 1024  # a PDDL file larger than this is refused before reading
+
+
 def read_text(path: str) -> str:
-    """A file's text; an OSError or bad encoding becomes :class:`PDDLFileError` naming it."""
+    """A file's text; an OSError, bad encoding or a file over ``MAX_PDDL_BYTES``
+    becomes :class:`PDDLFileError` naming it."""
     try:
         with open(path, encoding="utf-8") as handle:
-            return handle.read()
+            text = handle.read(MAX_PDDL_BYTES + 1)
+        if len(text) > MAX_PDDL_BYTES:
+            raise PDDLFileError(path, f"larger than the limit of {MAX_PDDL_BYTES} bytes")
+        return text
     except OSError as exc:
         raise PDDLFileError(path, exc.strerror or str(exc)) from exc
     except UnicodeDecodeError as exc:
