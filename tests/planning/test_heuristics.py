@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from tooluse.planning.values import replace
 
 import pytest
 
-from tooluse.planning import HEURISTICS, Task, plan
+from tooluse.planning import HEURISTICS, Task
 from tooluse.planning.heuristics import HFFHeuristic, HMaxHeuristic, HAddHeuristic, BlindHeuristic
 
 from .conftest import load_task

@@ -13,7 +13,7 @@ import numpy as np
 
 from tooluse.errors import InputError
 
-__all__ = ["GeometryError", "describe_array"]
+__all__ = ["GeometryError", "describe_array", "finite_array"]
 
 
 class GeometryError(InputError):
@@ -31,3 +31,19 @@ def describe_array(value: object, limit: int = 120) -> str:
     if len(text) > limit:
         text = text[: limit - 3] + "..."
     return f"array with shape {arr.shape}: {text}"
+
+
+def finite_array(value: object, shape: tuple[int, ...], kind: str, name: str) -> np.ndarray:
+    """``value`` as a float array of ``shape`` with finite entries, or a GeometryError
+    ("Expected {kind} {name} with shape ..., got ...") echoing what was received."""
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise GeometryError(
+            f"Expected {kind} {name} with shape {shape}, got {describe_array(value)} ({exc})"
+        ) from None
+    if arr.shape != shape:
+        raise GeometryError(f"Expected {kind} {name} with shape {shape}, got {describe_array(arr)}")
+    if not np.all(np.isfinite(arr)):
+        raise GeometryError(f"Expected {kind} {name} with finite entries, got {describe_array(arr)}")
+    return arr

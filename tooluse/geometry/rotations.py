@@ -19,7 +19,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tooluse.geometry.exceptions import GeometryError, describe_array
+from tooluse.geometry.exceptions import GeometryError, describe_array, finite_array
 
 __all__ = [
     "check_rotation",
@@ -49,20 +49,7 @@ def check_rotation(R: ArrayLike, name: str = "R", tolerance: float = 1e-6) -> ND
     when the shape is wrong, an entry is not finite, ``R Rᵀ`` differs from the
     identity by more than ``tolerance`` or ``det R`` is not +1.
     """
-    try:
-        arr = np.asarray(R, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise GeometryError(
-            f"Expected rotation matrix {name} with shape (3, 3), got {describe_array(R)} ({exc})"
-        ) from None
-    if arr.shape != (3, 3):
-        raise GeometryError(
-            f"Expected rotation matrix {name} with shape (3, 3), got {describe_array(arr)}"
-        )
-    if not np.all(np.isfinite(arr)):
-        raise GeometryError(
-            f"Expected rotation matrix {name} with finite entries, got {describe_array(arr)}"
-        )
+    arr = finite_array(R, (3, 3), "rotation matrix", name)
     deviation = float(np.max(np.abs(arr @ arr.T - np.eye(3))))
     if deviation > tolerance:
         raise GeometryError(

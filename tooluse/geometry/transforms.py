@@ -13,7 +13,7 @@ import logging
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tooluse.geometry.exceptions import GeometryError, describe_array
+from tooluse.geometry.exceptions import GeometryError, finite_array
 from tooluse.geometry.rotations import check_rotation, matrix_from_rpy, rpy_from_matrix
 
 __all__ = [
@@ -32,19 +32,7 @@ logger = logging.getLogger(__name__)
 
 def check_vector3(v: ArrayLike, name: str = "p") -> NDArray[np.float64]:
     """Coerce ``v`` to a finite float array of shape (3,), or raise :class:`GeometryError`."""
-    try:
-        arr = np.asarray(v, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise GeometryError(
-            f"Expected vector {name} with shape (3,), got {describe_array(v)} ({exc})"
-        ) from None
-    if arr.shape != (3,):
-        raise GeometryError(f"Expected vector {name} with shape (3,), got {describe_array(arr)}")
-    if not np.all(np.isfinite(arr)):
-        raise GeometryError(
-            f"Expected vector {name} with finite entries, got {describe_array(arr)}"
-        )
-    return arr
+    return finite_array(v, (3,), "vector", name)
 
 
 def check_transform(T: ArrayLike, name: str = "T", tolerance: float = 1e-6) -> NDArray[np.float64]:
@@ -54,20 +42,7 @@ def check_transform(T: ArrayLike, name: str = "T", tolerance: float = 1e-6) -> N
     upper-left block is a rotation (:func:`check_rotation`); raises
     :class:`GeometryError` naming ``name`` and echoing the value.
     """
-    try:
-        arr = np.asarray(T, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise GeometryError(
-            f"Expected transform {name} with shape (4, 4), got {describe_array(T)} ({exc})"
-        ) from None
-    if arr.shape != (4, 4):
-        raise GeometryError(
-            f"Expected transform {name} with shape (4, 4), got {describe_array(arr)}"
-        )
-    if not np.all(np.isfinite(arr)):
-        raise GeometryError(
-            f"Expected transform {name} with finite entries, got {describe_array(arr)}"
-        )
+    arr = finite_array(T, (4, 4), "transform", name)
     if float(np.max(np.abs(arr[3] - (0.0, 0.0, 0.0, 1.0)))) > tolerance:
         raise GeometryError(
             f"Expected transform {name} with bottom row [0, 0, 0, 1], got {arr[3].tolist()}"

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from tooluse.errors import UnknownName
 from tooluse.geometry import make_transform, transform_from_xyz_rpy_deg
 
 __all__ = [
@@ -243,8 +244,6 @@ class Scene:
 
 
 def _by_name(items, name, kind, file):  # type: ignore[no-untyped-def]
-    from tooluse.errors import UnknownName
-
     for item in items:
         if item.name == name:
             return item

@@ -1,20 +1,24 @@
 """Measure the per-step cost of follow_path's own code (model calls excluded).
 
-Run: ``.venv/bin/python -m tests.motion.bench_follow``. The path is first followed
+Run: ``.venv/bin/python tools/bench_follow.py``. The path is first followed
 with the toy arm while recording every forward/jacobian result; it is then
 replayed against a model that returns the recorded arrays (a list lookup), so
-the replay time is the loop's own cost. Not collected by pytest.
+the replay time is the loop's own cost.
 """
 
 from __future__ import annotations
 
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
-from tests.motion.toy_arm import Q_READY, ToyArm
-from tooluse.geometry import rotation_about_axis
-from tooluse.motion import LinePath, ResolvedRateParams, ScrewPath, follow_path
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from tests.motion.toy_arm import Q_READY, ToyArm  # noqa: E402
+from tooluse.geometry import rotation_about_axis  # noqa: E402
+from tooluse.motion import LinePath, ResolvedRateParams, ScrewPath, follow_path  # noqa: E402
 
 
 class Recorder:
