@@ -1,24 +1,42 @@
 """LM-cut (Helmert & Domshlak 2009): an admissible landmark heuristic.
 
-Each round computes h^max under the current (reduced) costs, picks for every
-relaxed operator its precondition choice function (the precondition of largest
-h^max), finds the goal zone (facts that reach the goal through zero-cost
-operators of the justification graph), and cuts the operators leaving the part
-reachable from the state without entering the goal zone. The cut's cheapest
-cost is added to h and subtracted from the cut's operators; stop when the
-goal's h^max is 0. Derived-predicate rules are zero-cost relaxed operators.
-Conditional effects would make the per-effect split inadmissible, so tasks with
-them are refused.
+Each round has h^max under the current (reduced) costs and, for every relaxed
+operator, its precondition choice (``pcf``: a precondition of largest h^max).
+The *goal zone* is the set of facts that reach the goal through zero-cost
+operators of the justification graph (edges ``pcf(o) -> add(o)``); the *cut* is
+the set of operators with an add in the zone whose ``pcf`` is reachable from the
+state without entering the zone. The cut's cheapest cost is added to h and
+subtracted from the cut's operators; stop when the goal's h^max is 0.
+
+Implementation (on the flat lists of :class:`~.lmcut_task.LMCutTask`):
+
+- h^max is explored once per state (:mod:`.lmcut_explore`); after each cut only
+  the facts the cut's operators add get cheaper, and the change is propagated
+  incrementally, as in Fast Downward: an operator keeps its precondition choice
+  unless another precondition is now strictly more expensive.
+- The cut is found from the zone side: the facts *beyond* the zone (reached only
+  through it) are collected by counting, per fact, the justification edges from
+  facts not yet known to be beyond; the cut is then the operators adding a zone
+  fact whose ``pcf`` is not beyond. This touches the zone and what lies behind
+  it, not every reached fact. On a cycle of facts behind the zone the count never
+  reaches zero, so such facts count as reachable: the cut can only grow, any
+  superset of a landmark is a landmark, and the heuristic stays admissible.
+  ``exact=True`` finds the cut by a forward search from the state instead (Fast
+  Downward's cut; slower, sometimes a little more informed).
+- Marks are round stamps in lists kept between calls, so nothing is cleared.
+
+Derived-predicate rules are zero-cost relaxed operators. Conditional effects
+would make the per-effect split inadmissible, so tasks with them are refused.
 """
 
 from __future__ import annotations
 
-import heapq
-
 from tooluse.errors import InputError
 
 from ..task import State, Task, bits
-from .relaxed import INF, RelaxedTask
+from .lmcut_explore import explore_heap, explore_integer, explore_unit
+from .lmcut_task import LMCutTask
+from .relaxed import INF
 
 __all__ = ["LMCutHeuristic"]
 
@@ -26,128 +44,145 @@ __all__ = ["LMCutHeuristic"]
 class LMCutHeuristic:
     """``h(state)``: the LM-cut value (``inf`` on relaxed dead ends). Admissible."""
 
-    def __init__(self, task: Task) -> None:
+    def __init__(self, task: Task, exact: bool = False) -> None:
         if task.has_conditional_effects:
             raise InputError("heuristic 'lmcut' does not support conditional effects; valid "
                              "choices for this task: blind, hmax (admissible), hadd, hff")
-        relaxed = RelaxedTask(task)
-        self._extend = relaxed.extend
-        n = relaxed.n_facts
-        self._true, self._goal = n, n + 1
-        self._pre = [p if p else (n,) for p in relaxed.pre] + [relaxed.goal or (n,)]
-        self._add = list(relaxed.add) + [(n + 1,)]
-        self._cost = list(relaxed.op_cost) + [0]
-        self._n_facts = n + 2
-        self._pre_of: list[list[int]] = [[] for _ in range(n + 2)]
-        for o, pre in enumerate(self._pre):
-            for f in pre:
-                self._pre_of[f].append(o)
-        self._n_pre = [len(p) for p in self._pre]
-        self._integer = all(float(c).is_integer() for c in self._cost)
-        if self._integer:
-            self._cost = [int(c) for c in self._cost]
-        self._adders: list[list[int]] = [[] for _ in range(n + 2)]
-        for o, add in enumerate(self._add):
-            for f in add:
-                self._adders[f].append(o)
-
-    def _hmax_buckets(self, init: list[int], cost: list[int]) -> tuple[list[float], list[int]]:
-        """:meth:`_hmax` with a bucket queue (integer costs)."""
-        hmax: list[float] = [INF] * self._n_facts
-        pcf = [-1] * len(self._pre)
-        unsat = self._n_pre[:]
-        for f in init:
-            hmax[f] = 0
-        buckets: list[list[int]] = [list(init)]
-        pre_of, add = self._pre_of, self._add
-        c = 0
-        while c < len(buckets):
-            for f in buckets[c]:
-                if hmax[f] != c:
-                    continue
-                for o in pre_of[f]:
-                    u = unsat[o] - 1
-                    unsat[o] = u
-                    if not u:
-                        pcf[o] = f
-                        nc = c + cost[o]
-                        for a in add[o]:
-                            if nc < hmax[a]:
-                                hmax[a] = nc
-                                while len(buckets) <= nc:
-                                    buckets.append([])
-                                buckets[nc].append(a)
-            buckets[c] = []
-            c += 1
-        return hmax, pcf
-
-    def _hmax(self, init: list[int], cost: list[float]) -> tuple[list[float], list[int]]:
-        """h^max of every fact and the precondition choice (``-1``: not reached) of every
-        operator."""
-        hmax: list[float] = [INF] * self._n_facts
-        pcf = [-1] * len(self._pre)
-        unsat = [len(p) for p in self._pre]
-        heap = [(0, f) for f in init]
-        for f in init:
-            hmax[f] = 0
-        pre_of, add = self._pre_of, self._add
-        push, pop = heapq.heappush, heapq.heappop
-        while heap:
-            c, f = pop(heap)
-            if c > hmax[f]:
-                continue
-            for o in pre_of[f]:
-                unsat[o] -= 1
-                if unsat[o] == 0:
-                    pcf[o] = f  # the last precondition settled has the largest h^max
-                    nc = c + cost[o]
-                    for a in add[o]:
-                        if nc < hmax[a]:
-                            hmax[a] = nc
-                            push(heap, (nc, a))
-        return hmax, pcf
+        self.graph = g = LMCutTask(task)
+        self._extend = g.relaxed.extend
+        self._explore = (explore_unit if g.unit else explore_integer if g.integer
+                         else explore_heap)
+        self._exact = exact
+        self._stamp = 0
+        self._zone = [0] * g.n_facts
+        self._beyond = [0] * g.n_facts
+        self._dead = [0] * g.n_ops
+        #: Statistics: evaluations and cut rounds (landmarks found) so far.
+        self.evaluations = self.rounds = 0
 
     def __call__(self, state: State) -> float:
-        init = [*bits(self._extend(state)), self._true]
-        cost = self._cost[:]
-        goal, add, adders = self._goal, self._add, self._adders
-        total = 0.0
-        hmax_of = self._hmax_buckets if self._integer else self._hmax
-        while True:
-            hmax, pcf = hmax_of(init, cost)
-            if hmax[goal] == INF:
-                return INF
-            if hmax[goal] == 0:
-                return total
-            zone = {goal}
-            stack = [goal]
-            while stack:
-                f = stack.pop()
-                for o in adders[f]:
+        g = self.graph
+        init = [*bits(self._extend(state)), g.true]
+        hmax, pcf, indeg = self._explore(g, init)
+        self.evaluations += 1
+        goal = g.goal
+        if hmax[goal] == INF:
+            return INF
+        cost = g.cost[:]
+        add, adders, pre_of = g.add, g.adders, g.pre_of
+        zone, beyond, dead = self._zone, self._beyond, self._dead
+        stamp = self._stamp
+        total = 0
+        exact = self._exact
+        while hmax[goal]:
+            stamp += 1
+            # The goal zone, and the operators adding a zone fact ("entering" it).
+            zone[goal] = beyond[goal] = stamp
+            region = [goal]  # the zone, then (without exact) what lies beyond it
+            entering = []
+            count = indeg[:]
+            for z in region:
+                for o in adders[z]:
                     p = pcf[o]
-                    if p >= 0 and cost[o] == 0 and p not in zone:
-                        zone.add(p)
-                        stack.append(p)
-            by_pcf: dict[int, list[int]] = {}
-            for o, p in enumerate(pcf):
-                if p >= 0:
-                    by_pcf.setdefault(p, []).append(o)
-            seen = set(init)
-            stack = list(init)
-            cut: list[int] = []
-            in_cut = set()
-            while stack:
-                f = stack.pop()
-                for o in by_pcf.get(f, ()):
-                    for a in add[o]:
-                        if a in zone:
-                            if o not in in_cut:
-                                in_cut.add(o)
-                                cut.append(o)
-                        elif a not in seen:
-                            seen.add(a)
-                            stack.append(a)
-            m = min(cost[o] for o in cut)
+                    if hmax[p] == INF:
+                        continue  # not fired
+                    if dead[o] != stamp:
+                        dead[o] = stamp
+                        entering.append(o)
+                        for a in add[o]:
+                            count[a] -= 1
+                    if not cost[o] and zone[p] != stamp:
+                        zone[p] = beyond[p] = stamp
+                        region.append(p)
+            if exact:
+                cut = _forward_cut(g, init, pcf, dead, zone, stamp)
+            else:
+                # Beyond the zone: every justification edge into it comes from beyond.
+                for b in region:
+                    for o in pre_of[b]:
+                        if pcf[o] == b and dead[o] != stamp:
+                            for a in add[o]:
+                                if beyond[a] != stamp:
+                                    k = count[a] - 1
+                                    count[a] = k
+                                    if not k and hmax[a]:
+                                        beyond[a] = stamp
+                                        region.append(a)
+                cut = [o for o in entering if beyond[pcf[o]] != stamp]
+            if not cut:  # cannot happen with exact h^max; stopping early stays admissible
+                break
+            m = min([cost[o] for o in cut])
             total += m
             for o in cut:
                 cost[o] -= m
+            _update(g, hmax, pcf, cost, cut)
+            self.rounds += 1
+        self._stamp = stamp
+        return total
+
+
+def _update(g: LMCutTask, hmax: list[float], pcf: list[int], cost: list[float],
+            cut: list[int]) -> None:
+    """Propagate the cheaper costs of the ``cut`` operators through h^max (costs only
+    decrease): facts are settled cheapest first from a dict of buckets keyed by cost."""
+    add, pre, single, multi = g.add, g.pre, g.single_all, g.multi_all
+    changed: dict[float, list[int]] = {}
+    for o in cut:
+        t = hmax[pcf[o]] + cost[o]
+        for a in add[o]:
+            if t < hmax[a]:
+                hmax[a] = t
+                changed.setdefault(t, []).append(a)
+    while changed:
+        c = min(changed)
+        for f in changed.pop(c):
+            if hmax[f] != c:
+                continue
+            for o in single[f]:
+                t = c + cost[o]
+                for a in add[o]:
+                    if t < hmax[a]:
+                        hmax[a] = t
+                        changed.setdefault(t, []).append(a)
+            for o in multi[f]:
+                if pcf[o] != f:
+                    continue
+                best, choice = c, f
+                for p in pre[o]:
+                    hp = hmax[p]
+                    if hp > best:
+                        best, choice = hp, p
+                pcf[o] = choice
+                t = best + cost[o]
+                for a in add[o]:
+                    if t < hmax[a]:
+                        hmax[a] = t
+                        changed.setdefault(t, []).append(a)
+
+
+def _forward_cut(g: LMCutTask, init: list[int], pcf: list[int], dead: list[int],
+                 zone: list[int], stamp: int) -> list[int]:
+    """Fast Downward's cut: the entering operators whose ``pcf`` a forward search from
+    the state reaches through the justification graph without entering the zone."""
+    add, pre_of = g.add, g.pre_of
+    reached = bytearray(g.n_facts)
+    for f in init:
+        reached[f] = 1
+    stack = list(init)
+    cut = []
+    in_cut = set()
+    while stack:
+        f = stack.pop()
+        for o in pre_of[f]:
+            if pcf[o] != f:
+                continue
+            if dead[o] == stamp:
+                if o not in in_cut:
+                    in_cut.add(o)
+                    cut.append(o)
+                continue
+            for a in add[o]:
+                if not reached[a] and zone[a] != stamp:
+                    reached[a] = 1
+                    stack.append(a)
+    return cut

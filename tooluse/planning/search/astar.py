@@ -42,10 +42,15 @@ def _astar(problem: SearchProblem, heuristic: Callable[[Any], float] | None,
     heap: list[tuple[float, float, int, float, Any]] = [(weight * h0, h0, 0, 0, init)]
     is_goal, successors = problem.is_goal, problem.successors
     pop, push = heapq.heappop, heapq.heappush
+    f_level = weight * h0
     while heap:
-        _f, _h, _c, g, state = pop(heap)
+        f, _h, _c, g, state = pop(heap)
         if g > g_of[state]:
             continue
+        if f > f_level:
+            f_level = f
+            _log.debug("%s: f = %s after %d expansions, %d evaluations", name, f,
+                       counters.expanded, counters.evaluated)
         if is_goal(state):
             _log.debug("astar: goal at g=%s after %d expansions", g, counters.expanded)
             return counters.result(extract_path(parents, state))
