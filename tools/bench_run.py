@@ -1,26 +1,49 @@
 #!/usr/bin/env python
 """Execution speed: the screwdriver task on each arm, kinematic and physics mode.
 
-For every (scene, mode) it plans the task, executes the plan's skills and
-reports: simulated seconds, wall seconds of the execution (the skills only:
-no world building, planning, recording or plotting), the real-time factor
-(simulated / wall seconds), the control steps and the median and p95 wall
-time of one control step (controller + world step + contact check, timed
-between consecutive steps), whether the goal holds at the end, and the cost
-of the controller alone (follow_path on the kinematic model, no world step).
+For every (scene, mode) it plans the task and executes the plan's skills with
+the trajectory recorder attached (what ``tooluse run`` does), three ways:
 
-    tools/bench_run.py [--scene FILE ...] [--modes kinematic physics] [--json]
+1. **clean run** (no instrumentation): simulated seconds, wall and CPU seconds
+   of the skills (no world building, planning, saving or plotting), the
+   real-time factor (simulated / wall seconds; and simulated / CPU seconds,
+   steadier on a shared machine), the control steps and the median and p95
+   wall time of one control step (controller + world step + contact check +
+   recorder, timed between consecutive steps);
+2. **breakdown** (a second run with timers around the parts): CPU µs per
+   control step spent in the world step (joints, carried objects, screw
+   joints; physics: DART's dynamics), the contact check, the recorder,
+   motion planning inside the skills (goal selection, dry runs of lines and
+   joint paths on the kinematic copy) and the controller (the rest: the
+   resolved-rate loop, paths, Jacobians). The timers cost about a
+   microsecond each, subtracted;
+3. **tooluse run**: ``python -m tooluse run SCENE`` in a subprocess, as a user
+   runs it; its report.json ``metrics.real_time_factor`` (simulated seconds per
+   wall second of the whole run: world building, planning, execution,
+   recording), and the wall and CPU time of the whole process (with imports,
+   saving the trajectory and plotting the summary; its CPU time gives a
+   load-independent, conservative factor).
 
-``tooluse run`` reports its own ``real_time_factor`` (over the whole run,
-including planning and recording) in report.json.
+Also: the cost of the controller alone (follow_path on the kinematic model,
+no world step), and whether the goal holds at the end.
+
+    tools/bench_run.py [--scene FILE ...] [--modes kinematic physics] [--repeat N]
+                       [--no-cli] [--json]
+
+With ``--repeat N`` every measurement is taken N times and the median reported.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import resource
+import statistics
+import subprocess
 import sys
+import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -28,33 +51,141 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+import tooluse.skills.motions as motions  # noqa: E402
 from tooluse.execution import control_params  # noqa: E402
 from tooluse.execution.executor import plan_scene  # noqa: E402
+from tooluse.execution.recorder import Recorder  # noqa: E402
 from tooluse.perception import perceive  # noqa: E402
 from tooluse.scene import load_scene  # noqa: E402
 from tooluse.sim import SimWorld  # noqa: E402
 from tooluse.skills import SKILLS, SkillContext  # noqa: E402
 
 SCENES = [ROOT / "worlds/screwdriver.toml", ROOT / "worlds/screwdriver_panda.toml"]
+PARTS = ("controller", "world_step", "contact_check", "recorder", "motion_planning")
 
 
-def bench(scene_file: Path, physics: bool) -> dict:  # type: ignore[type-arg]
+def _setup(scene_file: Path, physics: bool):  # type: ignore[no-untyped-def]
     scene = load_scene(scene_file)
     world = SimWorld(scene, physics=physics)
     planned = plan_scene(scene, world=world)
+    return scene, world, planned, Recorder(world)
+
+
+def clean_run(scene_file: Path, physics: bool) -> dict:  # type: ignore[type-arg]
+    """The skills with the recorder, no instrumentation: times, steps, per-step wall times."""
+    scene, world, planned, recorder = _setup(scene_file, physics)
     stamps: list[float] = []
-    ctx = SkillContext(world, scene, control_params(scene), on_step=lambda: stamps.append(time.perf_counter()))
+    record, stamp = recorder.record, stamps.append
+    clock = time.perf_counter
+
+    def on_step() -> None:
+        record()
+        stamp(clock())
+
+    ctx = SkillContext(world, scene, control_params(scene), on_step=on_step)
     t_sim = world.time
-    t0 = time.perf_counter()
+    c0, t0 = time.process_time(), clock()
     for op in planned.plan.actions:
         SKILLS[op.schema](ctx, *op.args)
-    wall = time.perf_counter() - t0
+    wall, cpu = clock() - t0, time.process_time() - c0
     sim = world.time - t_sim
     steps_us = np.diff(np.array(stamps)) * 1e6
     ok = planned.task.is_goal(planned.task.state_from_atoms(perceive(world.snapshot(), scene)))
-    return dict(scene=scene_file.stem, mode="physics" if physics else "kinematic", success=bool(ok),
-                sim_s=sim, wall_s=wall, real_time_factor=sim / wall, control_steps=len(stamps),
+    return dict(success=bool(ok), sim_s=sim, wall_s=wall, cpu_s=cpu, real_time_factor=sim / wall,
+                cpu_real_time_factor=sim / cpu, control_steps=len(stamps),
                 median_step_us=float(np.median(steps_us)), p95_step_us=float(np.percentile(steps_us, 95)))
+
+
+def _timer_cost() -> float:
+    clock = time.process_time
+    n = 20000
+    t0 = clock()
+    for _ in range(n):
+        clock()
+        clock()
+    return (clock() - t0) / n
+
+
+def breakdown_run(scene_file: Path, physics: bool) -> dict:  # type: ignore[type-arg]
+    """CPU µs per control step in each part (timers around the parts; their cost subtracted)."""
+    scene, world, planned, recorder = _setup(scene_file, physics)
+    clock, cost = time.process_time, _timer_cost()
+    spent = dict.fromkeys(("step", "check", "recorder", "planning"), 0.0)
+    depth = [0]  # planning calls nest (a transit's IK inside a dry run): time the outer one
+
+    def timed(fn: Callable, key: str, nested: bool = False) -> Callable:  # type: ignore[type-arg]
+        def wrapper(*args, **kwargs):  # type: ignore[no-untyped-def]
+            if nested:
+                depth[0] += 1
+                if depth[0] > 1:
+                    try:
+                        return fn(*args, **kwargs)
+                    finally:
+                        depth[0] -= 1
+            t0 = clock()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                spent[key] += clock() - t0 - cost
+                if nested:
+                    depth[0] -= 1
+
+        return wrapper
+
+    world.step = timed(world.step, "step")  # type: ignore[method-assign]
+    world.collisions.check = timed(world.collisions.check, "check")  # type: ignore[method-assign]
+    world.path_collision = timed(world.path_collision, "planning", nested=True)  # type: ignore[method-assign]
+    saved = motions.solve_ik, motions.dry_run_line
+    motions.solve_ik = timed(motions.solve_ik, "planning", nested=True)
+    motions.dry_run_line = timed(motions.dry_run_line, "planning", nested=True)
+    steps = [0]
+    record = timed(recorder.record, "recorder")
+
+    def on_step() -> None:
+        record()
+        steps[0] += 1
+
+    ctx = SkillContext(world, scene, control_params(scene), on_step=on_step)
+    try:
+        t0 = clock()
+        for op in planned.plan.actions:
+            SKILLS[op.schema](ctx, *op.args)
+        total = clock() - t0
+    finally:
+        motions.solve_ik, motions.dry_run_line = saved
+    n = max(steps[0], 1)
+    us = {k: v / n * 1e6 for k, v in spent.items()}
+    out = {
+        "world_step": us["step"] - us["check"],
+        "contact_check": us["check"],
+        "recorder": us["recorder"],
+        "motion_planning": us["planning"],
+    }
+    out["controller"] = total / n * 1e6 - sum(out.values())
+    return {k: out[k] for k in PARTS}
+
+
+def cli_run(scene_file: Path, physics: bool) -> dict:  # type: ignore[type-arg]
+    """``python -m tooluse run`` in a subprocess: its report's real-time factor and the process wall time."""
+    with tempfile.TemporaryDirectory(prefix="bench-run-") as tmp:
+        cmd = [sys.executable, "-m", "tooluse", "run", str(scene_file), "--out", tmp]
+        if physics:
+            cmd.append("--physics")
+        t0, c0 = time.perf_counter(), _children_cpu()
+        proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+        process_s, process_cpu_s = time.perf_counter() - t0, _children_cpu() - c0
+        if proc.returncode != 0:
+            raise SystemExit(f"{' '.join(cmd)} failed ({proc.returncode}): {proc.stderr.strip()[-500:]}")
+        report = json.loads((Path(tmp) / "report.json").read_text(encoding="utf-8"))
+    sim = float(report["sim_time_s"])
+    return dict(cli_real_time_factor=float(report["metrics"]["real_time_factor"]),
+                cli_run_wall_s=float(report["wall_time_s"]), cli_process_s=process_s,
+                cli_process_cpu_s=process_cpu_s, cli_process_cpu_real_time_factor=sim / process_cpu_s)
+
+
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
 
 
 def controller_step_us(scene_file: Path, repeats: int = 5) -> float:
@@ -77,25 +208,60 @@ def controller_step_us(scene_file: Path, repeats: int = 5) -> float:
     return float(np.median(per_step))
 
 
+def _median_of(runs: list[dict]) -> dict:  # type: ignore[type-arg]
+    out = dict(runs[0])
+    for key, value in runs[0].items():
+        if isinstance(value, float):
+            out[key] = float(statistics.median(r[key] for r in runs))
+    if "success" in out:
+        out["success"] = all(r["success"] for r in runs)
+    return out
+
+
+def bench(scene_file: Path, physics: bool, repeat: int, cli: bool) -> dict:  # type: ignore[type-arg]
+    row: dict = dict(scene=scene_file.stem, mode="physics" if physics else "kinematic")  # type: ignore[type-arg]
+    row.update(_median_of([clean_run(scene_file, physics) for _ in range(repeat)]))
+    row["breakdown_cpu_us_per_step"] = _median_of([breakdown_run(scene_file, physics) for _ in range(repeat)])
+    if cli:
+        row.update(_median_of([cli_run(scene_file, physics) for _ in range(repeat)]))
+    row["controller_step_us"] = controller_step_us(scene_file)
+    return row
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scene", type=Path, nargs="*", default=SCENES)
     ap.add_argument("--modes", nargs="*", default=["kinematic", "physics"], choices=["kinematic", "physics"])
+    ap.add_argument("--repeat", type=int, default=1, help="measure N times, report the median (default 1)")
+    ap.add_argument("--no-cli", action="store_true", help="skip the `tooluse run` subprocess runs")
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args(argv)
-    rows = [bench(f, mode == "physics") for f in a.scene for mode in a.modes]
-    for r, f in zip(rows, [f for f in a.scene for _ in a.modes]):
-        r["controller_step_us"] = controller_step_us(f)
+    if a.repeat < 1:
+        ap.error(f"--repeat: expected a positive number of runs, got {a.repeat}")
+    rows = [bench(f, mode == "physics", a.repeat, not a.no_cli) for f in a.scene for mode in a.modes]
     if a.json:
         print(json.dumps(rows, indent=1))
         return 0
-    print("| scene | mode | success | sim s | wall s | real-time factor | steps | median step µs "
-          "| p95 step µs | controller alone µs/step |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| scene | mode | success | sim s | wall s | CPU s | real-time factor (wall / CPU) | steps "
+          "| median step µs | p95 step µs | `tooluse run` factor (report / process CPU) "
+          "| controller alone µs/step |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
+        cli = (f"{r['cli_real_time_factor']:.1f}x / {r['cli_process_cpu_real_time_factor']:.1f}x"
+               if "cli_real_time_factor" in r else "-")
         print(f"| {r['scene']} | {r['mode']} | {r['success']} | {r['sim_s']:.1f} | {r['wall_s']:.2f} "
-              f"| {r['real_time_factor']:.1f}x | {r['control_steps']} | {r['median_step_us']:.0f} "
-              f"| {r['p95_step_us']:.0f} | {r['controller_step_us']:.0f} |")
+              f"| {r['cpu_s']:.2f} | {r['real_time_factor']:.1f}x / {r['cpu_real_time_factor']:.1f}x "
+              f"| {r['control_steps']} | {r['median_step_us']:.0f} | {r['p95_step_us']:.0f} | {cli} "
+              f"| {r['controller_step_us']:.0f} |")
+    print()
+    print("CPU µs per control step: " + ", ".join(PARTS))
+    print()
+    print("| scene | mode | " + " | ".join(PARTS) + " | total |")
+    print("|---|---|" + "---|" * (len(PARTS) + 1))
+    for r in rows:
+        b = r["breakdown_cpu_us_per_step"]
+        print(f"| {r['scene']} | {r['mode']} | " + " | ".join(f"{b[k]:.1f}" for k in PARTS)
+              + f" | {sum(b[k] for k in PARTS):.1f} |")
     return 0
 
 

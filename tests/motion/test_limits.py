@@ -18,7 +18,7 @@ from tooluse.motion import (
     range_normalized_weights,
     scale_to_velocity_limits,
 )
-from tooluse.motion.limits import max_feasible_fraction
+from tooluse.motion.limits import max_feasible_fraction, step_within_range
 
 
 def test_joint_limits_validates_and_freezes() -> None:
@@ -126,3 +126,25 @@ def test_check_joint_positions_names_the_joint() -> None:
         check_joint_positions(q, arm.lower, arm.upper, arm.joint_names)
     with pytest.raises(MotionInputError, match="q: expected 7 values, got 6"):
         check_joint_positions(np.zeros(6), arm.lower, arm.upper, arm.joint_names)
+
+
+def test_step_within_range_is_the_numpy_test() -> None:
+    rng = np.random.default_rng(31)
+    lower, upper = -np.linspace(1.0, 2.0, 7), np.linspace(1.5, 2.5, 7)
+    dt = 0.005
+    inside = outside = 0
+    for _ in range(2000):
+        q = rng.uniform(lower, upper)
+        qdot = rng.normal(scale=40.0, size=7)
+        new = q + qdot * dt
+        expected = not (np.count_nonzero(new > upper) or np.count_nonzero(new < lower))
+        assert step_within_range(q, qdot, lower, upper, dt) == expected
+        inside += expected
+        outside += not expected
+    assert inside > 100 and outside > 100
+    # exactly on a bound is inside; a step past it by one ulp is not
+    q = upper.copy()
+    assert step_within_range(q, np.zeros(7), lower, upper, dt)
+    qdot = np.zeros(7)
+    qdot[3] = np.spacing(upper[3]) / dt * 2
+    assert not step_within_range(q, qdot, lower, upper, dt)

@@ -7,6 +7,7 @@ import pytest
 
 from tests.motion.toy_arm import ToyArm
 from tooluse.motion import MotionInputError, damped_pinv, damping_lambda2
+from tooluse.motion.pseudo_inverse import undamped_pinv_solve
 
 
 def well_conditioned_jacobians(n: int = 30, seed: int = 1) -> list[np.ndarray]:
@@ -86,3 +87,62 @@ def test_rejects_bad_input() -> None:
         damped_pinv(J)
     with pytest.raises(MotionInputError, match="sigma_min > 0"):
         damped_pinv(np.ones((6, 7)), sigma_min=0.0)
+
+
+# ------------------------------------------------- the control loop's fast path
+
+
+def with_singular_values(s: np.ndarray, rng: np.random.Generator, n: int = 7) -> np.ndarray:
+    """A random m x n matrix with the singular values ``s`` (descending)."""
+    m = s.size
+    U, _ = np.linalg.qr(rng.normal(size=(m, m)))
+    V, _ = np.linalg.qr(rng.normal(size=(n, n)))
+    return (U * s) @ V[:, :m].T
+
+
+def test_fast_solve_equals_the_pseudo_inverse_on_random_matrices() -> None:
+    rng = np.random.default_rng(11)
+    checked = 0
+    for _ in range(300):
+        J = rng.normal(size=(6, 7)) * rng.uniform(0.2, 2.0)
+        r = rng.normal(size=6)
+        sigma = np.linalg.svd(J, compute_uv=False)
+        x = undamped_pinv_solve(J, r, 0.05)
+        if sigma[-1] <= 0.05:
+            assert x is None
+            continue
+        assert x is not None
+        checked += 1
+        expected = np.linalg.pinv(J) @ r
+        np.testing.assert_allclose(x, expected, rtol=0, atol=1e-10 * max(1.0, np.abs(expected).max()))
+        # and it is what the damped SVD path gives (no damping above the threshold)
+        np.testing.assert_allclose(x, damped_pinv(J, 0.05, 0.05).pinv @ r, atol=1e-9)
+        np.testing.assert_allclose(J @ x, r, atol=1e-9)  # a right inverse
+    assert checked > 250
+
+
+def test_fast_solve_declines_at_and_below_the_damping_threshold() -> None:
+    rng = np.random.default_rng(12)
+    for smallest in (0.049, 0.02, 1e-6, 0.0):
+        J = with_singular_values(np.array([2.0, 1.5, 1.0, 0.5, 0.2, smallest]), rng)
+        assert undamped_pinv_solve(J, rng.normal(size=6), 0.05) is None
+    J = with_singular_values(np.array([2.0, 1.5, 1.0, 0.5, 0.2, 0.051]), rng)
+    x = undamped_pinv_solve(J, np.ones(6), 0.05)
+    assert x is not None
+    np.testing.assert_allclose(x, np.linalg.pinv(J) @ np.ones(6), atol=1e-8)
+
+
+def test_fast_solve_declines_non_finite_input() -> None:
+    J = ToyArm().jacobian(np.full(7, 0.3))
+    J[2, 3] = np.nan
+    with np.errstate(invalid="ignore"):  # LAPACK flags the NaN; the SVD path then reports it
+        assert undamped_pinv_solve(J, np.ones(6), 0.05) is None
+
+
+def test_fast_solve_on_the_toy_arm() -> None:
+    rng = np.random.default_rng(13)
+    for J in well_conditioned_jacobians(20, seed=4):
+        r = rng.normal(size=6)
+        x = undamped_pinv_solve(J, r, 0.05)
+        assert x is not None
+        np.testing.assert_allclose(x, J.T @ np.linalg.solve(J @ J.T, r), atol=1e-10)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from tests.motion.toy_arm import Q_READY, ToyArm
+from tooluse.motion.pseudo_inverse import damped_pinv
 from tooluse.motion.saturation import limited_qdot, saturated_qdot, velocity_bounds
 
 SMIN, DAMP = 0.05, 0.05
@@ -46,3 +47,50 @@ def test_a_joint_at_its_limit_is_saturated_and_the_task_is_kept() -> None:
     assert np.all(qdot >= lo - 1e-12) and np.all(qdot <= hi + 1e-12)
     if sigma == 1.0:  # the other six carried the task
         np.testing.assert_allclose(J @ qdot, V, atol=1e-9)
+
+
+def _svd_reference(J, q, V_fb, V_ff, h):  # type: ignore[no-untyped-def]
+    """``J⁺(V_fb + V_ff) + N h`` from the damped SVD (the path before the fast one)."""
+    J_pinv, N = damped_pinv(J, SMIN, DAMP)
+    return J_pinv @ (V_fb + V_ff) + N @ h
+
+
+def test_fast_path_equals_the_svd_result_on_random_configurations() -> None:
+    arm = ToyArm()
+    rng = np.random.default_rng(21)
+    fast = 0
+    for _ in range(200):
+        q = rng.uniform(0.6 * arm.lower, 0.6 * arm.upper)
+        J = arm.jacobian(q)
+        V_fb, V_ff = rng.normal(scale=0.01, size=6), rng.normal(scale=0.02, size=6)
+        h = rng.normal(scale=0.05, size=7)
+        qdot, sigma, j = limited_qdot(J, q, V_fb, V_ff, h, arm.lower, arm.upper, arm.velocity_limits,
+                                      0.005, SMIN, DAMP)
+        lo, hi = velocity_bounds(q, arm.lower, arm.upper, arm.velocity_limits, 0.005)
+        ref = _svd_reference(J, q, V_fb, V_ff, h)
+        if np.all(ref >= lo) and np.all(ref <= hi):  # no bound binds: the unsaturated answer
+            assert sigma == 1.0 and j is None
+            np.testing.assert_allclose(qdot, ref, atol=1e-10)
+            fast += 1
+        else:  # a bound binds: saturation, as without the fast path
+            expected = saturated_qdot(J, V_fb, V_ff, h, lo, hi, arm.velocity_limits, SMIN, DAMP)
+            np.testing.assert_allclose(qdot, expected[0], atol=1e-10)
+            assert (sigma, j) == expected[1:]
+        assert np.all(qdot >= lo - 1e-12) and np.all(qdot <= hi + 1e-12)
+    assert fast > 100
+
+
+def test_near_a_singularity_the_damped_svd_path_is_taken() -> None:
+    arm = ToyArm()
+    q = np.array([0.0, 1e-3, 0.0, 1e-3, 0.0, 1e-3, 0.0])  # almost stretched straight up
+    J = arm.jacobian(q)
+    assert np.linalg.svd(J, compute_uv=False)[-1] < SMIN
+    V = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.01])
+    qdot, sigma, j = limited_qdot(J, q, V, np.zeros(6), np.zeros(7), arm.lower, arm.upper,
+                                  arm.velocity_limits, 0.005, SMIN, DAMP)
+    ref = _svd_reference(J, q, V, np.zeros(6), np.zeros(7))
+    lo, hi = velocity_bounds(q, arm.lower, arm.upper, arm.velocity_limits, 0.005)
+    assert np.all(ref >= lo) and np.all(ref <= hi)  # no bound binds here
+    np.testing.assert_allclose(qdot, ref, atol=1e-12)  # damped: not the plain inverse
+    assert not np.allclose(qdot, np.linalg.pinv(J) @ V)
+    assert sigma == 1.0 and j is None

@@ -66,3 +66,15 @@ def test_seated_screw_has_friction_and_does_not_back_drive(world: SimWorld) -> N
     for _ in range(200):  # gravity pulls the screw along its axis: it must not turn
         world.step(np.zeros(7), world.scene.execution.dt)
     assert abs(joint.getPosition(0) - q) < 1e-6
+
+
+def test_the_arms_pose_cache_follows_the_dynamics(world: SimWorld) -> None:
+    """Physics steps move the skeleton under the arm: poses are read again, not cached."""
+    qd = np.array([0.2, -0.1, 0.1, 0.2, -0.2, 0.3, 0.4])
+    T0 = world.arm.T_world_tip()
+    for _ in range(20):
+        q = world.step(qd, world.scene.execution.dt)
+        np.testing.assert_array_equal(world.arm.applied_positions(), q)
+        np.testing.assert_array_equal(world.arm.T_world_tip(), world.arm.tip_body.getTransform().matrix())
+        np.testing.assert_array_equal(world.arm.forward(q), world.arm.T_world_tip())
+    assert not np.allclose(world.arm.T_world_tip(), T0)

@@ -342,3 +342,66 @@ def test_wrong_sizes_and_values(arm: DartArm) -> None:
         load_arm(URDF, np.eye(3))
     with pytest.raises(ValueError, match=r"not a rigid transform"):
         arm.set_controlled_frame("tip", np.diag([2.0, 1.0, 1.0, 1.0]))
+
+
+# -- caches and the fast paths of a control step ---------------------------------------
+
+
+def test_tip_pose_is_read_once_per_configuration_and_never_aliased(arm: DartArm) -> None:
+    rng = np.random.default_rng(7)
+    q = random_q(arm, rng)
+    T = arm.forward(q)
+    view = arm.T_world_tip(copy=False)
+    assert not view.flags.writeable
+    np.testing.assert_array_equal(view, T)
+    np.testing.assert_array_equal(view, arm.tip_body.getTransform().matrix())
+    old = view.copy()
+    T[:3, 3] += 1.0  # the caller's copy: the arm's pose is not changed
+    np.testing.assert_array_equal(arm.forward(q), old)
+    q2 = random_q(arm, rng)
+    T2 = arm.forward(q2)  # a new configuration: read again
+    np.testing.assert_array_equal(T2, arm.tip_body.getTransform().matrix())
+    np.testing.assert_array_equal(view, old)  # the old view still holds the old pose
+    assert not np.allclose(T2, view)
+
+
+def test_applied_positions_are_the_last_set_or_read(arm: DartArm) -> None:
+    q = np.array([0.2, 0.5, -0.3, 1.0, 0.1, -0.4, 0.3])
+    arm.set_positions(q)
+    a = arm.applied_positions()
+    np.testing.assert_array_equal(a, q)
+    assert not a.flags.writeable
+    world = make_world(arm)
+    arm.set_velocity_commands(np.full(7, 0.2))
+    for _ in range(10):
+        world.step(False)
+    arm.invalidate_cache()  # the World moved the skeleton: the cache is dropped ...
+    moved = arm.applied_positions()  # ... so this reads DART
+    np.testing.assert_allclose(moved - q, np.full(7, 0.2) * 10 * 1e-3, atol=1e-12)
+    np.testing.assert_array_equal(arm.T_world_tip(), arm.tip_body.getTransform().matrix())
+
+
+def test_a_model_loaded_without_visuals_is_the_same_arm() -> None:
+    full, bare = load_arm(URDF), load_arm(URDF, visuals=False)
+    assert bare.joint_names == full.joint_names and bare.body_names() == full.body_names()
+    for a in ("lower", "upper", "velocity_limits"):
+        np.testing.assert_array_equal(getattr(bare, a), getattr(full, a))
+
+    def shapes(arm: DartArm, aspect: str) -> list[tuple[str, str]]:
+        return [
+            (b.getName(), type(b.getShapeNode(i).getShape()).__name__)
+            for b in arm.bodies()
+            for i in range(b.getNumShapeNodes())
+            if getattr(b.getShapeNode(i), aspect)()
+        ]
+
+    assert shapes(bare, "hasVisualAspect") == []
+    assert shapes(full, "hasVisualAspect")
+    assert shapes(bare, "hasCollisionAspect") == shapes(full, "hasCollisionAspect")
+    for b_full, b_bare in zip(full.bodies(), bare.bodies()):
+        assert b_bare.getMass() == b_full.getMass()
+    rng = np.random.default_rng(8)
+    for _ in range(3):
+        q = random_q(full, rng)
+        np.testing.assert_array_equal(bare.forward(q), full.forward(q))
+        np.testing.assert_array_equal(bare.jacobian(q), full.jacobian(q))

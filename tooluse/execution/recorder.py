@@ -7,7 +7,12 @@ Arrays in the file (N steps, n joints, M objects, S screws):
 - ``tcp_xyz`` (N, 3), ``tcp_quat_wxyz`` (N, 4): the hand's TCP in the world
 - ``object_names`` (M,), ``object_xyz`` (N, M, 3), ``object_quat_wxyz`` (N, M, 4)
 - ``screw_names`` (S,), ``screw_depth`` (N, S): tip depth below its hole's entry once the
-  screw is seated on a screw joint, NaN before
+  screw is seated on a screw joint (read off the joint: ``SimWorld.screw_depth``), NaN before
+
+:meth:`Recorder.record` runs once per control step, so it only appends references
+to what the world already has (the arm's joints and TCP pose, the object poses
+DART returns, the screw joints' depths); arrays and quaternions are made once,
+in :meth:`Recorder.arrays`.
 """
 
 from __future__ import annotations
@@ -20,7 +25,6 @@ from scipy.spatial.transform import Rotation
 from tooluse.execution.atomic import write_atomically
 
 __all__ = ["Recorder", "quaternions_wxyz"]
-
 
 def quaternions_wxyz(R: np.ndarray) -> np.ndarray:
     """Rotation matrices (..., 3, 3) -> unit quaternions (..., 4), w first, w >= 0."""
@@ -46,7 +50,7 @@ class Recorder:
         self._rows: dict[str, list] = {  # type: ignore[type-arg]
             k: [] for k in ("time", "action_index", "q", "tcp", "objects", "screw_depth")
         }
-        self._nan = [np.nan] * len(self.screw_names)
+        self._nan = (np.nan,) * len(self.screw_names)
         self.record()
 
     def begin_action(self, name: str) -> None:
@@ -54,23 +58,25 @@ class Recorder:
         self.action_index = len(self.actions) - 1
 
     def record(self) -> None:
+        """Append the world's current state as one row.
+
+        It keeps references, not copies: the arm's joints and TCP pose as the arm
+        holds them (read-only arrays, replaced, never changed, when the joints
+        move) and the object poses as DART returned them (new arrays).
+        """
         w = self.world
         r = self._rows
         r["time"].append(w.time)
         r["action_index"].append(self.action_index)
-        r["q"].append(w.arm.positions())
-        r["tcp"].append(w.arm.T_world_tip())
-        poses = [w.T_world(n) for n in self.object_names]
-        r["objects"].append(poses)
-        if w.seated_in:
-            depths = list(self._nan)
-            for i, name in enumerate(self.screw_names):
-                hole = w.seated_in.get(name)
-                if hole is not None:
-                    spec = w.scene.hole(hole)
-                    T_hole = w.T_world(spec.block) @ spec.T_block_hole()
-                    depths[i] = float((poses[i][:3, 3] - T_hole[:3, 3]) @ T_hole[:3, 2])
-            r["screw_depth"].append(depths)
+        r["q"].append(w.arm.applied_positions())  # what the last step set (or read, in physics)
+        r["tcp"].append(w.arm.T_world_tip(copy=False))
+        r["objects"].append([w.T_world(n) for n in self.object_names])
+        seated = w.seated_in
+        if seated:
+            depth = w.screw_depth
+            r["screw_depth"].append(
+                tuple(depth(n) if n in seated else np.nan for n in self.screw_names)
+            )
         else:
             r["screw_depth"].append(self._nan)
 
@@ -80,17 +86,17 @@ class Recorder:
 
     @property
     def n_steps(self) -> int:
-        return len(self._rows["time"])
+        return min(len(rows) for rows in self._rows.values())  # a row cut short does not count
 
     def arrays(self) -> dict[str, np.ndarray]:
         arm, n, m = self.world.arm, self.n_steps, len(self.object_names)
-        r = self._rows
+        r = {k: rows[:n] for k, rows in self._rows.items()}
         tcp = np.asarray(r["tcp"], dtype=float).reshape(n, 4, 4)
         objects = np.asarray(r["objects"], dtype=float).reshape(n, m, 4, 4)
         return {
             "time": np.asarray(r["time"], dtype=float),
             "action_index": np.asarray(r["action_index"], dtype=int),
-            "q": np.asarray(r["q"], dtype=float),
+            "q": np.asarray(r["q"], dtype=float).reshape(n, arm.n_dofs),
             "tcp_xyz": tcp[:, :3, 3].copy(),
             "tcp_quat_wxyz": quaternions_wxyz(tcp[:, :3, :3]),
             "object_xyz": objects[:, :, :3, 3].copy(),

@@ -39,6 +39,7 @@ __all__ = [
     "max_feasible_fraction",
     "range_normalized_weights",
     "scale_to_velocity_limits",
+    "step_within_range",
 ]
 
 logger = logging.getLogger(__name__)
@@ -169,6 +170,26 @@ def max_feasible_fraction(
         if f < beta:
             beta = f
     return beta if beta > 0.0 else 0.0
+
+
+def step_within_range(
+    q: NDArray[np.float64],
+    qdot: NDArray[np.float64],
+    lower: NDArray[np.float64],
+    upper: NDArray[np.float64],
+    dt: float,
+) -> bool:
+    """``lower <= q + qdot·dt <= upper`` for every joint.
+
+    The same test as ``not (np.any(q + qdot*dt > upper) or np.any(q + qdot*dt < lower))``
+    (the same float arithmetic), on Python floats: for a 7-joint arm about a third of
+    the cost of the numpy expression, which matters once per control step.
+    """
+    for qi, vi, lo, up in zip(q.tolist(), qdot.tolist(), lower.tolist(), upper.tolist()):
+        new = qi + vi * dt
+        if new > up or new < lo:
+            return False
+    return True
 
 
 def _range_scale(

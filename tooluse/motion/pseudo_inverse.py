@@ -19,6 +19,13 @@ where damping is active): ``J N = 0`` to rounding.
 
 ``rank`` counts singular values above ``rank_tol`` (numpy's default
 ``max(m, n) · eps · σ_1`` when not given); directions below it get zero gain.
+
+The control loop's fast path, :func:`undamped_pinv_solve`, needs no SVD: when
+``σ_m > sigma_min`` there is no damping and ``J⁺ = Jᵀ(JJᵀ)⁻¹`` exactly, and
+``σ_m² = λ_min(JJᵀ)``: one symmetric eigenvalue solve of the m x m ``JJᵀ`` tells
+(about a third of the SVD's cost for 6x7). Then ``J⁺r = Jᵀy`` with ``JJᵀy = r``
+(``cond(JJᵀ) = cond(J)² < (σ_1/sigma_min)²``: a few thousand for an arm's
+Jacobian). Otherwise it answers ``None`` and the caller takes the SVD path.
 """
 
 from __future__ import annotations
@@ -31,7 +38,14 @@ from numpy.typing import ArrayLike, NDArray
 
 from tooluse.motion.exceptions import MotionInputError
 
-__all__ = ["DampedPinv", "damped_pinv", "damped_svd", "damping_lambda2", "thin_svd"]
+__all__ = [
+    "DampedPinv",
+    "damped_pinv",
+    "damped_svd",
+    "damping_lambda2",
+    "thin_svd",
+    "undamped_pinv_solve",
+]
 
 logger = logging.getLogger(__name__)
 
@@ -88,6 +102,41 @@ def thin_svd(
             return U, s, Vt
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
     return U, s, Vt
+
+
+def _select_eigvalsh():  # type: ignore[no-untyped-def]
+    """numpy's raw ``eigvalsh_lo`` gufunc (ascending eigenvalues of a symmetric matrix), if it works."""
+    try:
+        from numpy.linalg import _umath_linalg  # type: ignore[attr-defined]
+
+        raw = _umath_linalg.eigvalsh_lo
+        A = np.array([[2.0, 1.0], [1.0, 2.0]])
+        if np.allclose(raw(A), [1.0, 3.0]):
+            return raw
+    except Exception:  # pragma: no cover - depends on the numpy build
+        pass
+    return np.linalg.eigvalsh  # pragma: no cover
+
+
+_eigvalsh = _select_eigvalsh()
+
+
+def undamped_pinv_solve(
+    J: NDArray[np.float64], r: NDArray[np.float64], sigma_min: float
+) -> NDArray[np.float64] | None:
+    """``J⁺r = Jᵀ(JJᵀ)⁻¹r`` if the smallest singular value of ``J`` exceeds ``sigma_min``, else ``None``.
+
+    ``J`` is m x n with m <= n (a float array), ``r`` has m entries. With
+    ``σ_m > sigma_min`` neither damping nor rank truncation applies, so the result
+    equals ``damped_pinv(J, sigma_min, ...)[0] @ r`` (to rounding). ``None`` means
+    "near a singularity" (or non-finite input): use :func:`damped_svd`. No
+    validation: control-loop code.
+    """
+    A = J.dot(J.T)  # ndarray.dot: about half the call overhead of ``@`` for these sizes
+    # σ_m² = λ_min(JJᵀ); ``not >`` is also true for NaN
+    if not _eigvalsh(A)[0] > sigma_min * sigma_min:
+        return None
+    return fast_solve(A, r).dot(J)  # Jᵀy
 
 
 def damping_lambda2(sigma_smallest: float, sigma_min: float, max_damping: float) -> float:

@@ -28,7 +28,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from tooluse.motion.pseudo_inverse import damped_svd, damping_lambda2, thin_svd
+from tooluse.motion.pseudo_inverse import damped_svd, damping_lambda2, thin_svd, undamped_pinv_solve
 
 __all__ = ["limited_qdot", "saturated_qdot", "velocity_bounds"]
 
@@ -142,6 +142,24 @@ def saturated_qdot(
         return qdot, sigma, last
 
 
+def _inside(
+    x: NDArray[np.float64],
+    q: NDArray[np.float64],
+    lower: NDArray[np.float64],
+    upper: NDArray[np.float64],
+    vmax: NDArray[np.float64],
+    dt: float,
+) -> bool:
+    """``|x| <= vmax`` and ``lower <= q + x·dt <= upper`` for every joint (floats: no numpy calls)."""
+    for xi, qi, lo, up, v in zip(x.tolist(), q.tolist(), lower.tolist(), upper.tolist(), vmax.tolist()):
+        if xi > v or -xi > v:
+            return False
+        new = qi + xi * dt
+        if new > up or new < lo:
+            return False
+    return True
+
+
 def limited_qdot(
     J: NDArray[np.float64],
     q: NDArray[np.float64],
@@ -157,19 +175,23 @@ def limited_qdot(
 ) -> tuple[NDArray[np.float64], float, int | None]:
     """:func:`saturated_qdot` with the bounds of :func:`velocity_bounds`, and a fast path.
 
-    The common case, ``J⁺V + N h`` inside the speed limits and the step inside the
-    ranges, costs one SVD and two comparisons; only otherwise are the bounds built.
+    The common case, ``J⁺V + N h = h + J⁺(V − J h)`` inside the speed limits and the
+    step inside the ranges away from singularities, costs one Cholesky solve
+    (:func:`~tooluse.motion.pseudo_inverse.undamped_pinv_solve`) and a comparison;
+    only otherwise is the SVD taken and are the bounds built.
     """
-    svd = damped_svd(J, sigma_min, max_damping)
-    U, g, Vt, rank = svd
-    if rank == Vt.shape[0]:
-        x = h + Vt.T @ (g * ((V_feedback + V_feedforward) @ U) - Vt @ h)
-        new = q + x * dt
-        if not (
-            np.count_nonzero(np.abs(x) > vmax)
-            or np.count_nonzero(new > upper)
-            or np.count_nonzero(new < lower)
-        ):
+    y = undamped_pinv_solve(J, V_feedback + V_feedforward - J.dot(h), sigma_min)
+    if y is not None:
+        x = h + y
+        if _inside(x, q, lower, upper, vmax, dt):
             return x, 1.0, None
+        svd = damped_svd(J, sigma_min, max_damping)
+    else:  # near a singularity: damped, maybe rank-deficient
+        svd = damped_svd(J, sigma_min, max_damping)
+        U, g, Vt, rank = svd
+        if rank == Vt.shape[0]:
+            x = h + Vt.T @ (g * ((V_feedback + V_feedforward) @ U) - Vt @ h)
+            if _inside(x, q, lower, upper, vmax, dt):
+                return x, 1.0, None
     lo, hi = velocity_bounds(q, lower, upper, vmax, dt)
     return saturated_qdot(J, V_feedback, V_feedforward, h, lo, hi, vmax, sigma_min, max_damping, svd=svd)

@@ -5,9 +5,20 @@ side is the table, the blocks and every object not held. Contacts that a skill
 expects are *allowed* pairs of body names, declared by the skill for the span
 of one motion (see ``tooluse.skills``); every other contact is a collision.
 
-Checks use FCL (5-10 us for primitives, ../shared/notes/dartpy.md section 7).
-The solver itself does not see these shapes (bodies are not collidable for
-it in kinematic mode), so checking never changes the motion.
+Checks use FCL (5-10 us for primitives, ../shared/notes/dartpy.md section 7),
+one ``collide`` call per check in the common case. Two ways to leave out the
+allowed pairs, the same answers:
+
+- ``filtered=True`` (kinematic mode): the pairs are blacklisted in a DART
+  ``BodyNodeCollisionFilter``, so FCL skips them before the narrow phase: one
+  call, and an allowed contact (a hand on the object it grasps) costs nothing.
+  The filter ignores bodies that are not collidable, so the monitor makes every
+  body it checks collidable; that is harmless only where no constraint solver
+  sees the shapes (kinematic mode empties the solver's collision group).
+- ``filtered=False`` (physics mode, where collidability is the solver's): FCL
+  reports every contact and the allowed ones are dropped afterwards; a pair
+  that touches all the time (an arm's base on the table, :meth:`allow_always`)
+  gets a group of its own, checked without those bodies.
 """
 
 from __future__ import annotations
@@ -18,6 +29,9 @@ from dataclasses import dataclass
 import dartpy as dart
 
 __all__ = ["Contact", "CollisionMonitor"]
+
+#: The most contacts one check reports (the deepest is the one a CollisionError names).
+MAX_CONTACTS = 16
 
 
 @dataclass(frozen=True)
@@ -45,33 +59,49 @@ def _contacts(result, robot_group) -> list[Contact]:  # type: ignore[no-untyped-
 
 
 class CollisionMonitor:
-    """Robot-side vs world-side contacts; robot-side membership follows grasps.
+    """Robot-side vs world-side contacts; robot-side membership follows grasps."""
 
-    Pairs that touch all the time (an arm's base on the table) are not checked at
-    all (:meth:`allow_always`): their world body gets a group of its own, checked
-    against the robot side without those bodies. Reporting and then dropping
-    their contacts every step cost more than the check itself.
-    """
-
-    def __init__(self, robot_bodies: Iterable, world_bodies: Iterable) -> None:  # type: ignore[type-arg]
+    def __init__(self, robot_bodies: Iterable, world_bodies: Iterable, filtered: bool = False) -> None:  # type: ignore[type-arg]
         self._detector = dart.collision.FCLCollisionDetector()
         self._robot = self._detector.createCollisionGroup()
         self._world = self._detector.createCollisionGroup()
+        self.filtered = bool(filtered)
         self._robot_bodies: list = []  # type: ignore[type-arg]
+        self._world_bodies: list = []  # type: ignore[type-arg]
         for bn in robot_bodies:
-            self._robot.addShapeFramesOf(bn)
-            self._robot_bodies.append(bn)
+            self._add(self._robot, self._robot_bodies, bn)
         for bn in world_bodies:
-            self._world.addShapeFramesOf(bn)
+            self._add(self._world, self._world_bodies, bn)
         self._option = dart.collision.CollisionOption()
-        self._option.maxNumContacts = 16
-        # world body name -> (its own group, robot group without the excluded bodies, excluded names)
+        self._option.maxNumContacts = MAX_CONTACTS
+        # filtered: the blacklist holds always_allowed plus the pairs of _allowed
+        self._filter = dart.collision.BodyNodeCollisionFilter() if self.filtered else None
+        if self._filter is not None:
+            self._option.collisionFilter = self._filter
+        self._allowed: frozenset[frozenset[str]] | None = None  # None: rebuild the blacklist
+        # unfiltered: world body name -> (its own group, robot group without the excluded bodies, excluded names)
         self._separate: dict[str, tuple[object, object, set[str]]] = {}
         self.always_allowed: set[frozenset[str]] = set()
+
+    # ------------------------------------------------------------ membership
+    def _add(self, group, bodies: list, bn) -> None:  # type: ignore[no-untyped-def,type-arg]
+        if self.filtered:
+            bn.setCollidable(True)  # the filter ignores non-collidable bodies
+        group.addShapeFramesOf(bn)
+        bodies.append(bn)
+        self._allowed = None
+
+    @staticmethod
+    def _without(bodies: list, name: str) -> list:  # type: ignore[type-arg]
+        return [b for b in bodies if b.getName() != name]
 
     def allow_always(self, bn_robot, bn_world) -> None:  # type: ignore[no-untyped-def]
         """Never check the robot body ``bn_robot`` against the world body ``bn_world``."""
         name = bn_world.getName()
+        self.always_allowed.add(frozenset((bn_robot.getName(), name)))
+        self._allowed = None
+        if self.filtered:
+            return
         if name not in self._separate:
             alone = self._detector.createCollisionGroup()
             alone.addShapeFramesOf(bn_world)
@@ -83,47 +113,79 @@ class CollisionMonitor:
         _, others, excluded = self._separate[name]
         others.removeShapeFramesOf(bn_robot)  # type: ignore[attr-defined]
         excluded.add(bn_robot.getName())
-        self.always_allowed.add(frozenset((bn_robot.getName(), name)))
 
     def move_to_robot_side(self, bn) -> None:  # type: ignore[no-untyped-def]
         self._world.removeShapeFramesOf(bn)
-        self._robot.addShapeFramesOf(bn)
-        self._robot_bodies.append(bn)
+        self._world_bodies = self._without(self._world_bodies, bn.getName())
+        self._add(self._robot, self._robot_bodies, bn)
         for _, others, excluded in self._separate.values():
             if bn.getName() not in excluded:
                 others.addShapeFramesOf(bn)  # type: ignore[attr-defined]
 
     def move_to_world_side(self, bn) -> None:  # type: ignore[no-untyped-def]
         self._remove_robot(bn)
-        self._world.addShapeFramesOf(bn)
+        self._add(self._world, self._world_bodies, bn)
 
     def _remove_robot(self, bn) -> None:  # type: ignore[no-untyped-def]
         self._robot.removeShapeFramesOf(bn)
-        name = bn.getName()
-        self._robot_bodies = [b for b in self._robot_bodies if b.getName() != name]
+        self._robot_bodies = self._without(self._robot_bodies, bn.getName())
+        self._allowed = None
         for _, others, _excluded in self._separate.values():
             others.removeShapeFramesOf(bn)  # type: ignore[attr-defined]
 
     def add_world_body(self, bn) -> None:  # type: ignore[no-untyped-def]
-        self._world.addShapeFramesOf(bn)
+        self._add(self._world, self._world_bodies, bn)
 
     def replace_world_body(self, old, new) -> None:  # type: ignore[no-untyped-def]
         self._world.removeShapeFramesOf(old)
+        self._world_bodies = [b for b in self._world_bodies if b is not old]
         if any(b.getName() == old.getName() for b in self._robot_bodies):
             self._remove_robot(old)
-        self._world.addShapeFramesOf(new)
+        self._add(self._world, self._world_bodies, new)
+
+    # ------------------------------------------------------------ checking
+    def _blacklist(self, allowed: frozenset[frozenset[str]]) -> None:
+        """Filtered: blacklist every robot/world body pair whose names are allowed."""
+        f = self._filter
+        f.removeAllBodyNodePairsFromBlackList()  # type: ignore[union-attr]
+        pairs = self.always_allowed | allowed
+        if pairs:
+            world = {}
+            for bn in self._world_bodies:
+                world.setdefault(bn.getName(), []).append(bn)
+            for bn in self._robot_bodies:
+                name = bn.getName()
+                for pair in pairs:
+                    if name in pair:
+                        other = next(iter(pair - {name}), name)  # a pair of one name: itself
+                        for bw in world.get(other, ()):
+                            f.addBodyNodePairToBlackList(bn, bw)  # type: ignore[union-attr]
+        self._allowed = allowed
 
     def check(self, allowed: Iterable[frozenset[str]] = ()) -> list[Contact]:
         """Contacts between the two sides that no allowed pair covers."""
-        found: list[Contact] = []
-        result = dart.collision.CollisionResult()
-        if self._robot.collide(self._world, self._option, result):
-            found = _contacts(result, self._robot)
-        for alone, others, _ in self._separate.values():
+        if self.filtered:
+            if allowed is not self._allowed:  # a frozenset never changes: same object, same pairs
+                key = allowed if isinstance(allowed, frozenset) else frozenset(allowed)
+                if key != self._allowed:
+                    self._blacklist(key)
+                elif isinstance(allowed, frozenset):
+                    self._allowed = allowed
             result = dart.collision.CollisionResult()
-            if others.collide(alone, self._option, result):  # type: ignore[attr-defined]
-                found += _contacts(result, others)
-        if not found:
-            return []
+            if not self._robot.collide(self._world, self._option, result):
+                return []
+            found = _contacts(result, self._robot)
+            allowed = self._allowed  # (the pairs as a set, also if a generator was passed)
+        else:
+            found = []
+            result = dart.collision.CollisionResult()
+            if self._robot.collide(self._world, self._option, result):
+                found = _contacts(result, self._robot)
+            for alone, others, _ in self._separate.values():
+                result = dart.collision.CollisionResult()
+                if others.collide(alone, self._option, result):  # type: ignore[attr-defined]
+                    found += _contacts(result, others)
+            if not found:
+                return []
         ok = self.always_allowed.union(allowed)
         return [c for c in found if frozenset((c.body_a, c.body_b)) not in ok]

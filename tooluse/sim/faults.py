@@ -135,6 +135,7 @@ def move_block(world: SimWorld, name: str, offset: np.ndarray) -> str:
     T = bn.getWorldTransform().matrix()
     T[:3, 3] += np.asarray(offset, dtype=float)
     bn.getParentJoint().setTransformFromParentBodyNode(iso(T))
+    world.forget_block_poses()
     return f"{name} moved by {np.round(offset, 4).tolist()} m"
 
 

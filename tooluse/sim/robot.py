@@ -31,6 +31,7 @@ import dartpy as dart
 import numpy as np
 
 from tooluse.errors import InputError, UnknownName
+from tooluse.sim.urdf_visuals import without_visuals
 
 __all__ = ["RobotModelError", "DartArm", "load_arm", "load_scene_arm"]
 
@@ -38,6 +39,7 @@ _LOG = logging.getLogger(__name__)
 
 _I4 = np.eye(4)
 _I4.flags.writeable = False
+_F64 = np.dtype(float)
 # DART rows [wx wy wz vx vy vz] -> ours [vx vy vz wx wy wz]
 _LINEAR_FIRST = np.array([3, 4, 5, 0, 1, 2], dtype=np.intp)
 _ANSI = re.compile(r"\x1b\[[0-9;]*m")
@@ -109,9 +111,10 @@ class DartArm:
 
     ``forward`` and ``jacobian`` set the chain to ``q`` first. They skip that when
     ``q`` equals the configuration this object last set or read (:meth:`positions`),
-    so ``forward(q)`` then ``jacobian(q)`` costs one update. If a World stepped the
-    skeleton since, read :meth:`positions` (or call :meth:`invalidate_cache`) before
-    asking for an *old* ``q`` again.
+    so ``forward(q)`` then ``jacobian(q)`` costs one update; the tip body's pose is
+    read from DART once per configuration (``forward``, :meth:`T_world_tip`). If a
+    World stepped the skeleton since, read :meth:`positions` (or call
+    :meth:`invalidate_cache`) before asking for an *old* ``q`` or the tip's pose again.
     """
 
     def __init__(
@@ -198,6 +201,9 @@ class DartArm:
         self._base_link = base_link
         self._locked = tuple(sorted(locked))
         self._q_key: bytes | None = None
+        # the tip body's world pose at the configuration _T_key (read-only; see _tip_matrix)
+        self._T_key: bytes | None = None
+        self._T_tip = _I4
         self._frame_name = tip_link
         self._T_tip_frame: np.ndarray | None = None
         self._offset = np.zeros(3)
@@ -218,8 +224,8 @@ class DartArm:
     def forward(self, q: np.ndarray) -> np.ndarray:
         """``T_world_frame`` (4x4) of the controlled frame at joint positions ``q``."""
         self._apply(q)
-        T = self.tip_body.getTransform().matrix()
-        return T if self._T_tip_frame is None else T @ self._T_tip_frame
+        T = self._tip_matrix()
+        return T.copy() if self._T_tip_frame is None else T.dot(self._T_tip_frame)
 
     def jacobian(self, q: np.ndarray) -> np.ndarray:
         """(6, n_dofs) world Jacobian at the controlled frame's origin, linear rows first."""
@@ -232,11 +238,20 @@ class DartArm:
     # -- state ---------------------------------------------------------------------
 
     def positions(self) -> np.ndarray:
-        """The chain's current joint positions (n_dofs,)."""
+        """The chain's current joint positions (n_dofs,), read from DART."""
         p = self.skeleton.getPositions()
         q = p if self._whole else p[self.dof_indices]
         self._q_key = q.tobytes()
         return q
+
+    def applied_positions(self) -> np.ndarray:
+        """The joint positions this object last set or read (read-only), without asking DART.
+
+        The same as :meth:`positions` unless something else moved the skeleton since
+        (a World step: then call :meth:`positions` or :meth:`invalidate_cache` first).
+        """
+        key = self._q_key
+        return self.positions() if key is None else np.frombuffer(key)
 
     def set_positions(self, q: np.ndarray) -> None:
         """Set the chain's joint positions. Raises ValueError on a wrong size or non-finite q.
@@ -244,8 +259,7 @@ class DartArm:
         Limits are not clamped (DART does not either): keeping q in range is the caller's job.
         """
         q = self._vector(q, "joint positions")
-        self._q_key = None
-        self._apply(q)
+        self._set(q, q.tobytes())
 
     def velocities(self) -> np.ndarray:
         """The chain's current joint velocities (n_dofs,)."""
@@ -269,6 +283,7 @@ class DartArm:
     def invalidate_cache(self) -> None:
         """Forget the last configuration, so the next forward/jacobian sets q again."""
         self._q_key = None
+        self._T_key = None
 
     # -- frames ----------------------------------------------------------------------
 
@@ -311,9 +326,14 @@ class DartArm:
         else:
             self.set_controlled_frame(other.frame_name, other._T_tip_frame)
 
-    def T_world_tip(self) -> np.ndarray:
-        """Pose of the tip body (the tcp) at the skeleton's current state."""
-        return self.tip_body.getTransform().matrix()
+    def T_world_tip(self, copy: bool = True) -> np.ndarray:
+        """Pose of the tip body (the tcp) at the skeleton's current state.
+
+        A new array, or with ``copy=False`` the arm's own read-only one (valid until
+        the joints change).
+        """
+        T = self._tip_matrix()
+        return T.copy() if copy else T
 
     def body_names(self) -> list[str]:
         """Names of all bodies of the skeleton (arm and gripper)."""
@@ -339,18 +359,38 @@ class DartArm:
                 f"{what}: expected shape ({self.n_dofs},) for joints "
                 f"{', '.join(self.joint_names)}; got shape {a.shape}"
             )
-        if not math.isfinite(float(a @ a)):
+        if not math.isfinite(a.dot(a)):
             raise ValueError(f"{what}: non-finite value in {a}")
         return a
 
+    def _tip_matrix(self) -> np.ndarray:
+        """The tip body's world pose (read-only), read from DART once per configuration.
+
+        The pose is a function of the joints alone (the base is fixed), so it is kept
+        for the configuration key it was read at; a World step of the skeleton must be
+        followed by :meth:`positions` or :meth:`invalidate_cache` (see the class doc).
+        """
+        key = self._q_key
+        if key is None or key != self._T_key:
+            # getTransform() is the world pose, about twice as fast as getWorldTransform()
+            T = self.tip_body.getTransform().matrix()
+            T.flags.writeable = False
+            self._T_tip, self._T_key = T, key
+            return T
+        return self._T_tip
+
     def _apply(self, q: np.ndarray) -> None:
         """Set the chain to q unless it is already there (per the cache key)."""
+        if type(q) is np.ndarray and q.dtype == _F64 and q.tobytes() == self._q_key:
+            return  # the common case: the configuration set or read last (checked when it was)
         q = np.asarray(q, dtype=float)
         if q.shape != (self.n_dofs,):
             raise ValueError(f"q: expected shape ({self.n_dofs},), got shape {q.shape}")
         key = q.tobytes()
-        if key == self._q_key:
-            return
+        if key != self._q_key:
+            self._set(q, key)
+
+    def _set(self, q: np.ndarray, key: bytes) -> None:
         if self._whole:
             self.skeleton.setPositions(q)
         else:  # faster than the indexed setPositions overload
@@ -367,14 +407,17 @@ def load_arm(
     tip_link: str = "tcp",
     package_dirs: Mapping[str, str] | None = None,
     locked_joints: Sequence[str] = (),
+    visuals: bool = True,
 ) -> DartArm:
     """Load a URDF as a fixed-base DART arm.
 
     ``T_world_base`` places the skeleton's root body (the URDF's root link) in the world.
     ``base_link`` (default: the root) and ``tip_link`` bound the controlled chain;
     ``locked_joints`` are held still. ``package_dirs`` maps ``package://`` names to
-    directories. Every joint gets limit enforcement on. DART's load messages are
-    logged at DEBUG level.
+    directories. ``visuals=False`` leaves the links' ``<visual>`` elements out
+    (:mod:`tooluse.sim.urdf_visuals`: no visual meshes to load, for a world that
+    is simulated but never drawn). Every joint gets limit enforcement on. DART's
+    load messages are logged at DEBUG level.
 
     Raises RobotModelError (missing or unreadable file), UnknownName (link or joint),
     ValueError (T_world_base not a rigid transform).
@@ -390,8 +433,12 @@ def load_arm(
     options = dart.utils.DartLoaderOptions()
     options.mDefaultRootJointType = dart.utils.DartLoaderRootJointType.FIXED
     loader.setOptions(options)
+    text = None if visuals else without_visuals(path.read_text(encoding="utf-8", errors="replace"))
     with _captured_stderr() as messages:
-        skeleton = loader.parseSkeleton(str(path.resolve()))
+        if text is None:
+            skeleton = loader.parseSkeleton(str(path.resolve()))
+        else:  # relative mesh paths resolve against the file's own URI
+            skeleton = loader.parseSkeletonString(text, dart.common.Uri(str(path.resolve())))
     for line in messages:
         _LOG.debug("%s: dart: %s", path, line)
     if skeleton is None:
@@ -401,7 +448,7 @@ def load_arm(
     return DartArm(skeleton, base_link, tip_link, locked_joints, source=str(path))
 
 
-def load_scene_arm(spec) -> DartArm:  # type: ignore[no-untyped-def]
+def load_scene_arm(spec, visuals: bool = True) -> DartArm:  # type: ignore[no-untyped-def]
     """The arm a scene's ``[robot]`` section describes (a :class:`~tooluse.scene.RobotSpec`)."""
     return load_arm(
         spec.urdf,
@@ -410,4 +457,5 @@ def load_scene_arm(spec) -> DartArm:  # type: ignore[no-untyped-def]
         tip_link=spec.tip_link,
         package_dirs=dict(spec.package_dirs),
         locked_joints=spec.locked_joints,
+        visuals=visuals,
     )

@@ -24,6 +24,8 @@ from __future__ import annotations
 
 import logging
 import math
+from typing import NamedTuple
+
 import dartpy as dart
 import numpy as np
 
@@ -45,6 +47,20 @@ PHYSICS_SUBSTEPS = 2  # DART steps per control step in physics mode (contacts wa
 SCREW_FRICTION = 0.05  # N·m of Coulomb friction on a seated screw's joint (physics: no back-driving)
 
 
+class _SeatedScrew(NamedTuple):
+    """What the kinematic mode needs per seated screw (see SimWorld.seat_screw)."""
+
+    skeleton: object  # the block's skeleton, which carries the screw joint
+    dof: int  # the screw joint's dof index in that skeleton
+    block: object  # the block's BodyNode (the joint's parent)
+    R_block_joint: np.ndarray  # the joint's zero frame in the block's frame
+    axis: tuple[float, float, float]  # the joint axis in its zero frame (unit)
+    lower: float  # joint range (rad)
+    upper: float
+    depth0: float  # tip depth below the hole's entry at q = 0 (m)
+    pitch: float  # m per revolution
+
+
 class SimWorld:
     """Builds and steps the DART world of a scene; owns grasps and screw joints."""
 
@@ -54,8 +70,9 @@ class SimWorld:
         self.world = dart.simulation.World()
         self.world.setGravity(np.array([0.0, 0.0, -GRAVITY if self.physics else 0.0]))
         self.world.setTimeStep(scene.execution.dt / PHYSICS_SUBSTEPS if self.physics else scene.execution.dt)
+        self._time_step = self.world.getTimeStep()
         spec = scene.robot
-        self.arm: DartArm = load_scene_arm(spec)
+        self.arm: DartArm = load_scene_arm(spec, visuals=False)  # simulated, never drawn
         self.world.addSkeleton(self.arm.skeleton)
         self._keep: list[object] = []  # every skeleton/constraint stays alive (dartpy lifetimes)
         self.bodies: dict[str, object] = {}
@@ -74,14 +91,17 @@ class SimWorld:
         if not self.physics:
             self.world.getConstraintSolver().getCollisionGroup().removeAllShapeFrames()
         self.hand_bodies = self._hand_body_names()
-        self.collisions = CollisionMonitor(self.arm.bodies(), self.bodies.values())
+        # kinematic: no solver sees the shapes, so the checks may use a collision filter
+        filtered = not self.physics
+        self.collisions = CollisionMonitor(self.arm.bodies(), self.bodies.values(), filtered)
         # the kinematic copy for goal selection and dry runs, with its own collision check
         self.model: DartArm = self.arm.kinematic_copy()
-        self._dry_collisions = CollisionMonitor(self.model.bodies(), self.bodies.values())
+        self._dry_collisions = CollisionMonitor(self.model.bodies(), self.bodies.values(), filtered)
         for name in self._base_body_names():
             self.collisions.allow_always(self.arm.skeleton.getBodyNode(name), self.bodies["table"])
             self._dry_collisions.allow_always(self.model.skeleton.getBodyNode(name), self.bodies["table"])
         self.held: str | None = None
+        self._held_joint = None  # the held object's FreeJoint (kinematic weld), set by grasp
         self._hand_weld = None
         self._tool_welds: dict[tuple[str, str], object] = {}
         self._T_tip_held: np.ndarray | None = None  # kinematic weld of the held object
@@ -89,7 +109,10 @@ class SimWorld:
         # world) until grasped: the tray and the rack keep slender objects upright
         self._place_welds: dict[str, object] = {}
         self._T_tool_screw: dict[tuple[str, str], np.ndarray] = {}  # kinematic tool-screw welds
-        self._screw_frames: dict[str, tuple] = {}  # type: ignore[type-arg]  # see seat_screw
+        self._screw_frames: dict[str, _SeatedScrew] = {}  # see seat_screw
+        # kinematic: R_world_joint0ᵀ of a welded, seated screw (its block cannot move while
+        # a tool is welded to it: moving a block unwelds first), see _turn_screw
+        self._zero_rotation: dict[str, np.ndarray] = {}
         self.seated_in: dict[str, str] = {}
         self.screw_joints: dict[str, object] = {}
         self.time = 0.0
@@ -155,14 +178,15 @@ class SimWorld:
                     frontier.append(child)
         return frozenset(names)
 
-    def expand_allowed(self, pairs) -> set[frozenset[str]]:  # type: ignore[no-untyped-def]
-        """Expand HAND in allowed pairs into the hand's body names."""
+    def expand_allowed(self, pairs) -> frozenset[frozenset[str]]:  # type: ignore[no-untyped-def]
+        """Expand HAND in allowed pairs into the hand's body names (a frozenset: the
+        collision checks recognise the same object again without comparing it)."""
         out: set[frozenset[str]] = set()
         for a, b in pairs:
             for x in (self.hand_bodies if a == HAND else (a,)):
                 for y in (self.hand_bodies if b == HAND else (b,)):
                     out.add(frozenset((x, y)))
-        return out
+        return frozenset(out)
 
     # ----------------------------------------------------------------- queries
     def body(self, name: str):  # type: ignore[no-untyped-def]
@@ -172,7 +196,8 @@ class SimWorld:
             raise UnknownName("object", name, self.bodies, where=str(self.scene.file)) from None
 
     def T_world(self, name: str) -> np.ndarray:
-        return self.body(name).getWorldTransform().matrix()
+        # getTransform() is the world pose, about twice as fast as getWorldTransform()
+        return self.body(name).getTransform().matrix()
 
     def snapshot(self) -> Snapshot:
         objects = [s.name for s in self.scene.screws] + [t.name for t in self.scene.tools]
@@ -195,15 +220,18 @@ class SimWorld:
         contact and a recovery can move away from it.
         """
         sub = dt / PHYSICS_SUBSTEPS if self.physics else dt
-        if abs(sub - self.world.getTimeStep()) > 1e-12:
+        if abs(sub - self._time_step) > 1e-12:
             self.world.setTimeStep(sub)
-        q_before = self.arm.positions()
+            self._time_step = self.world.getTimeStep()
         q_new = None
         if self.physics:
+            q_before = self.arm.positions()
             for _ in range(PHYSICS_SUBSTEPS):
                 self.arm.set_velocity_commands(qdot)  # World.step() clears the commands
                 self.world.step()
-        else:
+            self.arm.invalidate_cache()  # the skeleton moved under the arm's pose cache
+        else:  # nothing but this arm moves the skeleton: its last q is the measured one
+            q_before = self.arm.applied_positions()
             q_new = q_before + qdot * dt  # what a VELOCITY actuator integrates
             self.arm.set_positions(q_new)
             self._follow_welds()
@@ -255,6 +283,21 @@ class SimWorld:
     def collisions_now(self, allowed=()) -> list[Contact]:  # type: ignore[no-untyped-def]
         return self.collisions.check(allowed)
 
+    def forget_block_poses(self) -> None:
+        """A block moved: the screw joints' zero frames in the world are read again."""
+        self._zero_rotation.clear()
+
+    def screw_depth(self, screw: str) -> float | None:
+        """Tip depth (m) below its hole's entry of a seated screw, from its joint; ``None`` if not seated.
+
+        The ScrewJoint advances ``pitch · q / 2π`` along the hole axis from the depth
+        it was seated at (q = 0), so this needs no pose (cheap enough for every step).
+        """
+        frames = self._screw_frames.get(screw)
+        if frames is None:
+            return None
+        return frames.depth0 + frames.pitch * frames.skeleton.getPosition(frames.dof) / (2.0 * math.pi)
+
     # ----------------------------------------------------------------- grasps
     def grasp(self, name: str) -> np.ndarray:
         """Weld ``name`` to the hand at the current relative pose; return T_tcp_object."""
@@ -272,6 +315,7 @@ class SimWorld:
             self._keep.append(weld)
         self._hand_weld, self.held = weld, name
         self._T_tip_held = T_tip_object
+        self._held_joint = bn.getParentJoint()
         for monitor in (self.collisions, self._dry_collisions):
             monitor.move_to_robot_side(bn)
         return T_tip_object
@@ -283,7 +327,7 @@ class SimWorld:
         name = self.held
         if self.physics:
             self.world.getConstraintSolver().removeConstraint(self._hand_weld)
-        self._hand_weld, self.held, self._T_tip_held = None, None, None
+        self._hand_weld, self.held, self._T_tip_held, self._held_joint = None, None, None, None
         self._stop(name)
         if self.physics:
             self._hold_in_place(name)
@@ -306,6 +350,7 @@ class SimWorld:
     def unweld_tool(self, tool: str, screw: str) -> None:
         weld = self._tool_welds.pop((tool, screw), None)
         self._T_tool_screw.pop((tool, screw), None)
+        self._zero_rotation.pop(screw, None)
         if weld is not None and self.physics:
             self.world.getConstraintSolver().removeConstraint(weld)
         self._stop(screw)
@@ -337,14 +382,14 @@ class SimWorld:
         T_world_held = None
         held = self.held
         if self._T_tip_held is not None and held is not None and held not in self.seated_in:
-            T_world_held = self.arm.T_world_tip() @ self._T_tip_held
-            self.bodies[held].getParentJoint().setTransform(dart.math.Isometry3(T_world_held))
+            T_world_held = self.arm.T_world_tip(copy=False).dot(self._T_tip_held)
+            self._held_joint.setTransform(dart.math.Isometry3(T_world_held))
         for (tool, screw), T_tool_screw in self._T_tool_screw.items():
             if screw not in self.screw_joints:
                 continue
             if tool == held:
                 T_tool = T_world_held if T_world_held is not None else self.T_world(tool)
-                self._turn_screw(screw, T_tool @ T_tool_screw)
+                self._turn_screw(screw, T_tool.dot(T_tool_screw))
             elif tool not in self.seated_in:  # a tool left in the head follows the screw
                 self.bodies[tool].getParentJoint().setTransform(
                     iso(self.T_world(screw) @ np.linalg.inv(T_tool_screw))
@@ -352,15 +397,18 @@ class SimWorld:
 
     def _turn_screw(self, screw: str, T_world_wanted: np.ndarray) -> None:
         """Set the screw's joint to the turn about its axis closest to ``T_world_wanted``."""
-        joint, block_bn, R_block_joint, axis, lower, upper = self._screw_frames[screw]
+        skel, dof, block_bn, R_block_joint, axis, lower, upper, _, _ = self._screw_frames[screw]
+        R0T = self._zero_rotation.get(screw)
+        if R0T is None:  # the joint's zero frame in the world, transposed
+            R0T = self._zero_rotation[screw] = (block_bn.getTransform().matrix()[:3, :3] @ R_block_joint).T
         # the wanted rotation relative to the joint's zero frame: a turn about ``axis``
-        R = (block_bn.getTransform().matrix()[:3, :3] @ R_block_joint).T @ T_world_wanted[:3, :3]
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R0T.dot(T_world_wanted[:3, :3]).tolist()
         ax, ay, az = axis
-        sin = 0.5 * (ax * (R[2, 1] - R[1, 2]) + ay * (R[0, 2] - R[2, 0]) + az * (R[1, 0] - R[0, 1]))
-        theta = math.atan2(sin, 0.5 * (R[0, 0] + R[1, 1] + R[2, 2] - 1.0))
-        q_prev = joint.getPosition(0)
+        sin = 0.5 * (ax * (r21 - r12) + ay * (r02 - r20) + az * (r10 - r01))
+        theta = math.atan2(sin, 0.5 * (r00 + r11 + r22 - 1.0))
+        q_prev = skel.getPosition(dof)  # the Skeleton's accessors: 30x faster than ScrewJoint's
         q = q_prev + (theta - q_prev + math.pi) % (2 * math.pi) - math.pi
-        joint.setPosition(0, lower if q < lower else (upper if q > upper else q))
+        skel.setPosition(dof, lower if q < lower else (upper if q > upper else q))
 
     def _stop(self, name: str) -> None:
         """Zero the velocities of the skeleton that carries ``name`` (not the arm's)."""
@@ -414,10 +462,15 @@ class SimWorld:
             joint.setCoulombFriction(0, SCREW_FRICTION)
             bn.setCollidable(False)  # the thread is the joint; the shaft would fight the block
         unit = np.asarray(axis_screw, dtype=float) / np.linalg.norm(axis_screw)
-        self._screw_frames[screw] = (
-            joint, block_bn, T_block_screw[:3, :3].copy(), tuple(unit.tolist()),
+        self._screw_frames[screw] = _SeatedScrew(
+            block_bn.getSkeleton(), 0, block_bn, T_block_screw[:3, :3].copy(), tuple(unit.tolist()),
             float(joint.getPositionLowerLimit(0)), float(joint.getPositionUpperLimit(0)),
+            depth, float(spec.pitch),
         )
+        self._zero_rotation.pop(screw, None)
+        for name, frames in self._screw_frames.items():  # dof indices change with the skeleton
+            index = self.screw_joints.get(name, joint).getIndexInSkeleton(0)
+            self._screw_frames[name] = frames._replace(dof=index)
         self.bodies[screw] = bn
         for monitor in (self.collisions, self._dry_collisions):
             monitor.replace_world_body(old, bn)

@@ -26,10 +26,10 @@ class WristRange:
     end: float  # where a stroke must stop (the other end, minus the margin)
 
     def at_end(self, q: np.ndarray) -> bool:
-        return bool((q[self.index] - self.end) * self.sign >= 0.0)
+        return (float(q[self.index]) - self.end) * self.sign >= 0.0
 
     def at_start(self, q: np.ndarray) -> bool:
-        return bool((q[self.index] - self.start) * self.sign <= 0.0)
+        return (float(q[self.index]) - self.start) * self.sign <= 0.0
 
     def unwind_angle(self, q: np.ndarray) -> float:
         """Turn about the drive axis that brings the joint back to ``start``."""
