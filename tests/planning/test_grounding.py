@@ -11,9 +11,10 @@ from .conftest import load_task
 
 
 def test_gripper_counts(gripper2):
-    # facts: at-robby x2, at x4, free x2, carry x4; ops: move x4, pick x8, drop x8
+    # facts: at-robby x2, at x4, free x2, carry x4; ops: move x2 (the self-loops
+    # move rooma rooma / roomb roomb change nothing and are dropped), pick x8, drop x8
     assert len(gripper2.facts) == 12
-    assert len(gripper2.operators) == 20
+    assert len(gripper2.operators) == 18
     assert sorted(gripper2.atoms(gripper2.init)) == [
         ("at", "ball1", "rooma"), ("at", "ball2", "rooma"), ("at-robby", "rooma"),
         ("free", "left"), ("free", "right")]
@@ -87,3 +88,14 @@ def test_subtypes_ground_parameters_of_supertypes(tooluse_domain):
                                                [("handempty",), ("at", "t1", "r1")], goal))
     assert "(grasp-tool t1 r1)" in {op.name for op in task.operators}
     assert not any(op.schema == "pick" for op in task.operators)  # s1 is nowhere
+
+
+def test_operators_that_change_no_state_are_dropped_but_still_validate(gripper2):
+    from tooluse.planning import validate_plan
+    moves = sorted(op.name for op in gripper2.operators if op.schema == "move")
+    assert moves == ["(move rooma roomb)", "(move roomb rooma)"]
+    # A plan that uses the dropped self-loop is still a valid PDDL plan.
+    steps = [("move", ("rooma", "rooma")), ("pick", ("ball1", "rooma", "left")),
+             ("pick", ("ball2", "rooma", "right")), ("move", ("rooma", "roomb")),
+             ("drop", ("ball1", "roomb", "left")), ("drop", ("ball2", "roomb", "right"))]
+    assert validate_plan(gripper2, steps).valid

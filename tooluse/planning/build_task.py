@@ -7,9 +7,9 @@ predicates get their strata.
 
 from __future__ import annotations
 
-import logging
 import time
 from collections.abc import Mapping
+from .lazylog import get_logger
 from .values import frozen
 
 from tooluse.errors import InputError, PDDLSemanticError
@@ -21,7 +21,7 @@ from .task import Operator, Task
 
 __all__ = ["Schema", "build_task"]
 
-_log = logging.getLogger("tooluse.planning.grounding")
+_log = get_logger("tooluse.planning.grounding")
 
 
 @frozen
@@ -125,6 +125,8 @@ def build_task(domain: Domain, problem: Problem, schemas: list[Schema], goal: li
             for (cpre, cneg), (cadd, cdel) in sorted(
                 conditional.items(), key=lambda kv: (sorted(kv[0][0]), sorted(kv[0][1]))))
         cond_effects = tuple(c for c in cond_effects if c[2] or c[3])
+        if not dels and not cond_effects and adds <= pre:
+            continue  # changes no state (e.g. drive t x x): never useful in a plan
         ops.append(Operator(s.name, args, _cost(s, binding, problem), pre, frozenset(adds),
                             frozenset(dels), neg, conditional_effects=cond_effects))
     ops.sort(key=lambda o: (o.schema, o.args))

@@ -16,13 +16,13 @@ negative preconditions on facts that can never be true are dropped.
 from __future__ import annotations
 
 import itertools
-import logging
 import time
 from collections import deque
 from collections.abc import Iterator, Mapping
 
 from tooluse.errors import LimitReached
 
+from .lazylog import get_logger
 from .instantiate import Literals, substitute
 from .normalize import Conj, EffectEntry, conj_literals, dnf, effect_entries
 from .pddl.ast import (EQUALITY, Atom, AtomFormula, Domain, Formula, Increase, Problem,
@@ -33,7 +33,7 @@ from .task import Task
 
 __all__ = ["ground", "MAX_OPERATORS", "GOAL_PREDICATE"]
 
-_log = logging.getLogger(__name__)
+_log = get_logger(__name__)
 
 
 #: Most ground operators (and axiom rules) a task may have before grounding gives up.
@@ -112,7 +112,8 @@ def _match(args: tuple[str, ...], values: tuple[str, ...], binding: dict[str, st
 
 
 def _join(schema: _Schema, remaining: list[AtomFormula], binding: dict[str, str],
-          reached: Mapping[str, list[tuple[str, ...]]], allowed: Mapping[str, frozenset[str]]
+          reached: Mapping[str, list[tuple[str, ...]]], allowed: Mapping[str, frozenset[str]],
+          by_value: Mapping[tuple[str, int, str], list[tuple[str, ...]]]
           ) -> Iterator[dict[str, str]]:
     if not remaining:
         yield binding
@@ -122,10 +123,18 @@ def _join(schema: _Schema, remaining: list[AtomFormula], binding: dict[str, str]
                key=lambda k: sum(1 for a in remaining[k].args if a[0] != "?" or a in binding))
     atom = remaining[best]
     rest = remaining[:best] + remaining[best + 1:]
-    for values in reached.get(atom.predicate, ()):
+    # candidates: the reached tuples agreeing with one bound argument (the rarest value)
+    candidates = reached.get(atom.predicate, ())
+    for k, a in enumerate(atom.args):
+        value = binding.get(a) if a[0] == "?" else a
+        if value is not None:
+            found = by_value.get((atom.predicate, k, value), ())
+            if len(found) < len(candidates):
+                candidates = found
+    for values in candidates:
         extended = _match(atom.args, values, binding, allowed)
         if extended is not None:
-            yield from _join(schema, rest, extended, reached, allowed)
+            yield from _join(schema, rest, extended, reached, allowed, by_value)
 
 
 def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS) -> Task:
@@ -193,16 +202,20 @@ def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS)
     for si, s in enumerate(schemas):
         if not s.pre.positive:
             emit(si, {})
+    by_value: dict[tuple[str, int, str], list[tuple[str, ...]]] = {}
     while queue:
         atom = queue.popleft()
-        done.setdefault(atom[0], []).append(atom[1:])
+        values = atom[1:]
+        done.setdefault(atom[0], []).append(values)
+        for k, v in enumerate(values):
+            by_value.setdefault((atom[0], k, v), []).append(values)
         for si, ai in triggers.get(atom[0], ()):
             s = schemas[si]
             first = _match(s.pre.positive[ai].args, atom[1:], {}, allowed_of[si])
             if first is None:
                 continue
             rest = list(s.pre.positive[:ai] + s.pre.positive[ai + 1:])
-            for binding in _join(s, rest, first, done, allowed_of[si]):
+            for binding in _join(s, rest, first, done, allowed_of[si], by_value):
                 emit(si, binding)
 
     return _build_task(domain, problem, schemas, goal, raw_ops, reached, static_atoms,

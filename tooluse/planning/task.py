@@ -8,8 +8,8 @@ Static facts (never changed by any action) are not part of states; they are in
 
 from __future__ import annotations
 
-import logging
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Iterable, Mapping
+from .lazylog import get_logger
 from .values import field, frozen
 from typing import NewType
 
@@ -19,17 +19,26 @@ from .pddl.ast import Atom, Domain, Problem, format_atom
 
 __all__ = ["State", "Operator", "Task", "bits"]
 
-_log = logging.getLogger(__name__)
+_log = get_logger(__name__)
 
 State = NewType("State", int)
 
 
-def bits(mask: int) -> Iterator[int]:
-    """Indices of the set bits of ``mask``, ascending."""
-    while mask:
-        low = mask & -mask
-        yield low.bit_length() - 1
-        mask ^= low
+def bits(mask: int) -> list[int]:
+    """Indices of the set bits of ``mask`` (``>= 0``), ascending.
+
+    Found with ``str.find`` on the reversed binary text: linear in the mask's
+    length, where peeling the lowest bit off a big integer is quadratic."""
+    if not mask:
+        return []
+    text = bin(mask)[:1:-1]
+    out = []
+    append, find = out.append, text.find
+    i = find("1")
+    while i >= 0:
+        append(i)
+        i = find("1", i + 1)
+    return out
 
 
 @frozen

@@ -10,7 +10,7 @@ requirement it needs.
 
 from __future__ import annotations
 
-import logging
+from ..lazylog import get_logger
 from ..values import replace
 
 from tooluse.errors import PDDLSyntaxError
@@ -30,7 +30,7 @@ from ..exceptions import UnknownPDDLName
 
 __all__ = ["parse_domain", "parse_problem", "SUPPORTED_REQUIREMENTS"]
 
-_log = logging.getLogger(__name__)
+_log = get_logger(__name__)
 
 _UNSUPPORTED_SECTIONS = {
     ":axiom": ":derived-predicates", ":durative-action": ":durative-actions",
