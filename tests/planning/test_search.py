@@ -111,7 +111,7 @@ def test_time_limit_raises_limit_reached():
 def test_unknown_search_and_heuristic_list_choices(gripper2):
     with pytest.raises(UnknownName, match=r"unknown search 'dfs'; valid choices: astar, bfs"):
         plan(gripper2, search="dfs")
-    with pytest.raises(UnknownName, match=r"unknown heuristic 'pdb'; valid choices: blind, hadd, hff, hmax, lama, lmcount, lmcut"):
+    with pytest.raises(UnknownName, match=r"unknown heuristic 'pdb'; valid choices: blind, hadd, hff, hmax, lama, lama-plan, lmcount, lmcut"):
         plan(gripper2, heuristic="pdb")
 
 

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-import logging
 import time
 from collections.abc import Mapping
+from .lazylog import get_logger
 from .values import field, frozen, replace
 
 from tooluse.errors import InputError, LimitReached, NoPlanFound, UnknownName
@@ -41,7 +41,11 @@ class Config:
 #: Named configurations (the CLI's ``--config`` choices).
 CONFIGS: dict[str, Config] = {
     "lama-first": Config("lazy-gbfs", "lama", description="lazy greedy search with h^FF and "
-                         "the landmark count, preferred operators (LAMA's first iteration)"),
+                         "the landmark count (LAMA's first iteration); boosted preferred "
+                         "queues for the relaxed plan's applicable operators and for FF's "
+                         "helpful actions"),
+    "lama-fd": Config("lazy-gbfs", "lama-plan", description="lama-first with Fast Downward's "
+                      "preferred operators only (the relaxed plan's applicable operators)"),
     "lazy-ff": Config("lazy-gbfs", "hff", description="lazy greedy search, h^FF, preferred "
                       "operators"),
     "ff": Config("gbfs", "hff", description="eager greedy search, h^FF, preferred operators"),
@@ -52,7 +56,7 @@ CONFIGS: dict[str, Config] = {
     "ucs": Config("ucs", "blind", description="uniform-cost search: cost-optimal, blind"),
 }
 
-_log = logging.getLogger(__name__)
+_log = get_logger(__name__)
 
 
 @frozen

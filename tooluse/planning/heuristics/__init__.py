@@ -7,7 +7,8 @@ from .blind import BlindHeuristic
 from .hadd import HAddHeuristic
 from .hff import HFFHeuristic
 from .hmax import HMaxHeuristic
-from .landmarks import LamaHeuristic, LandmarkCountHeuristic
+from .lama import LamaHeuristic, LamaPlanPreferredHeuristic
+from .landmarks import LandmarkCountHeuristic
 from .lmcut import LMCutHeuristic
 from .relaxed import RelaxedTask, reachable_facts
 
@@ -26,6 +27,7 @@ HEURISTICS: dict[str, HeuristicFactory] = {
     "lmcut": LMCutHeuristic,
     "lmcount": LandmarkCountHeuristic,
     "lama": LamaHeuristic,
+    "lama-plan": LamaPlanPreferredHeuristic,
 }
 
 #: Heuristics that never overestimate: with ``astar`` they give cost-optimal plans.

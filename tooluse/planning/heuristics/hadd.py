@@ -13,7 +13,7 @@ class HAddHeuristic:
     Informative but not admissible."""
 
     def __init__(self, task: Task) -> None:
-        self._relaxed = RelaxedTask(task)
+        self._relaxed = RelaxedTask.of(task)
 
     def __call__(self, state: State) -> float:
         relaxed = self._relaxed

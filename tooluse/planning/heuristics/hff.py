@@ -2,11 +2,17 @@
 
 The relaxed plan is extracted from h^add best supporters (as in Fast Downward);
 each operator counts once even when several of its (conditional) effect groups
-are used. The helpful (preferred) operators are the relaxed plan's operators
-whose relaxed group is applicable in the evaluated state.
+are used. Preferred operators, by ``preferred``: ``"helpful"`` (the default) FF's
+helpful actions, every applicable operator adding a *first subgoal* (a goal or
+relaxed-plan precondition whose supporter is applicable in the state); ``"plan"``
+Fast Downward's, the relaxed plan's operators applicable in the state (fewer:
+on the tool-use domain FF's also put the held screw down on every clear spot);
+``evaluate_both`` gives both sets (LAMA's two kinds of preferred queues).
 """
 
 from __future__ import annotations
+
+from tooluse.errors import UnknownName
 
 from ..task import Operator, State, Task
 from .ff_layers import LayeredFF
@@ -15,11 +21,21 @@ from .relaxed import INF, RelaxedTask
 __all__ = ["HFFHeuristic"]
 
 
-class HFFHeuristic:
-    """``h(state)`` is the relaxed plan cost; ``evaluate(state)`` also gives helpful operators."""
+#: How preferred operators are chosen: ``"helpful"`` FF's helpful actions (the applicable
+#: operators adding a subgoal the relaxed plan achieves at its first step), ``"plan"`` Fast
+#: Downward's (the relaxed plan's operators applicable in the state).
+PREFERRED_MODES = ("helpful", "plan")
 
-    def __init__(self, task: Task, layered: bool = False) -> None:
-        self._relaxed = RelaxedTask(task)
+
+class HFFHeuristic:
+    """``h(state)`` is the relaxed plan cost; ``evaluate(state)`` also gives preferred
+    operators (see :data:`PREFERRED_MODES`)."""
+
+    def __init__(self, task: Task, layered: bool = False, preferred: str = "helpful") -> None:
+        if preferred not in PREFERRED_MODES:
+            raise UnknownName("preferred-operator mode", preferred, PREFERRED_MODES)
+        self._mode = preferred
+        self._relaxed = RelaxedTask.of(task)
         self._ops = task.operators
         adders: list[list[int]] = [[] for _ in range(self._relaxed.n_facts)]
         for g, adds in enumerate(self._relaxed.add):
@@ -32,6 +48,13 @@ class HFFHeuristic:
 
     def relaxed_plan(self, state: State) -> list[int] | None:
         """Relaxed group indices of a relaxed plan from ``state`` (``None``: dead end)."""
+        found = self._extract(state)
+        return None if found is None else found[0]
+
+    def _extract(self, state: State) -> tuple[list[int], list[int]] | None:
+        """``(relaxed plan groups, first subgoals)`` from h^add best supporters: the first
+        subgoals are the goal facts and relaxed-plan preconditions not true in ``state``
+        whose supporter's preconditions all are (cost 0)."""
         relaxed = self._relaxed
         result = relaxed.explore(state, additive=True)
         cost, supporter, pre = result.cost, result.supporter, relaxed.pre
@@ -44,6 +67,7 @@ class HFFHeuristic:
                 stack.append(g)
         marked = bytearray(relaxed.n_facts)
         chosen: list[int] = []
+        subgoals: list[int] = []
         used = set()
         while stack:
             f = stack.pop()
@@ -51,14 +75,23 @@ class HFFHeuristic:
                 continue
             marked[f] = 1
             o = supporter[f]
-            if o < 0 or o in used:
+            if o < 0:
+                continue
+            first = True
+            for p in pre[o]:
+                if cost[p] > 0:
+                    first = False
+                    break
+            if first:
+                subgoals.append(f)
+            if o in used:
                 continue
             used.add(o)
             chosen.append(o)
             for p in pre[o]:
                 if not marked[p] and (cost[p] > 0 or supporter[p] >= 0):
                     stack.append(p)
-        return chosen
+        return chosen, subgoals
 
     def _value(self, plan: list[int]) -> float:
         owner, op_cost = self._relaxed.owner, self._relaxed.op_cost
@@ -78,31 +111,52 @@ class HFFHeuristic:
         return INF if plan is None else self._value(plan)
 
     def evaluate(self, state: State) -> tuple[float, frozenset[Operator]]:
-        """``(h, helpful operators)``; helpful ones are relaxed-plan operators applicable
-        in ``state`` as far as positive preconditions go."""
+        """``(h, preferred operators)``, all applicable in ``state``."""
         if self._layered is not None:
             return self._layered.evaluate(state)
-        plan = self.relaxed_plan(state)
-        if plan is None:
+        found = self._extract(state)
+        if found is None:
             return INF, frozenset()
+        plan, subgoals = found
+        ext = self._relaxed.extend(state)
+        if self._mode == "plan":
+            return self._value(plan), self._plan_applicable(ext, plan)
+        return self._value(plan), self._helpful(ext, subgoals)
+
+    def evaluate_both(self, state: State
+                      ) -> tuple[float, frozenset[Operator], frozenset[Operator]]:
+        """``(h, Fast Downward's preferred operators, FF's helpful actions)``."""
+        found = self._extract(state)
+        if found is None:
+            return INF, frozenset(), frozenset()
+        plan, subgoals = found
+        ext = self._relaxed.extend(state)
+        return self._value(plan), self._plan_applicable(ext, plan), self._helpful(ext, subgoals)
+
+    def _plan_applicable(self, ext: int, plan: list[int]) -> frozenset[Operator]:
+        """The relaxed plan's operators applicable in ``ext`` (a state with its complement
+        facts)."""
         ops, relaxed = self._ops, self._relaxed
-        owner, pre_mask, add = relaxed.owner, relaxed.pre_mask, relaxed.add
-        state = relaxed.extend(state)
-        # FF's helpful actions: every applicable operator adding a fact that the relaxed
-        # plan achieves at its first layer (by an operator applicable in the state)
-        first_layer = set()
+        owner, pre_mask = relaxed.owner, relaxed.pre_mask
+        chosen = set()
         for g in plan:
-            if state & pre_mask[g] == pre_mask[g]:
-                first_layer.update(add[g])
-        helpful = set()
+            o = owner[g]
+            if o >= 0 and ext & pre_mask[g] == pre_mask[g]:
+                chosen.add(ops[o])
+        return frozenset(chosen)
+
+    def _helpful(self, ext: int, subgoals: list[int]) -> frozenset[Operator]:
+        """FF's helpful actions in ``ext``: the subgoals the relaxed plan achieves at its
+        first step, by an applicable group; every applicable operator adding one of them."""
+        ops, relaxed = self._ops, self._relaxed
+        owner, pre_mask = relaxed.owner, relaxed.pre_mask
         adders = self._adders
-        for f in sorted(first_layer):
-            if state >> f & 1:
-                continue
+        helpful = set()
+        for f in subgoals:
             for g in adders[f]:
                 o = owner[g]
-                if o >= 0 and state & pre_mask[g] == pre_mask[g]:
+                if o >= 0 and ext & pre_mask[g] == pre_mask[g]:
                     op = ops[o]
-                    if not state & op.neg_mask:
+                    if not ext & op.neg_mask:
                         helpful.add(op)
-        return self._value(plan), frozenset(helpful)
+        return frozenset(helpful)

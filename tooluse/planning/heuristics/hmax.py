@@ -11,7 +11,7 @@ class HMaxHeuristic:
     """``max`` over goal facts of their h^max cost; ``inf`` if one is unreachable."""
 
     def __init__(self, task: Task) -> None:
-        self._relaxed = RelaxedTask(task)
+        self._relaxed = RelaxedTask.of(task)
 
     def __call__(self, state: State) -> float:
         relaxed = self._relaxed

@@ -1,4 +1,4 @@
-"""Fact landmarks and the landmark-count heuristic (as in LAMA), plus LAMA's combination.
+"""Fact landmarks and the landmark-count heuristic (as in LAMA).
 
 Landmarks are found by Zhu & Givan's label propagation over the relaxed task:
 ``label(f)`` is the set of facts true on every relaxed path to ``f`` (bit masks,
@@ -6,7 +6,9 @@ a fixpoint), and the landmarks are the labels of the goal facts; ``l`` in
 ``label(f)`` orders ``l`` before ``f``. The heuristic is path dependent, as in
 LAMA: a landmark is *accepted* once it becomes true after all the landmarks
 ordered before it; ``h`` counts the landmarks not yet accepted plus the accepted
-goal facts that are false again. A search passes transitions with
+ones *needed again*: false again and a goal fact, or a precondition of every achiever
+of a landmark not accepted yet (a necessary ordering, as Fast Downward's lmcount
+counts greedy-necessary ones). A search passes transitions with
 ``notify(parent, state)`` before evaluating ``state``. Preferred operators are
 the applicable achievers of the not-yet-accepted landmarks whose predecessors
 are all accepted.
@@ -17,10 +19,9 @@ from __future__ import annotations
 from collections.abc import Collection
 
 from ..task import Operator, State, Task, bits
-from .hff import HFFHeuristic
 from .relaxed import INF, RelaxedTask
 
-__all__ = ["LandmarkCountHeuristic", "LamaHeuristic", "zhu_givan_landmarks"]
+__all__ = ["LandmarkCountHeuristic", "zhu_givan_landmarks"]
 
 
 def zhu_givan_landmarks(relaxed: RelaxedTask, init: int) -> tuple[int, dict[int, int]] | None:
@@ -62,11 +63,35 @@ def zhu_givan_landmarks(relaxed: RelaxedTask, init: int) -> tuple[int, dict[int,
     return lms, parents
 
 
+def _with_reasonable_goal_orders(task: Task, relaxed: RelaxedTask, lms: int,
+                                 parents: dict[int, int], init: int) -> dict[int, int]:
+    """The orderings for the acceptance rule: the natural ones among landmarks not true
+    initially, plus reasonable orders ``l -> g`` for goal landmarks ``g`` that every
+    achiever of ``l`` deletes (``g`` must hold at the end, so it is reached for good only
+    after ``l``; e.g. every ``holding`` before the goal ``handempty``). A goal true
+    initially with such predecessors is not accepted yet."""
+    out = {l: p & ~init for l, p in parents.items()}
+    full = (1 << relaxed.n_base) - 1
+    deleted: dict[int, int] = {}
+    ops = task.operators
+    for g, adds in enumerate(relaxed.add):
+        o = relaxed.owner[g]
+        dels = ~ops[o].keep_mask & full if o >= 0 else 0
+        for a in adds:
+            if lms >> a & 1 and not init >> a & 1:
+                deleted[a] = deleted.get(a, -1) & dels
+    for g in bits(relaxed.goal_mask & lms & full):
+        for l, dels in deleted.items():
+            if l != g and dels >> g & 1 and not out[l] >> g & 1:
+                out[g] |= 1 << l
+    return out
+
+
 class LandmarkCountHeuristic:
     """LAMA's landmark count (inadmissible), path dependent through :meth:`notify`."""
 
     def __init__(self, task: Task) -> None:
-        relaxed = RelaxedTask(task)
+        relaxed = RelaxedTask.of(task)
         self._extend = relaxed.extend
         self._ops = task.operators
         found = zhu_givan_landmarks(relaxed, relaxed.extend(task.init))
@@ -84,7 +109,27 @@ class LandmarkCountHeuristic:
                     if o not in lst:
                         lst.append(o)
         self._achievers = achievers
-        self._accepted: dict[int, int] = {task.init: relaxed.extend(task.init) & self._lms}
+        # necessary orderings l -> f: l is a precondition of every achiever of f; an accepted
+        # l that is false again while such an f is not accepted yet is needed again
+        pre_all: dict[int, int] = {}
+        for g, adds in enumerate(relaxed.add):
+            for a in adds:
+                if self._lms >> a & 1:
+                    pre_all[a] = pre_all.get(a, -1) & relaxed.pre_mask[g]
+        children: dict[int, int] = {}
+        for f, pm in pre_all.items():
+            for l in bits(pm & self._lms & ~(1 << f)):
+                children[l] = children.get(l, 0) | (1 << f)
+        self._gn_children = children
+        self._gn_parents = 0
+        for l in children:
+            self._gn_parents |= 1 << l
+        init = relaxed.extend(task.init)
+        self._parents = _with_reasonable_goal_orders(task, relaxed, self._lms, self._parents,
+                                                     init)
+        parents = self._parents
+        self._accepted: dict[int, int] = {
+            task.init: sum(1 << l for l in bits(init & self._lms) if not parents[l])}
 
     @property
     def landmarks(self) -> int:
@@ -105,20 +150,30 @@ class LandmarkCountHeuristic:
                 new |= 1 << l
         self._accepted[state] = new
 
-    def evaluate(self, state: State) -> tuple[float, Collection[Operator]]:
-        if self._dead:
-            return INF, ()
+    def _value(self, state: State) -> tuple[float, int, int]:
+        """``(h, accepted landmarks, state with complement facts)``."""
         acc = self._accepted.get(state)
         ext = self._extend(state)
         if acc is None:
             acc = ext & self._lms
             self._accepted[state] = acc
-        state = ext
         missing = self._lms & ~acc
-        h = missing.bit_count() + (acc & self._goal_mask & ~state).bit_count()
+        again = acc & self._goal_mask & ~ext
+        children = self._gn_children
+        for l in bits(acc & ~ext & self._gn_parents & ~again):
+            if children[l] & missing:
+                again |= 1 << l
+        return missing.bit_count() + again.bit_count(), acc, ext
+
+    def evaluate(self, state: State) -> tuple[float, Collection[Operator]]:
+        """``(h, preferred operators)``: the applicable achievers of the landmarks not
+        accepted yet whose predecessors all are."""
+        if self._dead:
+            return INF, ()
+        h, acc, state = self._value(state)
         preferred: list[Operator] = []
         parents, ops = self._parents, self._ops
-        for l in bits(missing):
+        for l in bits(self._lms & ~acc):
             if parents[l] & ~acc:
                 continue
             for o in self._achievers.get(l, ()):
@@ -128,31 +183,4 @@ class LandmarkCountHeuristic:
         return h, preferred
 
     def __call__(self, state: State) -> float:
-        return self.evaluate(state)[0]
-
-
-class LamaHeuristic:
-    """h^FF and the landmark count side by side (``evaluate_all``), for LAMA-style searches
-    that keep one queue (and one preferred queue) per heuristic. As a plain callable it
-    is h^FF."""
-
-    def __init__(self, task: Task) -> None:
-        self._ff = HFFHeuristic(task)
-        self._lm = LandmarkCountHeuristic(task)
-
-    def notify(self, parent: State, state: State) -> None:
-        self._lm.notify(parent, state)
-
-    def evaluate_all(self, state: State) -> tuple[tuple[float, ...], frozenset[Operator]]:
-        """``((h_FF, h_LM), preferred operators of both)``."""
-        hff, pff = self._ff.evaluate(state)
-        if hff == INF:
-            return (INF, INF), frozenset()
-        hlm, plm = self._lm.evaluate(state)
-        return (hff, hlm), pff.union(plm)
-
-    def evaluate(self, state: State) -> tuple[float, frozenset[Operator]]:
-        return self._ff.evaluate(state)
-
-    def __call__(self, state: State) -> float:
-        return self._ff(state)
+        return INF if self._dead else self._value(state)[0]

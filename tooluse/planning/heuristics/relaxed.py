@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import heapq
 import math
+import weakref
 from collections.abc import Sequence
 
 from ..task import State, Task, bits
@@ -24,6 +25,7 @@ from ..task import State, Task, bits
 __all__ = ["RelaxedTask", "Exploration", "reachable_facts", "INF"]
 
 INF = math.inf
+_SHARED: "weakref.WeakKeyDictionary[Task, RelaxedTask]" = weakref.WeakKeyDictionary()
 
 
 class Exploration:
@@ -38,6 +40,14 @@ class Exploration:
 class RelaxedTask:
     """Relaxed groups as index lists; ``pre_of[f]`` lists the groups with precondition ``f``;
     ``owner[g]`` is the operator index of group ``g`` (``-1`` for an axiom)."""
+
+    @classmethod
+    def of(cls, task: Task) -> "RelaxedTask":
+        """The relaxed task of ``task``, built once and shared (it is never modified)."""
+        relaxed = _SHARED.get(task)
+        if relaxed is None:
+            relaxed = _SHARED[task] = cls(task)
+        return relaxed
 
     def __init__(self, task: Task) -> None:
         self.task = task
@@ -139,12 +149,21 @@ class RelaxedTask:
         unsat = self.n_pre[:]
         acc = [0] * len(unsat)
         add, op_cost, pre_of = self.add, self.op_cost, self.pre_of
-        first: list[int] = []
+        buckets: list[list[int]] = [[] for _ in range(64)]
+        # cost 0: the state's facts; a group whose preconditions all hold fires at its cost
+        fired = list(self.no_pre)
         for f in bits(state):
             cost[f] = 0
-            first.append(f)
-        buckets: list[list[int]] = [first] + [[] for _ in range(63)]
-        for o in self.no_pre:
+            if is_goal[f]:
+                remaining -= 1
+            for o in pre_of[f]:
+                u = unsat[o] - 1
+                unsat[o] = u
+                if not u:
+                    fired.append(o)
+        if remaining == 0:
+            return Exploration(cost, supporter)
+        for o in fired:
             c = op_cost[o]
             for a in add[o]:
                 if c < cost[a]:
@@ -162,25 +181,30 @@ class RelaxedTask:
                     remaining -= 1
                     if remaining == 0:
                         return Exploration(cost, supporter)
+                # h^add sums the precondition costs, h^max takes the largest (the one
+                # settled last: buckets are settled in increasing cost)
                 for o in pre_of[f]:
-                    if additive:
-                        acc[o] += c
-                    elif c > acc[o]:
-                        acc[o] = c
                     u = unsat[o] - 1
                     unsat[o] = u
-                    if not u:
+                    if additive:
+                        acc[o] += c
+                        if u:
+                            continue
                         nc = acc[o] + op_cost[o]
-                        for a in add[o]:
-                            if nc < cost[a]:
-                                cost[a] = nc
-                                supporter[a] = o
-                                try:
-                                    buckets[nc].append(a)
-                                except IndexError:
-                                    while len(buckets) <= nc:
-                                        buckets.append([])
-                                    buckets[nc].append(a)
+                    elif u:
+                        continue
+                    else:
+                        nc = c + op_cost[o]
+                    for a in add[o]:
+                        if nc < cost[a]:
+                            cost[a] = nc
+                            supporter[a] = o
+                            try:
+                                buckets[nc].append(a)
+                            except IndexError:
+                                while len(buckets) <= nc:
+                                    buckets.append([])
+                                buckets[nc].append(a)
             c += 1
         return Exploration(cost, supporter)
 
@@ -231,6 +255,6 @@ class RelaxedTask:
 
 def reachable_facts(task: Task, state: State | None = None) -> frozenset[int]:
     """Indices of the facts reachable from ``state`` (default: init) ignoring deletes."""
-    relaxed = RelaxedTask(task)
+    relaxed = RelaxedTask.of(task)
     result = relaxed.explore(task.init if state is None else state, additive=False, goals=())
     return frozenset(i for i, c in enumerate(result.cost[:relaxed.n_base]) if c < INF)

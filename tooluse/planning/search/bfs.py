@@ -2,16 +2,16 @@
 
 from __future__ import annotations
 
-import logging
 from collections import deque
 from collections.abc import Callable
 from typing import Any
 
+from ..lazylog import get_logger
 from .space import Counters, SearchOptions, SearchProblem, SearchResult, extract_path
 
 __all__ = ["breadth_first_search"]
 
-_log = logging.getLogger(__name__)
+_log = get_logger(__name__)
 
 
 def breadth_first_search(problem: SearchProblem, heuristic: Callable[[Any], float] | None = None,

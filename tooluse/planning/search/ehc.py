@@ -10,9 +10,9 @@ complete.
 
 from __future__ import annotations
 
-import logging
 import math
 from collections import deque
+from ..lazylog import get_logger
 from ..values import replace
 from collections.abc import Callable
 from typing import Any
@@ -23,7 +23,7 @@ from .space import Counters, SearchOptions, SearchProblem, SearchResult, SearchS
 
 __all__ = ["enforced_hill_climbing"]
 
-_log = logging.getLogger(__name__)
+_log = get_logger(__name__)
 
 
 def enforced_hill_climbing(problem: SearchProblem, heuristic: Callable[[Any], float] | None,

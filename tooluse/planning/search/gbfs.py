@@ -8,17 +8,17 @@ boosted second queue.
 
 from __future__ import annotations
 
-import logging
 import math
 from collections.abc import Callable, Collection
 from typing import Any
 
+from ..lazylog import get_logger
 from .open_lists import AlternatingOpenList
 from .space import Counters, SearchOptions, SearchProblem, SearchResult, extract_path
 
 __all__ = ["greedy_best_first_search", "evaluator"]
 
-_log = logging.getLogger(__name__)
+_log = get_logger(__name__)
 _NONE: frozenset[Any] = frozenset()
 
 

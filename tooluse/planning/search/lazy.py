@@ -4,24 +4,26 @@ A successor is queued with its parent's h and evaluated only when popped, so a
 state's children are never all evaluated; preferred operators of the parent go
 into a boosted second queue. A heuristic offering ``evaluate_all(state) ->
 (values, preferred)`` gets one queue (and one preferred queue) per value, as in
-LAMA; one offering ``notify(parent, state)`` is told each new transition before
-the state is evaluated (path-dependent heuristics such as the landmark count).
+LAMA; if it has ``preferred_kinds = k > 1``, ``preferred`` is a tuple of ``k`` sets
+and each kind gets its own preferred queues (all boosted). A heuristic offering
+``notify(parent, state)`` is told each new transition before the state is
+evaluated (path-dependent heuristics such as the landmark count).
 """
 
 from __future__ import annotations
 
-import logging
 import math
 from collections.abc import Callable
 from typing import Any
 
+from ..lazylog import get_logger
 from .gbfs import evaluator
 from .open_lists import AlternatingOpenList, TieredOpenList
 from .space import Counters, SearchOptions, SearchProblem, SearchResult, extract_path
 
 __all__ = ["lazy_greedy_search"]
 
-_log = logging.getLogger(__name__)
+_log = get_logger(__name__)
 
 
 def lazy_greedy_search(problem: SearchProblem, heuristic: Callable[[Any], float] | None,
@@ -72,12 +74,14 @@ def _lazy_tiered(problem: SearchProblem, heuristic: Any, options: SearchOptions)
     evaluate_all = heuristic.evaluate_all
     notify = getattr(heuristic, "notify", None)
     use_pref = options.preferred
+    # a heuristic with ``preferred_kinds = k > 1`` gives a tuple of k preferred sets
+    kinds = getattr(heuristic, "preferred_kinds", 1)
     init = problem.initial_state
     parents: dict[Any, tuple[Any, Any] | None] = {init: None}
     hs0, pref0 = evaluate_all(init)
     counters.evaluated += 1
     counters.initial_h = hs0[0]
-    open_list = TieredOpenList(len(hs0), use_pref)
+    open_list = TieredOpenList(len(hs0), use_pref, kinds)
     open_list.push(hs0, (None, None, init, hs0, pref0))
     is_goal, successors = problem.is_goal, problem.successors
     while open_list:
@@ -99,10 +103,20 @@ def _lazy_tiered(problem: SearchProblem, heuristic: Any, options: SearchOptions)
             continue
         open_list.report(hs)
         counters.tick()
+        # preferred operators by identity: an operator's dataclass hash is slow
+        if not use_pref:
+            marks: dict[int, int] = {}
+        elif kinds == 1:
+            marks = {id(op): 1 for op in preferred}
+        else:
+            marks = {}
+            for k, ops in enumerate(preferred):
+                for o in ops:
+                    marks[id(o)] = marks.get(id(o), 0) | 1 << k
+        get = marks.get
         for succ_op, succ in successors(state):
             counters.generated += 1
             if succ in parents:
                 continue
-            open_list.push(hs, (state, succ_op, succ, None, None),
-                           use_pref and succ_op in preferred)
+            open_list.push(hs, (state, succ_op, succ, None, None), get(id(succ_op), 0))
     return counters.result(None)

@@ -62,15 +62,18 @@ class AlternatingOpenList:
 
 
 class TieredOpenList:
-    """One heap per evaluator plus one preferred heap per evaluator (LAMA's lazy search):
-    ``push(hs, payload, preferred)`` orders the payload in heap ``i`` by ``hs[i]``; all
-    preferred heaps are boosted whenever some evaluator reaches a new best value."""
+    """One heap per evaluator plus, per kind of preferred operator, one preferred heap per
+    evaluator (LAMA's lazy search): ``push(hs, payload, preferred)`` orders the payload in
+    heap ``i`` by ``hs[i]``; ``preferred`` is a bit mask of the kinds that prefer it (``True``
+    is kind 0). All preferred heaps get ``BOOST`` extra turns whenever some evaluator
+    reaches a new best value."""
 
-    __slots__ = ("_heaps", "_priority", "_counter", "_best", "_n")
+    __slots__ = ("_heaps", "_priority", "_counter", "_best", "_n", "_kinds")
 
-    def __init__(self, n_evaluators: int, use_preferred: bool) -> None:
+    def __init__(self, n_evaluators: int, use_preferred: bool, kinds: int = 1) -> None:
         self._n = n_evaluators
-        count = n_evaluators * (2 if use_preferred else 1)
+        self._kinds = kinds if use_preferred else 0
+        count = n_evaluators * (1 + self._kinds)
         self._heaps: list[list[tuple[float, int, Any]]] = [[] for _ in range(count)]
         self._priority = [0] * count
         self._counter = 0
@@ -79,15 +82,18 @@ class TieredOpenList:
     def __bool__(self) -> bool:
         return any(self._heaps)
 
-    def push(self, hs: tuple[float, ...], payload: Any, preferred: bool = False) -> None:
+    def push(self, hs: tuple[float, ...], payload: Any, preferred: int = 0) -> None:
         self._counter += 1
         c, heaps, n = self._counter, self._heaps, self._n
         push = heapq.heappush
         for i in range(n):
             push(heaps[i], (hs[i], c, payload))
-        if preferred and len(heaps) > n:
-            for i in range(n):
-                push(heaps[n + i], (hs[i], c, payload))
+        if preferred and self._kinds:
+            for k in range(self._kinds):
+                if preferred >> k & 1:
+                    base = n * (1 + k)
+                    for i in range(n):
+                        push(heaps[base + i], (hs[i], c, payload))
 
     def report(self, hs: tuple[float, ...]) -> None:
         progress = False
@@ -95,7 +101,7 @@ class TieredOpenList:
             if h < self._best[i]:
                 self._best[i] = h
                 progress = True
-        if progress and len(self._heaps) > self._n:
+        if progress:
             for i in range(self._n, len(self._heaps)):
                 self._priority[i] -= BOOST
 
