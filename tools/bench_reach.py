@@ -2,9 +2,20 @@
 """Reaching benchmark: random reachable poses, one fixed mid-range start, every solver.
 
 Protocol (issue 4): N target poses are the forward kinematics of configurations
-drawn uniformly within the joint ranges (seeded); every method starts from the
-mid-range configuration; a target counts as reached when the final pose is
-within 1 mm and 0.01 rad and every joint is inside its range. Rows:
+drawn uniformly within the joint ranges (seeded); every method starts from one
+fixed configuration (mid-range; the LWA-4D's home pose); a target counts as
+reached when the final pose is within 1 mm and 0.01 rad and every joint is
+inside its range. A straight-line method succeeds only if it also stayed on the
+line at every control step: within 1 mm of the segment and 0.01 rad of the
+geodesic orientation at the same point (:func:`tooluse.motion.line_deviation`,
+the tolerances of the skills' dry runs); the table gives each line method's
+worst deviation per run (median and maximum over the runs that reached).
+
+The ``ceiling`` row: the fraction of lines on which every waypoint (every 2 cm
+and 0.05 rad) has an IK solution inside the joint ranges (goal selection with
+200 restarts per waypoint, seeded from the previous waypoint). Below that no
+line method can succeed; it is an upper bound (a chain through those solutions
+must also be continuous and start at the fixed start). Rows:
 
 - ``plain line (report)``: the report's method, ``q̇ = J⁺(V + K e) + (I − J⁺J)h``
   along the straight line, mid-range pull, nothing else (a joint leaving its
@@ -15,6 +26,10 @@ within 1 mm and 0.01 rad and every joint is inside its range. Rows:
   null-space weights grow near the limits);
 - ``our line + goal posture``: the same with the null space pulled toward the
   goal configuration from goal selection (its IK time included);
+- ``our planned line``: :func:`tooluse.motion.redundancy.plan_path` (global
+  redundancy resolution: a joint chain along the line inside the ranges, with a
+  start self-motion if needed), then ``follow_path`` tracking that chain in the
+  null space (planning time included);
 - ``goal selection``: :func:`tooluse.motion.solve_ik` (restarts near the start
   first, then random);
 - peers measured in the same run: DART's InverseKinematics (1 and 20 attempts),
@@ -25,6 +40,8 @@ Usage::
     tools/bench_reach.py                       # LWA-4D and Panda (example-robot-data)
     tools/bench_reach.py --urdf FILE --base LINK --tip LINK [--package-dir NAME=DIR] [--lock JOINT ...]
     tools/bench_reach.py --n 500 --seed 1 --json
+
+Times are CPU times (``time.process_time``) per target.
 """
 
 from __future__ import annotations
@@ -47,10 +64,16 @@ sys.path.insert(0, str(ROOT))
 from tooluse.geometry import orientation_error, pose_error, position_error  # noqa: E402
 from tooluse.motion import LinePath, ResolvedRateParams, follow_path  # noqa: E402
 from tooluse.motion.ik import IKParams, solve_ik  # noqa: E402
+from tooluse.motion.line_deviation import line_deviation  # noqa: E402
+from tooluse.motion.redundancy import RedundancyParams, plan_path  # noqa: E402
 from tooluse.scene.packages import find_package_dir  # noqa: E402
 from tooluse.sim.robot import DartArm, load_arm  # noqa: E402
 
 POS_TOL, ROT_TOL = 1e-3, 0.01
+#: Staying on the line: the skills' dry-run tolerances (tooluse.skills.motions.dry_run_line).
+LINE_POS_TOL, LINE_ROT_TOL = 1e-3, 0.01
+#: Waypoint spacing and restarts of the ceiling.
+CEILING_STEP_M, CEILING_STEP_RAD, CEILING_ATTEMPTS = 0.02, 0.05, 200
 
 
 @dataclass
@@ -100,13 +123,31 @@ LINE_PARAMS = dict(dt=0.01, linear_speed=0.25, angular_speed=1.0, max_time_facto
                    max_settle_steps=300, position_tolerance=5e-4, orientation_tolerance=5e-3)
 
 
-def plain_line(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> tuple[np.ndarray, int]:
+class Recorder:
+    """``on_step`` that integrates ``q += q̇·dt`` and keeps every configuration."""
+
+    def __init__(self, q0: np.ndarray) -> None:
+        self.q = q0.copy()
+        self.qs = [self.q]
+
+    def __call__(self, qdot: np.ndarray, dt: float) -> np.ndarray:
+        self.q = self.q + qdot * dt
+        self.qs.append(self.q)
+        return self.q
+
+
+Outcome = tuple[np.ndarray, int, "list[np.ndarray] | None"]
+"""(final q, iterations or steps, the joint trajectory of a line method, else None)."""
+
+
+def plain_line(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> Outcome:
     """The report's method: exact pinv, null-space centering, no limit handling."""
     p = ResolvedRateParams(**LINE_PARAMS)
     path = LinePath(arm.forward(q0), T, p.linear_speed, p.angular_speed)
     mid = 0.5 * (arm.lower + arm.upper)
     W = 1.0 / (0.5 * (arm.upper - arm.lower)) ** 2
     q = q0.copy()
+    qs = [q]
     steps = math.ceil(path.duration / p.dt) + p.max_settle_steps
     for k in range(steps):
         t = k * p.dt
@@ -115,42 +156,79 @@ def plain_line(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> tuple[np.ndarray,
         J = arm.jacobian(q)
         Jp = np.linalg.pinv(J)
         q = q + (Jp @ V + (np.eye(q.size) - Jp @ J) @ (p.nullspace_gain * W * (mid - q))) * p.dt
+        qs.append(q)
         if np.any(q < arm.lower) or np.any(q > arm.upper):
-            return q, k + 1
+            return q, k + 1, qs
         if t > path.duration and np.linalg.norm(e[:3]) < 1e-4 and np.linalg.norm(e[3:]) < 1e-3:
-            return q, k + 1
-    return q, steps
+            return q, k + 1, qs
+    return q, steps, qs
 
 
-def our_line(arm: DartArm, q0: np.ndarray, T: np.ndarray, q_goal=None, barrier=False) -> tuple[np.ndarray, int]:  # type: ignore[no-untyped-def]
+def our_line(arm: DartArm, q0: np.ndarray, T: np.ndarray, q_goal=None, barrier=False) -> Outcome:  # type: ignore[no-untyped-def]
     p = ResolvedRateParams(**LINE_PARAMS, limit_barrier=barrier)
     path = LinePath(arm.forward(q0), T, p.linear_speed, p.angular_speed)
+    rec = Recorder(q0)
     try:
-        r = follow_path(arm, q0, path, p, q_goal=q_goal)
+        r = follow_path(arm, q0, path, p, on_step=rec, q_goal=q_goal)
     except Exception:
-        return q0, 0
-    return r.q, r.steps
+        return q0, 0, rec.qs
+    return r.q, r.steps, rec.qs
 
 
-def our_line_barrier(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> tuple[np.ndarray, int]:
+def our_line_barrier(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> Outcome:
     return our_line(arm, q0, T, barrier=True)
 
 
-def our_line_posture(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> tuple[np.ndarray, int]:
+def our_line_posture(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> Outcome:
     ik = solve_ik(arm, T, q0, IKParams(clear_margin=0.0))
-    q, steps = our_line(arm, q0, T, q_goal=ik.q if ik.success else None)
-    return q, steps + ik.iterations
+    q, steps, qs = our_line(arm, q0, T, q_goal=ik.q if ik.success else None)
+    return q, steps + ik.iterations, qs
 
 
-def goal_selection(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> tuple[np.ndarray, int]:
+#: The dense chain search of the ``--dense-ceiling`` row: small steps, a wide beam, no margin.
+DENSE = RedundancyParams(branches=4, beam_width=100, null_step=0.1, merge_distance=0.02,
+                         position_step=0.02, rotation_step=0.06, limit_margin=0.0,
+                         max_trace_length=40.0, trace_step=0.1)
+
+
+def our_planned_line(arm: DartArm, q0: np.ndarray, T: np.ndarray,
+                     redundancy: RedundancyParams | None = None) -> Outcome:
+    p = ResolvedRateParams(**LINE_PARAMS)
+    path = LinePath(arm.forward(q0), T, p.linear_speed, p.angular_speed)
+    rec = Recorder(q0)
+    try:
+        planned = plan_path(arm, q0, path, redundancy or RedundancyParams())
+        r = follow_path(arm, q0, planned.path, p, on_step=rec, posture=planned.posture)
+    except Exception:
+        return q0, 0, rec.qs
+    return r.q, r.steps, rec.qs
+
+
+def goal_selection(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> Outcome:
     r = solve_ik(arm, T, q0, IKParams(clear_margin=0.0))
-    return r.q, r.iterations
+    return r.q, r.iterations, None
+
+
+def line_ceiling(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> Outcome:
+    """Does every waypoint of the line have an IK solution inside the ranges? (q: the last one found)"""
+    path = LinePath(arm.forward(q0), T, 1.0, 1.0)
+    m = max(1, math.ceil(max(path.distance / CEILING_STEP_M, path.angle / CEILING_STEP_RAD)))
+    params = IKParams(clear_margin=0.0, max_attempts=CEILING_ATTEMPTS)
+    q, its = q0, 0
+    for k in range(m + 1):
+        W = path.pose(path.duration * k / m)
+        r = solve_ik(arm, W, q, params, rng=k)
+        its += r.iterations
+        if not r.success:
+            return q0, its, None  # q0 is not at T: counted as not reached
+        q = r.q
+    return q, its, None
 
 
 def dart_ik(attempts: int):  # type: ignore[no-untyped-def]
     import dartpy as dart
 
-    def run(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> tuple[np.ndarray, int]:
+    def run(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> Outcome:
         ik = arm.tip_body.getOrCreateIK()
         goal = dart.dynamics.SimpleFrame(dart.dynamics.Frame.World(), "goal", dart.math.Isometry3(T))
         ik.setTarget(goal)  # `goal` stays referenced while solving
@@ -165,8 +243,8 @@ def dart_ik(attempts: int):  # type: ignore[no-untyped-def]
             ik.solveAndApply(True)
             q = arm.positions()
             if reached(arm, q, T):
-                return q, a + 1
-        return q, attempts
+                return q, a + 1, None
+        return q, attempts, None
 
     return run
 
@@ -214,13 +292,13 @@ def ikpy_solver(spec: ArmSpec, arm: DartArm):  # type: ignore[no-untyped-def]
         chain = Chain.from_urdf_file(urdf, base_elements=elements, active_links_mask=active, symbolic=False)
     idx = [i for i, a in enumerate(active) if a]
 
-    def run(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> tuple[np.ndarray, int]:
+    def run(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> Outcome:
         init = np.zeros(len(chain.links))
         init[idx] = q0
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             sol = chain.inverse_kinematics(T[:3, 3], T[:3, :3], orientation_mode="all", initial_position=init)
-        return np.asarray(sol)[idx], 1
+        return np.asarray(sol)[idx], 1, None
 
     return run
 
@@ -232,23 +310,34 @@ def rtb_solver(spec: ArmSpec, arm: DartArm, searches: int):  # type: ignore[no-u
     elinks, name, _ = URDF_file(strip_geometry(spec.urdf))
     ets = rtb.Robot(elinks, name=name).ets(end=spec.tip)
 
-    def run(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> tuple[np.ndarray, int]:
+    def run(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> Outcome:
         s = ets.ik_LM(T, q0=q0, ilimit=30, slimit=searches, tol=1e-8, joint_limits=True)
-        return np.asarray(s.q, dtype=float), int(s.iterations)
+        return np.asarray(s.q, dtype=float), int(s.iterations), None
 
     return run
 
 
 # ----------------------------------------------------------------------------- main
-def bench_arm(spec: ArmSpec, n: int, seed: int, only: set[str] | None) -> list[dict]:  # type: ignore[type-arg]
+def max_line_deviation(arm: DartArm, qs: list[np.ndarray], T0: np.ndarray, T: np.ndarray) -> tuple[float, float]:
+    """The worst (position m, orientation rad) deviation from the line over a joint trajectory."""
+    frames = np.array([arm.forward(q) for q in qs])
+    dev = line_deviation(T0, T, frames, LINE_POS_TOL, LINE_ROT_TOL)
+    return float(dev.position_m.max()), float(dev.orientation_rad.max())
+
+
+def bench_arm(spec: ArmSpec, n: int, seed: int, only: set[str] | None,  # type: ignore[type-arg]
+              dense: bool = False) -> list[dict]:
     arm = load_arm(spec.urdf, base_link=spec.base, tip_link=spec.tip,
                    package_dirs=spec.package_dirs, locked_joints=spec.lock)
     rng = np.random.default_rng(seed)
     targets = [arm.forward(rng.uniform(arm.lower, arm.upper)).copy() for _ in range(n)]
     q0 = 0.5 * (arm.lower + arm.upper) if spec.start_deg is None else np.radians(spec.start_deg)
+    T0 = arm.forward(q0).copy()
     methods = {
-        "plain line (report)": plain_line,
+        "ceiling (every waypoint has IK)": line_ceiling,
+        "our planned line": our_planned_line,
         "our line": our_line,
+        "plain line (report)": plain_line,
         "our line + limit barrier": our_line_barrier,
         "our line + goal posture": our_line_posture,
         "goal selection": goal_selection,
@@ -265,24 +354,67 @@ def bench_arm(spec: ArmSpec, n: int, seed: int, only: set[str] | None) -> list[d
     except Exception as exc:
         print(f"Robotics Toolbox skipped: {exc}", file=sys.stderr)
     rows = []
+    per_target: dict[str, list[bool]] = {}
+    if dense:
+        # a lower bound of the lines with a chain: ours found one, or the dense search
+        # does (tried only where every waypoint has IK; elsewhere no chain exists)
+        def dense_chain(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> Outcome:
+            i = next(k for k, t in enumerate(targets) if t is T)
+            if not per_target["ceiling (every waypoint has IK)"][i]:
+                return q0, 0, None
+            if per_target["our planned line"][i]:
+                return per_target_q[i], 0, None
+            return our_planned_line(arm, q0, T, DENSE)
+
+        methods["chain found (ours or dense search)"] = dense_chain
+        only = None if only is None else only | {"ceiling", "our planned line", "chain found"}
+    per_target_q: list[np.ndarray] = []
     for label, fn in methods.items():
         if only and not any(o in label for o in only):
             continue
-        ok, times, iters = 0, [], []
+        flags: list[bool] = []
+        qs_final: list[np.ndarray] = []
+        ok = got_there = off_line = 0
+        times, iters, pos_devs, rot_devs = [], [], [], []
         for T in targets:
             arm.set_positions(q0)
-            t0 = time.perf_counter()
-            q, it = fn(arm, q0.copy(), T)
-            times.append(time.perf_counter() - t0)
+            t0 = time.process_time()
+            q, it, qs = fn(arm, q0.copy(), T)
+            times.append(time.process_time() - t0)
             iters.append(it)
-            ok += reached(arm, np.asarray(q, dtype=float), T)
+            hit = reached(arm, np.asarray(q, dtype=float), T)
+            got_there += hit
+            if qs is not None and hit:
+                dp, dr = max_line_deviation(arm, qs, T0, T)
+                pos_devs.append(dp)
+                rot_devs.append(dr)
+                if dp > LINE_POS_TOL or dr > LINE_ROT_TOL:
+                    off_line += 1
+                    hit = False
+            ok += hit
+            flags.append(bool(hit))
+            qs_final.append(np.asarray(q, dtype=float))
+        per_target[label] = flags
+        if label == "our planned line":
+            per_target_q[:] = qs_final
         ms = np.array(times) * 1e3
-        rows.append(dict(arm=spec.name, solver=label, n=n, success_rate=ok / n,
-                         median_ms=float(np.median(ms)), p95_ms=float(np.percentile(ms, 95)),
-                         median_iterations=float(np.median(iters))))
-        print(f"  {spec.name:6s} {label:26s} {100 * ok / n:6.1f} %  {rows[-1]['median_ms']:8.2f} ms",
-              file=sys.stderr)
+        line = bool(pos_devs)
+        rows.append(dict(
+            arm=spec.name, solver=label, n=n, success_rate=ok / n, reached_rate=got_there / n,
+            left_line=off_line if line else None,
+            median_line_dev_mm=float(np.median(pos_devs)) * 1e3 if line else None,
+            max_line_dev_mm=float(np.max(pos_devs)) * 1e3 if line else None,
+            max_line_dev_rad=float(np.max(rot_devs)) if line else None,
+            median_ms=float(np.median(ms)), p95_ms=float(np.percentile(ms, 95)),
+            median_iterations=float(np.median(iters)),
+        ))
+        print(f"  {spec.name:6s} {label:32s} {100 * ok / n:6.1f} %  {rows[-1]['median_ms']:8.2f} ms CPU  "
+              f"{json.dumps(rows[-1])}", file=sys.stderr, flush=True)
     return rows
+
+
+def _cell(value: float | None, fmt: str) -> str:
+    return "–" if value is None else format(value, fmt)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -292,26 +424,33 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--tip", default="tcp")
     ap.add_argument("--package-dir", action="append", default=[], metavar="NAME=DIR")
     ap.add_argument("--lock", nargs="*", default=[], metavar="JOINT")
+    ap.add_argument("--arm", choices=("lwa4d", "panda"), help="only this one of the default arms")
     ap.add_argument("--n", type=int, default=500)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--only", nargs="*", help="run only the solvers whose label contains one of these")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--dense-ceiling", action="store_true",
+                    help="add the row: lines with a chain found by ours or a dense search (slow)")
     a = ap.parse_args(argv)
     if a.urdf is not None:
         pkgs = dict(item.split("=", 1) for item in a.package_dir)
         arms = [ArmSpec(a.urdf.stem, a.urdf.resolve(), a.base, a.tip,
                         {k: str(Path(v).resolve()) for k, v in pkgs.items()}, tuple(a.lock))]
     else:
-        arms = default_arms()
-    rows = [r for spec in arms for r in bench_arm(spec, a.n, a.seed, set(a.only) if a.only else None)]
+        arms = [spec for spec in default_arms() if a.arm is None or spec.name == a.arm]
+    rows = [r for spec in arms
+            for r in bench_arm(spec, a.n, a.seed, set(a.only) if a.only else None, a.dense_ceiling)]
     if a.json:
         print(json.dumps(rows, indent=1))
         return 0
-    print("| arm | solver | success % | median ms | p95 ms | median iterations |")
-    print("|---|---|---|---|---|---|")
+    print("| arm | solver | success % | reached % | left the line | line dev. median / max mm "
+          "| max rad | median ms | p95 ms | median iterations |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r['arm']} | {r['solver']} | {100 * r['success_rate']:.1f} | {r['median_ms']:.2f} "
-              f"| {r['p95_ms']:.2f} | {r['median_iterations']:.0f} |")
+        print(f"| {r['arm']} | {r['solver']} | {100 * r['success_rate']:.1f} | {100 * r['reached_rate']:.1f} "
+              f"| {_cell(r['left_line'], 'd')} | {_cell(r['median_line_dev_mm'], '.3f')} / "
+              f"{_cell(r['max_line_dev_mm'], '.3f')} | {_cell(r['max_line_dev_rad'], '.4f')} "
+              f"| {r['median_ms']:.2f} | {r['p95_ms']:.2f} | {r['median_iterations']:.0f} |")
     return 0
 
 

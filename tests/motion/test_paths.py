@@ -9,6 +9,7 @@ import pytest
 
 from tooluse.geometry import make_transform, orientation_error, pose_error, rotation_about_axis, so3_exp, so3_log
 from tooluse.motion import CartesianPath, LinePath, MotionInputError, ScrewPath
+from tooluse.motion.paths import RetimedPath
 
 
 def numeric_twist(path: CartesianPath, t: float, h: float = 1e-6) -> np.ndarray:
@@ -111,3 +112,49 @@ def test_screw_validation() -> None:
         ScrewPath(np.eye(4), [0, 0, 0], [0, 0, 0], 1.0, 0.01, 0.5)
     with pytest.raises(MotionInputError, match="angular_speed"):
         ScrewPath(np.eye(4), [0, 0, 0], [0, 0, 1], 1.0, 0.01, -0.5)
+
+
+# ----------------------------------------------------------------------------- RetimedPath
+def _line() -> LinePath:
+    T0 = make_transform(p=[0.4, 0.0, 0.3])
+    T1 = make_transform(rotation_about_axis([0, 1, 0], 0.6), [0.5, 0.2, 0.1])
+    return LinePath(T0, T1, 0.1, 0.5)
+
+
+def test_retimed_path_keeps_the_geometry_and_scales_the_twist() -> None:
+    base = _line()
+    D = base.duration
+    # a 1 s pause, half the base speed over the first half, then the base speed
+    timed = RetimedPath(base, (0.0, 1.0, 1.0 + D, 1.0 + 1.5 * D), (0.0, 0.0, 0.5 * D, D))
+    assert timed.duration == pytest.approx(1.0 + 1.5 * D)
+    np.testing.assert_allclose(timed.pose(0.5), base.pose(0.0), atol=1e-15)
+    np.testing.assert_allclose(timed.twist(0.5), 0.0)  # paused
+    t = 1.0 + 0.4 * D
+    assert timed.phase(t) == pytest.approx(0.2 * D)
+    np.testing.assert_allclose(timed.pose(t), base.pose(0.2 * D), atol=1e-15)
+    np.testing.assert_allclose(timed.twist(t), 0.5 * base.twist(0.2 * D))
+    np.testing.assert_allclose(timed.twist(1.0 + 1.2 * D), base.twist(0.7 * D))
+    np.testing.assert_allclose(timed.pose(timed.duration + 1.0), base.T_goal, atol=1e-12)
+    np.testing.assert_allclose(timed.twist(timed.duration), 0.0)
+    # the twist is the derivative of the pose (finite differences)
+    h = 1e-6
+    for t in (1.0 + 0.3 * D, 1.0 + 1.3 * D):
+        e = pose_error(timed.pose(t - h), timed.pose(t + h)) / (2 * h)
+        np.testing.assert_allclose(e, timed.twist(t), atol=1e-6)
+
+
+@pytest.mark.parametrize(
+    ("times", "phases", "message"),
+    [  # phases in units of the base path's duration
+        ((0.0,), (0.0,), "at least two knots"),
+        ((0.0, 1.0), (0.0, 0.5, 1.0), "at least two knots and as many times as phases"),
+        ((0.5, 1.0), (0.0, 1.0), "increasing times from 0"),
+        ((0.0, 1.0, 1.0), (0.0, 0.5, 1.0), "increasing times from 0"),
+        ((0.0, 1.0, 2.0), (0.0, 0.8, 1.0 - 0.5), "non-decreasing phases from 0 to the base path's duration"),
+        ((0.0, 1.0), (0.0, 0.5), "non-decreasing phases from 0 to the base path's duration"),
+    ],
+)
+def test_retimed_path_refuses_bad_knots(times: tuple[float, ...], phases: tuple[float, ...], message: str) -> None:
+    base = _line()
+    with pytest.raises(MotionInputError, match=message):
+        RetimedPath(base, times, tuple(base.duration * p for p in phases))

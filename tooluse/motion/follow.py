@@ -50,6 +50,7 @@ from tooluse.geometry import pose_error
 from tooluse.geometry.errors import _pose_error_floats
 from tooluse.motion.controller import ResolvedRateParams, _qdot, step_constants, tracking_qdot
 from tooluse.motion.exceptions import MotionInputError
+from tooluse.motion.joint_reference import JointReference
 from tooluse.motion.limits import _range_scale, check_joint_positions
 from tooluse.motion.model import KinematicModel
 from tooluse.motion.paths import CartesianPath
@@ -60,6 +61,9 @@ __all__ = ["OnStep", "StopWhen", "follow_path"]
 
 logger = logging.getLogger(__name__)
 
+#: With a planned posture reference, damping starts below this smallest singular value
+#: (instead of ``params.damping_sigma_min``): the plan's timing already bounds the speeds.
+POSTURE_DAMPING_SIGMA = 0.01
 #: A path step whose reference advances by less than this fraction of ``dt`` counts as stalled.
 _STALL_FRACTION = 0.01
 
@@ -113,6 +117,7 @@ def follow_path(
     on_step: OnStep | None = None,
     stop_when: StopWhen | None = None,
     q_goal: ArrayLike | None = None,
+    posture: JointReference | None = None,
 ) -> MotionResult:
     """Drive ``model``'s controlled frame along ``path`` from joint positions ``q0``.
 
@@ -120,6 +125,12 @@ def follow_path(
     path's end pose) changes the null-space target: instead of mid-range, the
     joints are pulled toward ``q0 + (τ/duration)(q_goal − q0)``, so the redundancy
     is spent on arriving in a configuration known to be good.
+
+    ``posture`` (optional, e.g. the chain of
+    :func:`tooluse.motion.redundancy.plan_path`) replaces the null-space pull by
+    tracking that joint reference: ``h = q̇_ref(τ) + gain (q_ref(τ) − q)`` (see
+    :mod:`tooluse.motion.joint_reference`); it needs ``params.saturate_limits``
+    and excludes ``q_goal``.
 
     ``on_step`` (optional) applies each joint velocity for ``dt`` and returns the
     measured joints; exceptions it raises (e.g. :class:`~tooluse.errors.MotionError`
@@ -148,6 +159,16 @@ def follow_path(
     saturate = params.saturate_limits
     vmax, gw = c.vmax, c.gain_weights
     smin, mdamp = params.damping_sigma_min, params.max_damping
+    if posture is not None:
+        if q_goal is not None or not saturate or posture.n_dofs != n:
+            raise MotionInputError(
+                f"follow_path: a posture reference needs saturate_limits=True, no q_goal and "
+                f"{n} joints; got saturate_limits={saturate}, q_goal given: {q_goal is not None}, "
+                f"{posture.n_dofs} joints"
+            )
+        # the chain was planned (and timed) through this region: damp only very close to
+        # a singularity, where the planned joint speeds bound what the pseudo-inverse asks
+        smin = min(smin, POSTURE_DAMPING_SIGMA)
     if q_goal is not None:
         q_start = q.copy()
         q_delta = check_joint_positions(q_goal, lower, upper, names) - q_start
@@ -157,12 +178,12 @@ def follow_path(
     if params.limit_barrier:
         half2 = (0.5 * (upper - lower)) ** 2
 
-        def posture(ref: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.float64]:
+        def pull(ref: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.float64]:
             # W grows as 1/((q − l)(u − q)) near a limit (1 at mid-range): limit_proximity_weights
             return gw * (ref - q) * (half2 / np.maximum((q - lower) * (upper - q), 1e-12))
     else:
 
-        def posture(ref: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.float64]:
+        def pull(ref: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.float64]:
             return gw * (ref - q)
 
     tau = 0.0  # reference (path) time; advances by sigma * dt
@@ -196,9 +217,12 @@ def follow_path(
             if remaining < dt:  # last, partial interval: do not overshoot the end
                 V_ff = V_ff * (remaining / dt)
             if saturate:
-                ref = q_start if q_delta is None else q_start + (tau / duration) * q_delta
+                if posture is not None:
+                    h = posture.posture(tau, q)
+                else:
+                    h = pull(q_start if q_delta is None else q_start + (tau / duration) * q_delta, q)
                 qdot, sigma, j = limited_qdot(
-                    jacobian(q), q, V_fb, V_ff, posture(ref, q), lower, upper, vmax, dt, smin, mdamp
+                    jacobian(q), q, V_fb, V_ff, h, lower, upper, vmax, dt, smin, mdamp
                 )
                 if j is not None:
                     blocked = names[j]
@@ -214,9 +238,12 @@ def follow_path(
                 reason = f"not within tolerance {max_settle} steps after the path's end"
                 raise unreachable(model.frame_name, T_cur, T_end, params, reason, blocked)
             if saturate:
-                ref = q_start if q_delta is None else q_start + q_delta
+                if posture is not None:
+                    h = posture.posture(duration, q)
+                else:
+                    h = pull(q_start if q_delta is None else q_start + q_delta, q)
                 qdot, _, j = limited_qdot(
-                    jacobian(q), q, V_fb, zero6, posture(ref, q), lower, upper, vmax, dt, smin, mdamp
+                    jacobian(q), q, V_fb, zero6, h, lower, upper, vmax, dt, smin, mdamp
                 )
                 if j is not None:
                     blocked = names[j]

@@ -8,6 +8,8 @@ first, world frame, at the frame's origin; zero outside ``[0, duration)``).
   along the SO(3) geodesic (the report's constant ``V_e``).
 - :class:`ScrewPath`: rotation about a world axis combined with translation
   along it by the thread pitch: the screw-driving motion.
+- :class:`RetimedPath`: another path's poses on a new, piecewise-linear
+  timing (pauses included): the same geometry, followed at another speed.
 
 ``pose`` and ``twist`` run once per control step: their constants are
 precomputed at construction and they do no validation.
@@ -15,6 +17,7 @@ precomputed at construction and they do no validation.
 
 from __future__ import annotations
 
+import bisect
 import logging
 import math
 from dataclasses import dataclass, field
@@ -27,7 +30,7 @@ from tooluse.geometry import check_transform, check_vector3, so3_log
 from tooluse.geometry.rotations import _exp_entries
 from tooluse.motion.exceptions import MotionInputError
 
-__all__ = ["CartesianPath", "LinePath", "ScrewPath", "MIN_DURATION"]
+__all__ = ["CartesianPath", "LinePath", "RetimedPath", "ScrewPath", "MIN_DURATION"]
 
 logger = logging.getLogger(__name__)
 
@@ -222,3 +225,74 @@ class ScrewPath:
             (wy * pz - wz * py + d * ax, wz * px - wx * pz + d * ay, wx * py - wy * px + d * az,
              wx, wy, wz)
         )
+
+
+@dataclass(frozen=True, eq=False)
+class RetimedPath:
+    """``base`` on a new timing: ``pose(t) = base.pose(φ(t))``, ``twist(t) = φ'(t) base.twist(φ(t))``.
+
+    ``φ`` is piecewise linear through the knots ``(times[k], phases[k])``: ``times``
+    strictly increasing from 0, ``phases`` non-decreasing from 0 to ``base.duration``.
+    A segment with equal phases is a pause (the pose held, zero twist). The
+    geometry is exactly ``base``'s; only the speed along it changes.
+    """
+
+    base: CartesianPath
+    times: tuple[float, ...]
+    phases: tuple[float, ...]
+    duration: float = field(init=False)
+    _rates: tuple[float, ...] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        times = tuple(float(t) for t in self.times)
+        phases = tuple(float(s) for s in self.phases)
+        end = float(self.base.duration)
+        if len(times) < 2 or len(times) != len(phases):
+            raise MotionInputError(
+                f"RetimedPath: expected at least two knots and as many times as phases, "
+                f"got {len(times)} times and {len(phases)} phases"
+            )
+        steps = [b - a for a, b in zip(times, times[1:])]
+        rises = [b - a for a, b in zip(phases, phases[1:])]
+        if times[0] != 0.0 or not all(math.isfinite(d) and d > 0.0 for d in steps):
+            raise MotionInputError(f"RetimedPath.times: expected increasing times from 0, got {times}")
+        if (
+            phases[0] != 0.0
+            or not all(math.isfinite(r) and r >= 0.0 for r in rises)
+            or abs(phases[-1] - end) > 1e-9 * max(1.0, end)
+        ):
+            raise MotionInputError(
+                f"RetimedPath.phases: expected non-decreasing phases from 0 to the base "
+                f"path's duration {end:.6g}, got {phases}"
+            )
+        set_ = object.__setattr__
+        set_(self, "times", times)
+        set_(self, "phases", phases[:-1] + (end,))
+        set_(self, "duration", times[-1])
+        set_(self, "_rates", tuple(r / d for r, d in zip(rises, steps)))
+
+    def _segment(self, t: float) -> int:
+        k = bisect.bisect_right(self.times, t) - 1
+        return 0 if k < 0 else (len(self._rates) - 1 if k >= len(self._rates) else k)
+
+    def phase(self, t: float) -> float:
+        """``φ(t)``, the base path's time at ``t`` (clamped to the path)."""
+        if t <= 0.0:
+            return 0.0
+        if t >= self.duration:
+            return self.phases[-1]
+        k = self._segment(t)
+        return min(self.phases[k] + self._rates[k] * (t - self.times[k]), self.phases[-1])
+
+    def pose(self, t: float) -> NDArray[np.float64]:
+        """``T_world_frame`` at time ``t``: the base path's pose at ``φ(t)``."""
+        return self.base.pose(self.phase(t))
+
+    def twist(self, t: float) -> NDArray[np.float64]:
+        """``φ'(t) · base.twist(φ(t))`` on ``[0, duration)``, zero elsewhere and in pauses."""
+        if not 0.0 <= t < self.duration:
+            return _ZERO_TWIST
+        rate = self._rates[self._segment(t)]
+        if rate == 0.0:
+            return _ZERO_TWIST
+        return np.asarray(self.base.twist(self.phase(t)), dtype=float) * rate
