@@ -27,8 +27,31 @@ def test_a_feasible_line_passes_the_dry_run_and_leaves_the_arm_alone(prepare) ->
     q0 = ctx.q().copy()
     T = ctx.arm.forward(q0).copy()
     T[2, 3] += 0.03
-    dry_run_line(ctx, LinePath(ctx.arm.forward(q0), T, 0.1, 0.5))
+    assert dry_run_line(ctx, LinePath(ctx.arm.forward(q0), T, 0.1, 0.5)) is None  # plain line
     np.testing.assert_array_equal(ctx.q(), q0)
+
+
+def test_a_line_the_plain_method_strays_from_is_planned_and_followed(prepare, monkeypatch,
+                                                                     caplog) -> None:
+    import logging
+
+    from tooluse.skills import motions
+
+    monkeypatch.setattr(motions, "LINE_DEVIATION_LIMIT", -1.0)  # every plain line "strays"
+    ctx = prepare("pick")
+    q0 = ctx.q().copy()
+    T0 = ctx.arm.forward(q0).copy()
+    T = T0.copy()
+    T[:3, 3] += [0.04, -0.03, 0.05]
+    with caplog.at_level(logging.INFO, logger="tooluse.skills.motions"):
+        result = move_line(ctx, T)
+    assert "following a planned joint chain" in caplog.text
+    T_now = ctx.arm.forward(ctx.q())
+    assert position_error(T_now, T) <= ctx.params.position_tolerance
+    assert orientation_error(T_now, T) <= ctx.params.orientation_tolerance
+    assert result.max_path_deviation_m <= 2e-3
+    q = ctx.q()
+    assert np.all(q >= ctx.arm.lower - 1e-9) and np.all(q <= ctx.arm.upper + 1e-9)
 
 
 def test_joint_transit_reaches_the_goal_without_collisions(prepare) -> None:

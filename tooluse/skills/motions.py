@@ -5,8 +5,12 @@ arm, stepping the DART world each control step (``SimWorld.step``), checking
 contacts against the pairs the skill allows, and calling the recorder hook.
 
 - Straight lines (approach, insertion, retreat) are first *dry-run* on the
-  world's kinematic copy: a line the arm cannot follow fails before the arm
-  moves, with the joint that blocks it named in the UnreachablePose.
+  world's kinematic copy. When the plain resolved-rate line fails there (a
+  joint blocks it) or strays more than ``LINE_DEVIATION_LIMIT`` from its
+  reference, the line is planned instead (:func:`tooluse.motion.redundancy.plan_path`:
+  a joint chain inside the ranges along the whole line, the null space then
+  tracks it); a line no chain follows fails before the arm moves, with an
+  UnreachablePose saying how far along it got.
 - Free-space transits go in joint space when they can: goal selection
   (:func:`tooluse.motion.solve_ik`, seeded at the current joints) picks the
   configuration, the straight joint path to it is checked for collisions on
@@ -18,6 +22,7 @@ contacts against the pairs the skill allows, and calling the recorder hook.
 
 from __future__ import annotations
 
+import logging
 import math
 from collections.abc import Callable, Iterable
 from dataclasses import replace
@@ -25,7 +30,9 @@ from dataclasses import replace
 import numpy as np
 
 from tooluse.motion import LinePath, ScrewPath, follow_path, move_joints
+from tooluse.errors import UnreachablePose
 from tooluse.motion.ik import IKParams, solve_ik
+from tooluse.motion.redundancy import PlannedPath, plan_path
 from tooluse.skills.base import SkillContext
 
 __all__ = [
@@ -40,10 +47,14 @@ __all__ = [
 
 Pairs = Iterable[tuple[str, str]]
 
+_log = logging.getLogger(__name__)
+
 #: Joint-space transits are checked for collisions every this many radians (max norm).
 TRANSIT_CHECK_STEP = 0.01
 #: The dry run of a line uses this many control periods per step.
 DRY_RUN_STRIDE = 4
+#: A dry-run line that strays farther than this from its reference (m) is planned instead.
+LINE_DEVIATION_LIMIT = 2e-3
 #: Goal selection for transits: up to 3 solutions, the cheapest (far from limits, near q).
 TRANSIT_IK = IKParams(min_solutions=3, max_attempts=60)
 
@@ -70,9 +81,12 @@ def move_line(
     arm, p = ctx.arm, ctx.params
     q0 = arm.positions()
     path = LinePath(arm.forward(q0), T_world_goal, p.linear_speed * speed_scale, p.angular_speed * speed_scale)
-    if stop_when is None:
-        dry_run_line(ctx, path)
-    result = follow_path(arm, q0, path, p, on_step=_runner(ctx, allowed), stop_when=stop_when)
+    planned = dry_run_line(ctx, path) if stop_when is None else None
+    if planned is None:
+        result = follow_path(arm, q0, path, p, on_step=_runner(ctx, allowed), stop_when=stop_when)
+    else:
+        result = follow_path(arm, q0, planned.path, p, on_step=_runner(ctx, allowed),
+                             posture=planned.posture)
     ctx.stats.add(result)
     return result
 
@@ -118,14 +132,34 @@ def offset_along_z(T: np.ndarray, distance: float) -> np.ndarray:
     return out
 
 
-def dry_run_line(ctx: SkillContext, path: LinePath) -> None:
-    """Follow ``path`` on the kinematic copy (coarser steps); raises UnreachablePose if it fails."""
+def dry_run_line(ctx: SkillContext, path: LinePath) -> PlannedPath | None:
+    """Follow ``path`` on the kinematic copy (coarser steps) first.
+
+    Returns ``None`` when the plain line works (on the line within
+    ``LINE_DEVIATION_LIMIT``), else the planned line (:func:`plan_path`) to follow
+    instead; raises UnreachablePose when neither follows the line.
+    """
     p = ctx.params
     dry = replace(p, dt=p.dt * DRY_RUN_STRIDE, max_settle_steps=max(1, p.max_settle_steps // DRY_RUN_STRIDE))
     model = ctx.world.kinematic_model()
+    q0 = model.positions()
     dry = replace(dry, position_tolerance=max(p.position_tolerance, 1e-3),
                   orientation_tolerance=max(p.orientation_tolerance, 1e-2))
-    follow_path(model, model.positions(), path, dry)
+    try:
+        result = follow_path(model, q0, path, dry)
+    except UnreachablePose as exc:
+        why: str = str(exc)
+    else:
+        if result.max_path_deviation_m <= LINE_DEVIATION_LIMIT:
+            return None
+        why = f"it strays {result.max_path_deviation_m * 1000:.1f} mm from the line"
+    try:
+        planned = plan_path(ctx.world.kinematic_model(), q0, path)
+    except UnreachablePose:
+        _log.info("the plain line fails (%s) and no joint chain follows it", why)
+        raise
+    _log.info("the plain line fails (%s): following a planned joint chain instead", why)
+    return planned
 
 
 def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> bool:
