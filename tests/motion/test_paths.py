@@ -9,7 +9,7 @@ import pytest
 
 from tooluse.geometry import make_transform, orientation_error, pose_error, rotation_about_axis, so3_exp, so3_log
 from tooluse.motion import CartesianPath, LinePath, MotionInputError, ScrewPath
-from tooluse.motion.paths import RetimedPath
+from tooluse.motion.paths import RetimedPath, pose_entries
 
 
 def numeric_twist(path: CartesianPath, t: float, h: float = 1e-6) -> np.ndarray:
@@ -158,3 +158,29 @@ def test_retimed_path_refuses_bad_knots(times: tuple[float, ...], phases: tuple[
     base = _line()
     with pytest.raises(MotionInputError, match=message):
         RetimedPath(base, times, tuple(base.duration * p for p in phases))
+
+
+class _PoseOnly:
+    """A path with pose and twist but no pose_entries (what pose_entries falls back on)."""
+
+    def __init__(self, base: CartesianPath) -> None:
+        self.base, self.duration = base, base.duration
+
+    def pose(self, t: float) -> np.ndarray:
+        return self.base.pose(t)
+
+    def twist(self, t: float) -> np.ndarray:
+        return self.base.twist(t)
+
+
+def test_pose_entries_are_the_pose_top_rows_exactly() -> None:
+    line = sample_line()
+    T0 = make_transform(so3_exp([0.1, 0.2, -0.3]), [0.3, 0.0, 0.2])
+    screw = ScrewPath(T0, [0.3, 0.05, 0.0], [0.0, 0.2, 1.0], 2.5, 0.004, 1.5)
+    timed = RetimedPath(line, (0.0, 0.5, 0.5 + line.duration), (0.0, 0.0, line.duration))
+    for path in (line, screw, timed, _PoseOnly(screw)):
+        for t in np.linspace(-0.1, path.duration + 0.1, 9):
+            entries = pose_entries(path, float(t))
+            assert len(entries) == 12 and all(type(x) is float for x in entries)
+            assert entries == tuple(path.pose(float(t))[:3].ravel().tolist())  # bit for bit
+    assert pose_entries(line, 0.3) != pose_entries(line, 0.4)

@@ -6,7 +6,7 @@ import numpy as np
 
 from tests.motion.toy_arm import Q_READY, ToyArm
 from tooluse.motion.pseudo_inverse import damped_pinv
-from tooluse.motion.saturation import limited_qdot, saturated_qdot, velocity_bounds
+from tooluse.motion.saturation import fast_qdot, limited_qdot, saturated_qdot, velocity_bounds
 
 SMIN, DAMP = 0.05, 0.05
 
@@ -94,3 +94,30 @@ def test_near_a_singularity_the_damped_svd_path_is_taken() -> None:
     np.testing.assert_allclose(qdot, ref, atol=1e-12)  # damped: not the plain inverse
     assert not np.allclose(qdot, np.linalg.pinv(J) @ V)
     assert sigma == 1.0 and j is None
+
+
+def test_fast_qdot_is_limited_qdot_common_case_or_none() -> None:
+    arm = ToyArm()
+    J = arm.jacobian(Q_READY)
+    bounds = tuple(zip(arm.lower.tolist(), arm.upper.tolist(), arm.velocity_limits.tolist()))
+    V_fb, V_ff = np.array([0.01, 0.0, -0.01, 0.0, 0.02, 0.0]), np.array([0.0, 0.02, 0.0, 0.01, 0.0, 0.0])
+    h = 0.05 * (0.5 * (arm.lower + arm.upper) - Q_READY)
+    x = fast_qdot(J, Q_READY, V_fb + V_ff, h, bounds, 0.005, SMIN)
+    qdot, sigma, j = limited_qdot(J, Q_READY, V_fb, V_ff, h, arm.lower, arm.upper,
+                                  arm.velocity_limits, 0.005, SMIN, DAMP)
+    assert x is not None and sigma == 1.0 and j is None
+    np.testing.assert_array_equal(x, qdot)  # the same arithmetic
+    # a step that would leave a range, a speed limit exceeded, a singular Jacobian: None
+    k = int(np.argmax(np.abs(x)))
+    lower, upper = arm.lower.copy(), arm.upper.copy()
+    if x[k] > 0:
+        upper[k] = Q_READY[k] + 0.5 * x[k] * 0.005
+    else:
+        lower[k] = Q_READY[k] + 0.5 * x[k] * 0.005
+    tight = tuple(zip(lower.tolist(), upper.tolist(), arm.velocity_limits.tolist()))
+    assert fast_qdot(J, Q_READY, V_fb + V_ff, h, tight, 0.005, SMIN) is None
+    slow = tuple(zip(arm.lower.tolist(), arm.upper.tolist(), (0.5 * np.abs(x)).tolist()))
+    assert fast_qdot(J, Q_READY, V_fb + V_ff, h, slow, 0.005, SMIN) is None
+    J_singular = J.copy()
+    J_singular[5] = J_singular[4]
+    assert fast_qdot(J_singular, Q_READY, V_fb + V_ff, h, bounds, 0.005, SMIN) is None

@@ -236,6 +236,29 @@ def test_release_leaves_the_object_in_place(world: SimWorld, scene: Scene) -> No
     assert ("handempty",) in perceive(world.snapshot(), scene)
 
 
+def test_object_poses_are_the_dart_poses_while_holding_and_after_release(world: SimWorld) -> None:
+    go_to_grip(world)
+    world.grasp("screw1")
+    up = world.arm.T_world_tip().copy()
+    up[2, 3] += 0.03
+    move_tcp(world, up, allowed=[(HAND, "screw1")])
+    names = ["screw1", "driver1"]
+    held, other = world.object_poses(names)
+    np.testing.assert_allclose(held, world.T_world("screw1"), atol=1e-12)  # the pose the step set
+    np.testing.assert_array_equal(other, world.T_world("driver1"))
+    # the hand moved without a world step: the held pose is read from DART again
+    q = world.arm.positions()
+    world.arm.set_positions(q + 0.01)
+    np.testing.assert_array_equal(world.object_poses(names)[0], world.T_world("screw1"))
+    world.arm.set_positions(q)
+    world.step(np.zeros(7), world.scene.execution.dt)
+    T_before_release = world.object_poses(names)[0]
+    world.release()
+    set_free_pose(world, "screw1", np.eye(4))  # moved by someone else while the hand is still
+    np.testing.assert_array_equal(world.object_poses(names)[0], world.T_world("screw1"))
+    assert not np.allclose(world.object_poses(names)[0], T_before_release)
+
+
 def test_release_with_empty_hand_is_refused(world: SimWorld) -> None:
     with pytest.raises(ToolUseError, match="the hand holds nothing"):
         world.release()

@@ -40,12 +40,20 @@ def pose_error(T_world_cur: ArrayLike, T_world_goal: ArrayLike) -> NDArray[np.fl
 
 def _pose_error_floats(T_world_cur: ArrayLike, T_world_goal: ArrayLike) -> tuple[float, ...]:
     """:func:`pose_error` as a tuple of six Python floats (for control loops)."""
+    b0, b1, b2, _ = np.asarray(T_world_goal, dtype=float).tolist()
+    return _pose_error_to(T_world_cur, (*b0, *b1, *b2))
+
+
+def _pose_error_to(T_world_cur: ArrayLike, goal: tuple[float, ...]) -> tuple[float, ...]:
+    """:func:`pose_error` to a goal given as the 12 entries of its top three rows (row-major).
+
+    The form :meth:`tooluse.motion.paths.LinePath.pose_entries` returns: a control
+    loop then builds no 4x4 array for the reference.
+    """
     (a00, a01, a02, ax), (a10, a11, a12, ay), (a20, a21, a22, az), _ = np.asarray(
         T_world_cur, dtype=float
     ).tolist()
-    (b00, b01, b02, bx), (b10, b11, b12, by), (b20, b21, b22, bz), _ = np.asarray(
-        T_world_goal, dtype=float
-    ).tolist()
+    b00, b01, b02, bx, b10, b11, b12, by, b20, b21, b22, bz = goal
     # R = R_goal @ R_cur^T, entry (i, j) = row i of R_goal . row j of R_cur
     wx, wy, wz = _log_floats(
         b00 * a00 + b01 * a01 + b02 * a02,

@@ -41,21 +41,22 @@ from __future__ import annotations
 import logging
 import math
 from collections.abc import Callable
+from functools import partial
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tooluse.errors import UnreachablePose
 from tooluse.geometry import pose_error
-from tooluse.geometry.errors import _pose_error_floats
+from tooluse.geometry.errors import _pose_error_to
 from tooluse.motion.controller import ResolvedRateParams, _qdot, step_constants, tracking_qdot
 from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.joint_reference import JointReference
-from tooluse.motion.limits import _range_scale, check_joint_positions
+from tooluse.motion.limits import _range_scale, check_joint_positions, step_within_range
 from tooluse.motion.model import KinematicModel
-from tooluse.motion.paths import CartesianPath
+from tooluse.motion.paths import CartesianPath, pose_entries
 from tooluse.motion.result import MotionResult
-from tooluse.motion.saturation import limited_qdot
+from tooluse.motion.saturation import fast_qdot, limited_qdot
 
 __all__ = ["OnStep", "StopWhen", "follow_path"]
 
@@ -153,11 +154,15 @@ def follow_path(
     max_settle = params.max_settle_steps
     lower, upper = c.lower, c.upper
     forward, jacobian = model.forward, model.jacobian
-    pose, twist = path.pose, path.twist
+    twist = path.twist
+    # the reference's top rows as floats: no 4x4 array per step (any path: pose_entries)
+    entries = getattr(path, "pose_entries", None) or partial(pose_entries, path)
     path_budget = math.ceil(params.max_time_factor * duration / dt)
-    T_end = np.asarray(pose(duration), dtype=float)
+    T_end = np.asarray(path.pose(duration), dtype=float)
+    end_entries = pose_entries(path, duration)
     saturate = params.saturate_limits
     vmax, gw = c.vmax, c.gain_weights
+    bounds = tuple(zip(lower.tolist(), upper.tolist(), vmax.tolist()))  # for fast_qdot
     smin, mdamp = params.damping_sigma_min, params.max_damping
     if posture is not None:
         if q_goal is not None or not saturate or posture.n_dofs != n:
@@ -194,10 +199,11 @@ def follow_path(
     step = 0
     logger.debug("follow_path: frame %s, %.3f s nominal", model.frame_name, duration)
     while True:
+        inside = False  # the step is known to keep every joint in its range
         remaining = duration - tau
         on_path = remaining > 1e-9 * dt
         T_cur = forward(q)
-        ex, ey, ez, wx, wy, wz = _pose_error_floats(T_cur, pose(tau) if on_path else T_end)
+        ex, ey, ez, wx, wy, wz = _pose_error_to(T_cur, entries(tau) if on_path else end_entries)
         V_fb = np.array((gain * ex, gain * ey, gain * ez, gain * wx, gain * wy, gain * wz))
         perr = math.sqrt(ex * ex + ey * ey + ez * ez)
         if perr > max_dev:
@@ -221,11 +227,16 @@ def follow_path(
                     h = posture.posture(tau, q)
                 else:
                     h = pull(q_start if q_delta is None else q_start + (tau / duration) * q_delta, q)
-                qdot, sigma, j = limited_qdot(
-                    jacobian(q), q, V_fb, V_ff, h, lower, upper, vmax, dt, smin, mdamp
-                )
-                if j is not None:
-                    blocked = names[j]
+                J = jacobian(q)
+                x = fast_qdot(J, q, V_fb + V_ff, h, bounds, dt, smin)
+                if x is not None:  # limited_qdot's common case, with the range check done
+                    qdot, sigma, inside = x, 1.0, True
+                else:
+                    qdot, sigma, j = limited_qdot(
+                        J, q, V_fb, V_ff, h, lower, upper, vmax, dt, smin, mdamp
+                    )
+                    if j is not None:
+                        blocked = names[j]
             else:
                 qdot, sigma = tracking_qdot(jacobian(q), q, V_fb, V_ff, c, params)
         else:
@@ -250,15 +261,19 @@ def follow_path(
             else:
                 qdot = _qdot(jacobian(q), q, V_fb, c, params)
             sigma = 0.0
-        new = q + qdot * dt
-        if np.count_nonzero(new > upper) or np.count_nonzero(new < lower):
+        if inside or step_within_range(q, qdot, lower, upper, dt):
+            new = None
+        else:
             scale, i = _range_scale(q, qdot * dt, lower, upper)
             if i is not None:
                 blocked = names[i]
                 qdot = qdot * scale
                 sigma *= scale
             new = np.minimum(np.maximum(q + qdot * dt, lower), upper)  # clamps rounding only
-        q = new if on_step is None else measured_q(on_step(qdot, dt), n)
+        if on_step is None:
+            q = q + qdot * dt if new is None else new
+        else:
+            q = measured_q(on_step(qdot, dt), n)
         if on_path:
             tau += sigma * dt if sigma * dt < remaining else remaining
             stalled = stalled + 1 if sigma < _STALL_FRACTION else 0

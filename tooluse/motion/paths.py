@@ -30,7 +30,7 @@ from tooluse.geometry import check_transform, check_vector3, so3_log
 from tooluse.geometry.rotations import _exp_entries
 from tooluse.motion.exceptions import MotionInputError
 
-__all__ = ["CartesianPath", "LinePath", "RetimedPath", "ScrewPath", "MIN_DURATION"]
+__all__ = ["CartesianPath", "LinePath", "RetimedPath", "ScrewPath", "MIN_DURATION", "pose_entries"]
 
 logger = logging.getLogger(__name__)
 
@@ -65,20 +65,31 @@ def _frozen(arr: NDArray[np.float64]) -> NDArray[np.float64]:
 _ZERO_TWIST = _frozen(np.zeros(6))
 
 
-def _rotated_pose(
+def _rotated_entries(
     e: tuple[float, ...], r: tuple[float, ...], px: float, py: float, pz: float
-) -> NDArray[np.float64]:
-    """The 4x4 ``[E @ R, p]`` for row-major 3x3 entries ``e`` and ``r`` (floats, no numpy ops)."""
+) -> tuple[float, ...]:
+    """The top three rows of ``[E @ R, p]`` (12 floats, row-major) for row-major 3x3 ``e``, ``r``."""
     e0, e1, e2, e3, e4, e5, e6, e7, e8 = e
     r0, r1, r2, r3, r4, r5, r6, r7, r8 = r
-    return np.array(
-        (
-            e0 * r0 + e1 * r3 + e2 * r6, e0 * r1 + e1 * r4 + e2 * r7, e0 * r2 + e1 * r5 + e2 * r8, px,
-            e3 * r0 + e4 * r3 + e5 * r6, e3 * r1 + e4 * r4 + e5 * r7, e3 * r2 + e4 * r5 + e5 * r8, py,
-            e6 * r0 + e7 * r3 + e8 * r6, e6 * r1 + e7 * r4 + e8 * r7, e6 * r2 + e7 * r5 + e8 * r8, pz,
-            0.0, 0.0, 0.0, 1.0,
-        )
-    ).reshape(4, 4)
+    return (
+        e0 * r0 + e1 * r3 + e2 * r6, e0 * r1 + e1 * r4 + e2 * r7, e0 * r2 + e1 * r5 + e2 * r8, px,
+        e3 * r0 + e4 * r3 + e5 * r6, e3 * r1 + e4 * r4 + e5 * r7, e3 * r2 + e4 * r5 + e5 * r8, py,
+        e6 * r0 + e7 * r3 + e8 * r6, e6 * r1 + e7 * r4 + e8 * r7, e6 * r2 + e7 * r5 + e8 * r8, pz,
+    )
+
+
+def _matrix(entries: tuple[float, ...]) -> NDArray[np.float64]:
+    """The 4x4 pose whose top three rows are ``entries`` (12 floats, row-major)."""
+    return np.array((*entries, 0.0, 0.0, 0.0, 1.0)).reshape(4, 4)
+
+
+def pose_entries(path: CartesianPath, t: float) -> tuple[float, ...]:
+    """``path.pose(t)``'s top three rows as 12 floats (row-major), by ``path.pose_entries`` if it has one."""
+    entries = getattr(path, "pose_entries", None)
+    if entries is not None:
+        return entries(t)  # type: ignore[no-any-return]
+    r0, r1, r2, _ = np.asarray(path.pose(t), dtype=float).tolist()
+    return (*r0, *r1, *r2)
 
 
 @dataclass(frozen=True, eq=False)
@@ -122,10 +133,14 @@ class LinePath:
 
     def pose(self, t: float) -> NDArray[np.float64]:
         """``T_world_frame`` at time ``t`` (clamped to the path)."""
+        return _matrix(self.pose_entries(t))
+
+    def pose_entries(self, t: float) -> tuple[float, ...]:
+        """The top three rows of :meth:`pose` as 12 floats (row-major), for control loops."""
         s = t / self.duration
         s = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)
         r, (px, py, pz), (dx, dy, dz), (wx, wy, wz) = self._floats
-        return _rotated_pose(
+        return _rotated_entries(
             _exp_entries(s * wx, s * wy, s * wz), r, px + s * dx, py + s * dy, pz + s * dz
         )
 
@@ -208,8 +223,12 @@ class ScrewPath:
 
     def pose(self, t: float) -> NDArray[np.float64]:
         """``T_world_frame`` at time ``t`` (clamped): ``Screw(θ(t)) @ T_start``."""
+        return _matrix(self.pose_entries(t))
+
+    def pose_entries(self, t: float) -> tuple[float, ...]:
+        """The top three rows of :meth:`pose` as 12 floats (row-major), for control loops."""
         e, px, py, pz = self._at(t)
-        return _rotated_pose(e, self._floats[0], px, py, pz)
+        return _rotated_entries(e, self._floats[0], px, py, pz)
 
     def twist(self, t: float) -> NDArray[np.float64]:
         """``[ω × (p(t) − c) + ḋ a, ω]`` on ``[0, duration)``, zero elsewhere."""
@@ -287,6 +306,10 @@ class RetimedPath:
     def pose(self, t: float) -> NDArray[np.float64]:
         """``T_world_frame`` at time ``t``: the base path's pose at ``φ(t)``."""
         return self.base.pose(self.phase(t))
+
+    def pose_entries(self, t: float) -> tuple[float, ...]:
+        """The top three rows of :meth:`pose` as 12 floats (row-major), for control loops."""
+        return pose_entries(self.base, self.phase(t))
 
     def twist(self, t: float) -> NDArray[np.float64]:
         """``φ'(t) · base.twist(φ(t))`` on ``[0, duration)``, zero elsewhere and in pauses."""

@@ -30,7 +30,7 @@ from numpy.typing import NDArray
 
 from tooluse.motion.pseudo_inverse import damped_svd, damping_lambda2, thin_svd, undamped_pinv_solve
 
-__all__ = ["limited_qdot", "saturated_qdot", "velocity_bounds"]
+__all__ = ["fast_qdot", "limited_qdot", "saturated_qdot", "velocity_bounds"]
 
 #: A joint is saturated only if the others' Jacobian keeps its smallest singular
 #: value above this fraction of ``damping_sigma_min`` (else the path stalls there).
@@ -158,6 +158,36 @@ def _inside(
         if new > up or new < lo:
             return False
     return True
+
+
+def fast_qdot(
+    J: NDArray[np.float64],
+    q: NDArray[np.float64],
+    V: NDArray[np.float64],
+    h: NDArray[np.float64],
+    bounds: tuple[tuple[float, float, float], ...],
+    dt: float,
+    sigma_min: float,
+) -> NDArray[np.float64] | None:
+    """The fast path of :func:`limited_qdot` alone: ``h + J⁺(V − J h)``, or ``None``.
+
+    ``V = V_feedback + V_feedforward``; ``bounds`` holds ``(lower, upper, vmax)`` of
+    each joint as floats (made once per motion). ``None`` unless ``J`` is away from
+    singularities and the result is inside the speed limits with the step inside
+    the ranges: then :func:`limited_qdot` returns ``(x, 1.0, None)`` with this ``x``,
+    and ``q + x·dt`` needs no range check.
+    """
+    y = undamped_pinv_solve(J, V - J.dot(h), sigma_min)
+    if y is None:
+        return None
+    x = h + y
+    for xi, qi, (lo, up, v) in zip(x.tolist(), q.tolist(), bounds):
+        if xi > v or -xi > v:
+            return None
+        new = qi + xi * dt
+        if new > up or new < lo:
+            return None
+    return x
 
 
 def limited_qdot(

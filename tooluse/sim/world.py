@@ -105,6 +105,8 @@ class SimWorld:
         self._hand_weld = None
         self._tool_welds: dict[tuple[str, str], object] = {}
         self._T_tip_held: np.ndarray | None = None  # kinematic weld of the held object
+        # kinematic mode: (held, T_world_tip, T_tip_held, T_world_held) of the last weld update
+        self._held_pose: tuple | None = None  # type: ignore[type-arg]
         # physics: an object standing in a place (tray, rack) is held there (a weld to the
         # world) until grasped: the tray and the rack keep slender objects upright
         self._place_welds: dict[str, object] = {}
@@ -198,6 +200,24 @@ class SimWorld:
     def T_world(self, name: str) -> np.ndarray:
         # getTransform() is the world pose, about twice as fast as getWorldTransform()
         return self.body(name).getTransform().matrix()
+
+    def object_poses(self, names: list[str]) -> list[np.ndarray]:
+        """``T_world`` of each named object, e.g. for a recorder (arrays not to be changed).
+
+        In kinematic mode the held object's pose is the one the last step set (the
+        hand's pose times the grasp), while the hand and the grasp are still those:
+        DART would return it again (to rounding), at the cost of a query per step.
+        """
+        cached = self._held_pose
+        if cached is not None and not self.physics:
+            name, T_tip, T_tip_held, T_held = cached
+            if (
+                name == self.held
+                and T_tip_held is self._T_tip_held
+                and T_tip is self.arm.T_world_tip(copy=False)
+            ):
+                return [T_held if n == name else self.T_world(n) for n in names]
+        return [self.T_world(n) for n in names]
 
     def snapshot(self) -> Snapshot:
         objects = [s.name for s in self.scene.screws] + [t.name for t in self.scene.tools]
@@ -313,7 +333,7 @@ class SimWorld:
             weld = dart.constraint.WeldJointConstraint(self.arm.tip_body, bn)
             self.world.getConstraintSolver().addConstraint(weld)
             self._keep.append(weld)
-        self._hand_weld, self.held = weld, name
+        self._hand_weld, self.held, self._held_pose = weld, name, None
         self._T_tip_held = T_tip_object
         self._held_joint = bn.getParentJoint()
         for monitor in (self.collisions, self._dry_collisions):
@@ -328,6 +348,7 @@ class SimWorld:
         if self.physics:
             self.world.getConstraintSolver().removeConstraint(self._hand_weld)
         self._hand_weld, self.held, self._T_tip_held, self._held_joint = None, None, None, None
+        self._held_pose = None
         self._stop(name)
         if self.physics:
             self._hold_in_place(name)
@@ -382,8 +403,11 @@ class SimWorld:
         T_world_held = None
         held = self.held
         if self._T_tip_held is not None and held is not None and held not in self.seated_in:
-            T_world_held = self.arm.T_world_tip(copy=False).dot(self._T_tip_held)
+            T_tip = self.arm.T_world_tip(copy=False)
+            T_world_held = T_tip.dot(self._T_tip_held)
             self._held_joint.setTransform(dart.math.Isometry3(T_world_held))
+            T_world_held.flags.writeable = False
+            self._held_pose = (held, T_tip, self._T_tip_held, T_world_held)
         for (tool, screw), T_tool_screw in self._T_tool_screw.items():
             if screw not in self.screw_joints:
                 continue
@@ -443,6 +467,7 @@ class SimWorld:
         axis_screw = T_block_screw[:3, :3].T @ axis_block
         depth = float((T_block_screw[:3, 3] - T_block_hole[:3, 3]) @ axis_block)
         self._free_from_place(screw)
+        self._held_pose = None
         self.world.removeSkeleton(old.getSkeleton())
         props = dart.dynamics.ScrewJointProperties()
         props.mName = f"{screw}_in_{hole}"
