@@ -69,9 +69,16 @@ def test_screw_depth_is_recorded_once_seated(world: SimWorld) -> None:
     assert list(a["action_index"]) == [-1, 0] and list(a["actions"]) == ["(turn)"]
 
 
-def test_a_row_cut_short_is_not_counted(world: SimWorld) -> None:
+def test_a_row_is_appended_whole_so_an_interrupt_cannot_cut_it(world: SimWorld, monkeypatch) -> None:
     rec = Recorder(world)
     rec.record()
-    rec._rows["time"].append(1.0)  # as if an interrupt came in the middle of record()
+
+    def interrupted(names):  # type: ignore[no-untyped-def]
+        raise KeyboardInterrupt  # as if an interrupt came in the middle of record()
+
+    monkeypatch.setattr(world, "object_poses", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        rec.record()
     assert rec.n_steps == 2
-    assert rec.arrays()["q"].shape == (2, 7)
+    a = rec.arrays()
+    assert a["q"].shape == (2, 7) and a["time"].shape == (2,) and rec.last_time == a["time"][-1]

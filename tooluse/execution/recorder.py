@@ -20,7 +20,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from tooluse.execution.atomic import write_atomically
 
@@ -31,6 +30,8 @@ def quaternions_wxyz(R: np.ndarray) -> np.ndarray:
     shape = R.shape[:-2]
     if R.size == 0:
         return np.zeros((*shape, 4))
+    from scipy.spatial.transform import Rotation  # 0.3 s to import: only when saving
+
     xyzw = Rotation.from_matrix(R.reshape(-1, 3, 3)).as_quat()
     wxyz = np.concatenate([xyzw[:, 3:], xyzw[:, :3]], axis=1)
     wxyz *= np.where(wxyz[:, :1] < 0, -1.0, 1.0)
@@ -47,9 +48,9 @@ class Recorder:
         self.screw_names = [s.name for s in scene.screws]
         self.actions: list[str] = []
         self.action_index = -1
-        self._rows: dict[str, list] = {  # type: ignore[type-arg]
-            k: [] for k in ("time", "action_index", "q", "tcp", "objects", "screw_depth")
-        }
+        #: One tuple per step: (time, action index, q, T_world_tcp, object poses, screw depths).
+        #: A row is appended in one operation, so an interrupt never leaves half a row.
+        self._rows: list[tuple] = []  # type: ignore[type-arg]
         self._nan = (np.nan,) * len(self.screw_names)
         self.record()
 
@@ -65,32 +66,33 @@ class Recorder:
         move) and the object poses as DART returned them (new arrays).
         """
         w = self.world
-        r = self._rows
-        r["time"].append(w.time)
-        r["action_index"].append(self.action_index)
-        r["q"].append(w.arm.applied_positions())  # what the last step set (or read, in physics)
-        r["tcp"].append(w.arm.T_world_tip(copy=False))
-        r["objects"].append([w.T_world(n) for n in self.object_names])
         seated = w.seated_in
         if seated:
             depth = w.screw_depth
-            r["screw_depth"].append(
-                tuple(depth(n) if n in seated else np.nan for n in self.screw_names)
-            )
+            depths = tuple(depth(n) if n in seated else np.nan for n in self.screw_names)
         else:
-            r["screw_depth"].append(self._nan)
+            depths = self._nan
+        self._rows.append((
+            w.time,
+            self.action_index,
+            w.arm.applied_positions(),  # what the last step set (or read, in physics)
+            w.arm.T_world_tip(copy=False),
+            w.object_poses(self.object_names),
+            depths,
+        ))
 
     @property
     def last_time(self) -> float:
-        return float(self._rows["time"][-1])
+        return float(self._rows[-1][0])
 
     @property
     def n_steps(self) -> int:
-        return min(len(rows) for rows in self._rows.values())  # a row cut short does not count
+        return len(self._rows)
 
     def arrays(self) -> dict[str, np.ndarray]:
         arm, n, m = self.world.arm, self.n_steps, len(self.object_names)
-        r = {k: rows[:n] for k, rows in self._rows.items()}
+        r = dict(zip(("time", "action_index", "q", "tcp", "objects", "screw_depth"),
+                     zip(*self._rows)))
         tcp = np.asarray(r["tcp"], dtype=float).reshape(n, 4, 4)
         objects = np.asarray(r["objects"], dtype=float).reshape(n, m, 4, 4)
         return {
