@@ -99,3 +99,16 @@ def test_operators_that_change_no_state_are_dropped_but_still_validate(gripper2)
              ("pick", ("ball2", "rooma", "right")), ("move", ("rooma", "roomb")),
              ("drop", ("ball1", "roomb", "left")), ("drop", ("ball2", "roomb", "right"))]
     assert validate_plan(gripper2, steps).valid
+
+
+def test_bits_lists_the_set_bits_of_small_and_large_masks() -> None:
+    import random
+
+    from tooluse.planning.task import bits
+
+    rng = random.Random(3)
+    assert bits(0) == [] and bits(1) == [0] and bits(1 << 500) == [500]
+    for width, count in [(8, 3), (64, 16), (64, 17), (300, 5), (300, 200), (5000, 40)]:
+        for _ in range(50):
+            chosen = sorted(rng.sample(range(width), count))
+            assert bits(sum(1 << i for i in chosen)) == chosen

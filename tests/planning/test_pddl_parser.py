@@ -192,3 +192,45 @@ def test_problem_errors(line, old, new, pattern):
     d = parse_domain(GOOD, "d.pddl")
     with pytest.raises(PDDLSemanticError, match=pattern):
         parse_problem(lines_of(PROBLEM, line, old, new), "p.pddl", d)
+
+
+# The lexer before it went line by line: the new one must give the same tokens.
+_REFERENCE_TOKEN = __import__("re").compile(
+    r"(?P<ws>[ \t\r\f\v]+)|(?P<nl>\n)|(?P<comment>;[^\n]*)|(?P<paren>[()])|(?P<name>[^\s();]+)")
+
+
+def _reference_tokens(text: str) -> list[tuple[str, str, int, int]]:
+    out, line, line_start = [], 1, 0
+    for m in _REFERENCE_TOKEN.finditer(text):
+        if m.lastgroup == "nl":
+            line, line_start = line + 1, m.end()
+        elif m.lastgroup == "paren":
+            out.append((m.group(), m.group(), line, m.start() - line_start + 1))
+        elif m.lastgroup == "name":
+            out.append(("name", m.group().lower(), line, m.start() - line_start + 1))
+    return out
+
+
+def test_tokenize_matches_the_reference_lexer_on_random_text() -> None:
+    import random
+
+    rng = random.Random(7)
+    alphabet = ["(", ")", " ", "\t", "\n", "\r", ";", "a", "B", "?x", "-", "İ", "ß", "\u2028",
+                "\x85", "\xa0", "é", "1.5", "\f", "\v"]
+    for _ in range(500):
+        text = "".join(rng.choice(alphabet) for _ in range(rng.randrange(60)))
+        got = [(t.kind, t.text, t.line, t.column) for t in tokenize(text)]
+        assert got == _reference_tokens(text), repr(text)
+
+
+def test_tokenize_matches_the_reference_lexer_on_the_benchmarks() -> None:
+    from pathlib import Path
+
+    root = Path("/work/shared/benchmarks/pddl")
+    files = sorted(root.glob("*/*.pddl"))[:400] if root.is_dir() else []
+    files += sorted(Path(__file__).parent.glob("data/**/*.pddl"))
+    assert files
+    for f in files:
+        text = f.read_text(encoding="utf-8")
+        assert [(t.kind, t.text, t.line, t.column) for t in tokenize(text)] == \
+            _reference_tokens(text), f

@@ -8,16 +8,105 @@ found, 2 bad input, 3 no plan exists, 4 time or memory limit reached.
 
 from __future__ import annotations
 
-import argparse
-import json
 import sys
+from types import SimpleNamespace
 
 from tooluse.errors import ToolUseError
 
 from . import CONFIGS, HEURISTICS, SEARCHES, solve_files, write_plan
 
 
-def main(argv: list[str] | None = None) -> int:
+#: The options :func:`_quick_args` reads, by spelling: their ``argparse`` destinations.
+_VALUED = {
+    "-o": "output", "--output": "output", "--config": "config", "--search": "search",
+    "--heuristic": "heuristic", "--weight": "weight", "--time-limit": "time_limit",
+    "--memory-limit": "memory_limit",
+}
+_FLAGS = {"--stats": "stats", "--json": "json"}
+_FLOATS = frozenset({"weight", "time_limit", "memory_limit"})
+_CHOICES = {"config": CONFIGS, "search": SEARCHES, "heuristic": HEURISTICS}
+
+
+def _quick_args(argv: list[str]) -> SimpleNamespace | None:
+    """The arguments of the plain command lines scripts and benchmarks use, read without
+    :mod:`argparse` (whose import costs a tenth of a small task's planning time); ``None``
+    for anything else (help, abbreviations, ``--opt=value``, errors ...), which
+    :func:`_parser` then reads and reports exactly as before."""
+    values: dict[str, object] = {"output": None, "config": "lama-first", "search": None,
+                                 "heuristic": None, "weight": 2.0, "time_limit": None,
+                                 "memory_limit": None, "stats": False, "json": False}
+    positional: list[str] = []
+    i = 0
+    while i < len(argv):
+        token = argv[i]
+        if not token.startswith("-"):
+            positional.append(token)
+        elif token in _FLAGS:
+            values[_FLAGS[token]] = True
+        elif token in _VALUED and i + 1 < len(argv) and not argv[i + 1].startswith("-"):
+            dest, text = _VALUED[token], argv[i + 1]
+            if dest in _FLOATS:
+                try:
+                    values[dest] = float(text)
+                except ValueError:
+                    return None
+            elif dest in _CHOICES and text not in _CHOICES[dest]:
+                return None
+            else:
+                values[dest] = text
+            i += 1
+        else:
+            return None
+        i += 1
+    if len(positional) != 2:
+        return None
+    return SimpleNamespace(domain=positional[0], problem=positional[1], **values)
+
+
+class _NotPlain(Exception):
+    """A value :func:`_json_text` leaves to :func:`json.dumps`."""
+
+
+def _plain_json(value: object) -> str:
+    if value is None:
+        return "null"
+    if value is True:
+        return "true"
+    if value is False:
+        return "false"
+    kind = type(value)
+    if kind is str:
+        text: str = value  # type: ignore[assignment]
+        if text.isascii() and text.isprintable() and '"' not in text and "\\" not in text:
+            return '"' + text + '"'
+    elif kind is int:
+        return int.__repr__(value)  # type: ignore[arg-type]
+    elif kind is float:
+        if value == value and value not in (float("inf"), float("-inf")):
+            return float.__repr__(value)  # type: ignore[arg-type]
+    elif kind is list or kind is tuple:
+        return "[" + ", ".join([_plain_json(v) for v in value]) + "]"  # type: ignore[attr-defined]
+    elif kind is dict and all(type(k) is str for k in value):  # type: ignore[attr-defined]
+        return "{" + ", ".join([_plain_json(k) + ": " + _plain_json(v)
+                                for k, v in value.items()]) + "}"  # type: ignore[attr-defined]
+    raise _NotPlain
+
+
+def _json_text(value: object) -> str:
+    """``json.dumps(value)``, written directly for the plain values of a plan summary
+    (:mod:`json` costs a few percent of a small task's whole run); anything else (escapes,
+    NaN, other types) goes to :func:`json.dumps`."""
+    try:
+        return _plain_json(value)
+    except _NotPlain:
+        import json
+
+        return json.dumps(value)
+
+
+def _parser():  # noqa: ANN202 - argparse is imported only here
+    import argparse
+
     parser = argparse.ArgumentParser(prog="python -m tooluse.planning",
                                      description="Plan for a PDDL domain and problem.")
     parser.add_argument("domain")
@@ -33,7 +122,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--memory-limit", type=float, metavar="MIB")
     parser.add_argument("--stats", action="store_true", help="print statistics on stderr")
     parser.add_argument("--json", action="store_true", help="print plan and statistics as JSON")
-    args = parser.parse_args(argv)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    if argv is None:
+        argv = sys.argv[1:]
+    args = _quick_args(argv) or _parser().parse_args(argv)
     options: dict[str, object] = {"memory_limit": args.memory_limit}
     if args.search or args.heuristic:
         base = CONFIGS[args.config]
@@ -53,7 +148,7 @@ def main(argv: list[str] | None = None) -> int:
         with open(args.output, "w", encoding="utf-8") as handle:
             handle.write(text)
     if args.json:
-        print(json.dumps(result.summary()))
+        print(_json_text(result.summary()))
     elif not args.output:
         sys.stdout.write(text)
     if args.stats:

@@ -22,6 +22,7 @@ from .task import Operator, Task
 __all__ = ["Schema", "build_task"]
 
 _log = get_logger("tooluse.planning.grounding")
+_UNCONDITIONAL: tuple[frozenset[Atom], frozenset[Atom]] = (frozenset(), frozenset())
 
 
 @frozen
@@ -89,11 +90,16 @@ def build_task(domain: Domain, problem: Problem, schemas: list[Schema], goal: li
     ops: list[Operator] = []
     axioms: list[tuple[Atom, frozenset[Atom], frozenset[Atom]]] = []
     seen_axioms: set[tuple[Atom, frozenset[Atom], frozenset[Atom]]] = set()
+    # per schema: its fluent positive preconditions, as (predicate, args)
+    fluent_pre = [[(a.predicate, a.args) for a in s.pre.positive if a.predicate in fluent_preds]
+                  for s in schemas]
+    effects_of = [[(e.condition, e.positive, e.predicate, e.args) for e in s.effects]
+                  for s in schemas]
     for si, args in raw_ops:
         s = schemas[si]
         binding = dict(zip(s.params, args))
-        pre = frozenset(g for g in (substitute(a, binding) for a in s.pre.positive)
-                        if g[0] in fluent_preds)
+        get = binding.get
+        pre = frozenset([(p, *[get(x, x) for x in xs]) for p, xs in fluent_pre[si]])
         neg = frozenset(g for g in (substitute(a, binding) for a in s.pre.negative)
                         if g in fact_set)
         if s.kind == "axiom":
@@ -106,29 +112,35 @@ def build_task(domain: Domain, problem: Problem, schemas: list[Schema], goal: li
         adds: set[Atom] = set()
         dels: set[Atom] = set()
         conditional: dict[tuple[frozenset[Atom], frozenset[Atom]], tuple[set[Atom], set[Atom]]] = {}
-        for e in s.effects:
-            cond = _ground_condition(e.condition, binding, fluent_preds, static_atoms, reached,
-                                     fact_set)
-            if cond is None:
+        for condition, positive, predicate, eargs in effects_of[si]:
+            if condition:
+                cond = _ground_condition(condition, binding, fluent_preds, static_atoms,
+                                         reached, fact_set)
+                if cond is None:
+                    continue
+            else:
+                cond = _UNCONDITIONAL
+            atom = (predicate, *[get(a, a) for a in eargs])
+            if not positive and atom not in fact_set:
                 continue
-            atom = (e.predicate, *(binding.get(a, a) for a in e.args))
-            if not e.positive and atom not in fact_set:
-                continue
-            if cond == (frozenset(), frozenset()):
-                (adds if e.positive else dels).add(atom)
+            if cond is _UNCONDITIONAL or cond == _UNCONDITIONAL:
+                (adds if positive else dels).add(atom)
             else:
                 entry = conditional.setdefault(cond, (set(), set()))
-                entry[0 if e.positive else 1].add(atom)
+                entry[0 if positive else 1].add(atom)
         dels -= adds
-        cond_effects = tuple(
-            (cpre, cneg, frozenset(cadd - adds), frozenset(cdel - adds))
-            for (cpre, cneg), (cadd, cdel) in sorted(
-                conditional.items(), key=lambda kv: (sorted(kv[0][0]), sorted(kv[0][1]))))
-        cond_effects = tuple(c for c in cond_effects if c[2] or c[3])
+        cond_effects: tuple[tuple[frozenset[Atom], frozenset[Atom], frozenset[Atom],
+                                  frozenset[Atom]], ...] = ()
+        if conditional:
+            cond_effects = tuple(
+                (cpre, cneg, frozenset(cadd - adds), frozenset(cdel - adds))
+                for (cpre, cneg), (cadd, cdel) in sorted(
+                    conditional.items(), key=lambda kv: (sorted(kv[0][0]), sorted(kv[0][1]))))
+            cond_effects = tuple(c for c in cond_effects if c[2] or c[3])
         if not dels and not cond_effects and adds <= pre:
             continue  # changes no state (e.g. drive t x x): never useful in a plan
         ops.append(Operator(s.name, args, _cost(s, binding, problem), pre, frozenset(adds),
-                            frozenset(dels), neg, conditional_effects=cond_effects))
+                            frozenset(dels), neg, cond_effects))
     ops.sort(key=lambda o: (o.schema, o.args))
     ops = _dedupe_operators(ops)
     init = [a for a in problem.init if a in fact_set]

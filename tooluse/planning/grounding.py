@@ -18,7 +18,7 @@ from __future__ import annotations
 import itertools
 import time
 from collections import deque
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 
 from tooluse.errors import LimitReached
 
@@ -119,8 +119,9 @@ def _join(schema: _Schema, remaining: list[AtomFormula], binding: dict[str, str]
         yield binding
         return
     # the atom with the most bound arguments first
-    best = max(range(len(remaining)),
-               key=lambda k: sum(1 for a in remaining[k].args if a[0] != "?" or a in binding))
+    best = 0 if len(remaining) == 1 else max(
+        range(len(remaining)),
+        key=lambda k: sum(1 for a in remaining[k].args if a[0] != "?" or a in binding))
     atom = remaining[best]
     rest = remaining[:best] + remaining[best + 1:]
     # candidates: the reached tuples agreeing with one bound argument (the rarest value)
@@ -157,10 +158,12 @@ def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS)
         for name, types in zip(s.params, s.param_types):
             allowed[name] = frozenset().union(*(members.get(t, frozenset()) for t in types))
         allowed_of.append(allowed)
-    triggers: dict[str, list[tuple[int, int]]] = {}
+    # predicate -> (schema, the triggering atom's arguments, the other positive atoms)
+    triggers: dict[str, list[tuple[int, tuple[str, ...], list[AtomFormula]]]] = {}
     for si, s in enumerate(schemas):
         for ai, atom in enumerate(s.pre.positive):
-            triggers.setdefault(atom.predicate, []).append((si, ai))
+            rest = list(s.pre.positive[:ai] + s.pre.positive[ai + 1:])
+            triggers.setdefault(atom.predicate, []).append((si, atom.args, rest))
 
     reached: set[Atom] = set()
     done: dict[str, list[tuple[str, ...]]] = {}
@@ -176,11 +179,14 @@ def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS)
     def emit(si: int, binding: dict[str, str]) -> None:
         s = schemas[si]
         free = [p for p in s.params if p not in binding]
-        domains = [sorted(allowed_of[si][p]) for p in free]
-        for values in itertools.product(*domains):
-            full = dict(binding)
-            full.update(zip(free, values))
-            args = tuple(full[p] for p in s.params)
+        if free:
+            domains = [sorted(allowed_of[si][p]) for p in free]
+            fulls: Iterable[dict[str, str]] = (
+                {**binding, **dict(zip(free, values))} for values in itertools.product(*domains))
+        else:  # every parameter bound by the preconditions (``full`` is only read)
+            fulls = (binding,)
+        for full in fulls:
+            args = tuple([full[p] for p in s.params])
             if (si, args) in seen_bindings:
                 continue
             seen_bindings.add((si, args))
@@ -209,13 +215,11 @@ def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS)
         done.setdefault(atom[0], []).append(values)
         for k, v in enumerate(values):
             by_value.setdefault((atom[0], k, v), []).append(values)
-        for si, ai in triggers.get(atom[0], ()):
-            s = schemas[si]
-            first = _match(s.pre.positive[ai].args, atom[1:], {}, allowed_of[si])
+        for si, trigger_args, rest in triggers.get(atom[0], ()):
+            first = _match(trigger_args, values, {}, allowed_of[si])
             if first is None:
                 continue
-            rest = list(s.pre.positive[:ai] + s.pre.positive[ai + 1:])
-            for binding in _join(s, rest, first, done, allowed_of[si], by_value):
+            for binding in _join(schemas[si], rest, first, done, allowed_of[si], by_value):
                 emit(si, binding)
 
     return _build_task(domain, problem, schemas, goal, raw_ops, reached, static_atoms,

@@ -101,10 +101,10 @@ def holds(formula: Formula, binding: Mapping[str, str], atoms: frozenset[Atom] |
 
 def ground_text(formula: Formula, binding: Mapping[str, str]) -> str:
     """``formula`` as PDDL text with the variables of ``binding`` replaced."""
-    return _VAR.sub(lambda m: binding.get(m.group(), m.group()), formula.to_pddl())
+    return re.sub(_VAR, lambda m: binding.get(m.group(), m.group()), formula.to_pddl())
 
 
-_VAR = re.compile(r"\?[^\s()]+")
+_VAR = r"\?[^\s()]+"  # compiled (and cached by re) on first use: only messages need it
 
 
 def unsatisfied(formula: Formula, binding: Mapping[str, str], atoms: frozenset[Atom] | set[Atom],

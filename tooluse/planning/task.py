@@ -27,10 +27,18 @@ State = NewType("State", int)
 def bits(mask: int) -> list[int]:
     """Indices of the set bits of ``mask`` (``>= 0``), ascending.
 
-    Found with ``str.find`` on the reversed binary text: linear in the mask's
-    length, where peeling the lowest bit off a big integer is quadratic."""
+    A few set bits are peeled off one by one (lowest first); more are found with
+    ``str.find`` on the reversed binary text: linear in the mask's length, where
+    peeling every bit off a big integer is quadratic."""
     if not mask:
         return []
+    if mask.bit_count() <= 16:
+        out = []
+        while mask:
+            low = mask & -mask
+            out.append(low.bit_length() - 1)
+            mask ^= low
+        return out
     text = bin(mask)[:1:-1]
     out = []
     append, find = out.append, text.find

@@ -11,6 +11,8 @@ with some fields changed.
 
 from __future__ import annotations
 
+from operator import itemgetter
+
 __all__ = ["frozen", "field", "replace", "FrozenInstanceError"]
 
 _MISSING = object()
@@ -63,19 +65,24 @@ def frozen(cls=None, *, eq: bool = True):
                 compare.append(n)
                 shown.append(n)
         count = len(names)
+        specs = tuple((n, defaults.get(n)) for n in names)
 
         def __init__(self, *args, **kwargs):
-            if len(args) > count:
+            given = len(args)
+            if given > count:
                 raise TypeError(f"{cls.__name__}() takes {count} arguments but "
-                                f"{len(args)} were given")
+                                f"{given} were given")
             d = self.__dict__
-            for i, n in enumerate(names):
-                if i < len(args):
-                    d[n] = args[i]
-                elif n in kwargs:
+            d.update(zip(names, args))
+            if given == count:
+                if kwargs:  # every field was given positionally: the rest are unexpected
+                    raise TypeError(f"{cls.__name__}() got unexpected arguments "
+                                    f"{', '.join(sorted(kwargs))}")
+                return
+            for n, spec in specs[given:]:
+                if n in kwargs:
                     d[n] = kwargs.pop(n)
                 else:
-                    spec = defaults.get(n)
                     if spec is None:
                         raise TypeError(f"{cls.__name__}() missing argument '{n}'")
                     d[n] = spec[1]() if spec[0] else spec[1]
@@ -89,9 +96,11 @@ def frozen(cls=None, *, eq: bool = True):
 
         key_names = tuple(compare)
 
-        def _key(self):
-            d = self.__dict__
-            return tuple(d[n] for n in key_names)
+        # the compared fields as a tuple, read in C (``itemgetter`` of one name gives no tuple)
+        if len(key_names) >= 2:
+            getter = itemgetter(*key_names)
+        else:
+            getter = (lambda d: (d[key_names[0]],)) if key_names else (lambda d: ())
 
         cls.__init__ = __init__
         cls.__setattr__ = _setattr
@@ -103,10 +112,10 @@ def frozen(cls=None, *, eq: bool = True):
             def __eq__(self, other):
                 if other.__class__ is not self.__class__:
                     return NotImplemented
-                return _key(self) == _key(other)
+                return getter(self.__dict__) == getter(other.__dict__)
 
             def __hash__(self):
-                return hash(_key(self))
+                return hash(getter(self.__dict__))
 
             cls.__eq__ = __eq__
             cls.__hash__ = __hash__

@@ -250,6 +250,21 @@ class Domain:
         chain = self.ancestors(sub)
         return any(t in chain for t in wanted)
 
+    @cached_property
+    def _accepts_memo(self) -> dict[tuple[tuple[str, ...], str | tuple[str, ...]], bool]:
+        return {}
+
+    def accepts(self, have: tuple[str, ...], wanted: str | tuple[str, ...]) -> bool:
+        """Whether an object of the type(s) ``have`` may stand where ``wanted`` is asked
+        (some type of ``have`` is a subtype of ``wanted``); remembered, as parsing asks
+        the same question once per atom argument."""
+        memo = self._accepts_memo
+        key = (have, wanted)
+        ok = memo.get(key)
+        if ok is None:
+            ok = memo[key] = any(self.is_subtype(t, wanted) for t in have)
+        return ok
+
     def compatible(self, a: tuple[str, ...], b: tuple[str, ...]) -> bool:
         """Whether some object could have both types (one is a subtype of the other)."""
         return any(self.is_subtype(x, y) or self.is_subtype(y, x) for x in a for y in b)

@@ -96,7 +96,7 @@ def _check_term(scope: Scope, token: SExpr, position: int, pred: Predicate | Non
     if name.startswith("?"):
         ok = scope.domain.compatible(have, wanted)
     else:
-        ok = any(scope.domain.is_subtype(t, wanted) for t in have)
+        ok = scope.domain.accepts(have, wanted)
     if not ok:
         expected = pred.params[position].type_text
         have_text = have[0] if len(have) == 1 else "(either " + " ".join(have) + ")"

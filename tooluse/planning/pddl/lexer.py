@@ -13,7 +13,7 @@ __all__ = ["Token", "TokenKind", "tokenize"]
 
 TokenKind = Literal["(", ")", "name"]
 
-_TOKEN = re.compile(r"(?P<ws>[ \t\r\f\v]+)|(?P<nl>\n)|(?P<comment>;[^\n]*)|(?P<paren>[()])|(?P<name>[^\s();]+)")
+_TOKEN = re.compile(r"[()]|[^\s();]+")  # within a line, comment cut off
 
 
 class Token:
@@ -27,7 +27,10 @@ class Token:
     column: int
 
     def __init__(self, kind: TokenKind, text: str, line: int, column: int) -> None:
-        self.kind, self.text, self.line, self.column = kind, text, line, column
+        self.kind = kind  # one assignment a line: faster than unpacking a tuple
+        self.text = text
+        self.line = line
+        self.column = column
 
     def __eq__(self, other: object) -> bool:
         return (isinstance(other, Token) and (self.kind, self.text, self.line, self.column)
@@ -45,20 +48,25 @@ class Token:
 
 
 def tokenize(text: str) -> list[Token]:
-    """Split PDDL text into tokens; names are lowercased, comments dropped."""
+    """Split PDDL text into tokens; names are lowercased, comments dropped.
+
+    Line by line (only ``\\n`` ends a line); ASCII text is lowercased in one go
+    (lowercasing can change the length of other text, so it goes token by token)."""
     tokens: list[Token] = []
-    line, line_start = 1, 0
-    for match in _TOKEN.finditer(text):
-        group = match.lastgroup
-        if group == "nl":
-            line += 1
-            line_start = match.end()
-        elif group == "paren":
-            paren = match.group()
-            kind: TokenKind = "(" if paren == "(" else ")"
-            tokens.append(Token(kind, paren, line, match.start() - line_start + 1))
-        elif group == "name":
-            tokens.append(Token("name", match.group().lower(), line, match.start() - line_start + 1))
+    append = tokens.append
+    whole = text.isascii()
+    if whole:
+        text = text.lower()
+    for line, chunk in enumerate(text.split("\n"), 1):
+        cut = chunk.find(";")
+        if cut >= 0:
+            chunk = chunk[:cut]
+        for match in _TOKEN.finditer(chunk):
+            word = match.group()
+            if word == "(" or word == ")":
+                append(Token(word, word, line, match.start() + 1))
+            else:
+                append(Token("name", word if whole else word.lower(), line, match.start() + 1))
     return tokens
 
 

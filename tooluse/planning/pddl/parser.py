@@ -267,14 +267,15 @@ def _numeric_init(file: str, item: SList, scope: Scope) -> tuple[tuple[str, ...]
 
 
 def _init_atom(file: str, item: SExpr, scope: Scope) -> Atom:
-    if not isinstance(item, SList) or item.head is None:
+    head = item.head if isinstance(item, SList) else None
+    if head is None:
         raise err(file, item, f"expected an atom like '(pred obj ...)' in :init but found "
                                f"{item.describe()}")
-    if item.head in SECTION_KEYWORDS:
+    if head in SECTION_KEYWORDS:
         raise err(file, item, f"expected ')' but found {item.describe()}")
-    if item.head == "not":
+    if head == "not":
         raise sem(file, item, "':init' lists true atoms only; 'not' is not allowed there")
-    if item.head == "=":
+    if head == "=":
         raise sem(file, item, "'=' in ':init' needs the requirement :numeric-fluents, "
                                "which is not supported")
     atom: AtomFormula = parse_atom(item, scope)

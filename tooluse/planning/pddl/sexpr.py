@@ -35,7 +35,9 @@ class SList:
     column: int
 
     def __init__(self, items: tuple["SExpr", ...], line: int, column: int) -> None:
-        self.items, self.line, self.column = items, line, column
+        self.items = items
+        self.line = line
+        self.column = column
 
     def __eq__(self, other: object) -> bool:
         return (isinstance(other, SList) and (self.items, self.line, self.column)
@@ -79,17 +81,20 @@ def read_sexprs(text: str, filename: str) -> list[SExpr]:
     """Read every top-level s-expression of ``text``; errors name ``filename:line:col``."""
     stack: list[tuple[Token, list[SExpr]]] = []
     top: list[SExpr] = []
+    current = top  # the list being filled: that of the innermost open '(' or ``top``
     for token in tokenize(text):
-        if token.kind == "(":
-            stack.append((token, []))
-        elif token.kind == ")":
+        kind = token.kind
+        if kind == "name":
+            current.append(token)
+        elif kind == "(":
+            current = []
+            stack.append((token, current))
+        else:
             if not stack:
                 raise PDDLSyntaxError(filename, token.line, token.column, "unexpected ')'")
             opener, items = stack.pop()
-            node = SList(tuple(items), opener.line, opener.column)
-            (stack[-1][1] if stack else top).append(node)
-        else:
-            (stack[-1][1] if stack else top).append(token)
+            current = stack[-1][1] if stack else top
+            current.append(SList(tuple(items), opener.line, opener.column))
     if stack:
         # Close everything and look for the place where a ')' was forgotten.
         innermost = stack[-1][0]
