@@ -25,6 +25,8 @@ feed-forward fraction σ and the null-space fraction β are reduced instead, as 
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -145,19 +147,23 @@ def saturated_qdot(
 def _inside(
     x: NDArray[np.float64],
     q: NDArray[np.float64],
-    lower: NDArray[np.float64],
-    upper: NDArray[np.float64],
-    vmax: NDArray[np.float64],
+    bounds: Iterable[tuple[float, float, float]],
     dt: float,
 ) -> bool:
-    """``|x| <= vmax`` and ``lower <= q + x·dt <= upper`` for every joint (floats: no numpy calls)."""
-    for xi, qi, lo, up, v in zip(x.tolist(), q.tolist(), lower.tolist(), upper.tolist(), vmax.tolist()):
+    """``|x| <= vmax`` and ``lower <= q + x·dt <= upper`` for every joint, with ``bounds``
+    the ``(lower, upper, vmax)`` of each joint as floats (no numpy calls)."""
+    for xi, qi, (lo, up, v) in zip(x.tolist(), q.tolist(), bounds):
         if xi > v or -xi > v:
             return False
         new = qi + xi * dt
         if new > up or new < lo:
             return False
     return True
+
+
+def _bounds(lower: NDArray[np.float64], upper: NDArray[np.float64],
+            vmax: NDArray[np.float64]) -> Iterable[tuple[float, float, float]]:
+    return zip(lower.tolist(), upper.tolist(), vmax.tolist())
 
 
 def fast_qdot(
@@ -181,13 +187,7 @@ def fast_qdot(
     if y is None:
         return None
     x = h + y
-    for xi, qi, (lo, up, v) in zip(x.tolist(), q.tolist(), bounds):
-        if xi > v or -xi > v:
-            return None
-        new = qi + xi * dt
-        if new > up or new < lo:
-            return None
-    return x
+    return x if _inside(x, q, bounds, dt) else None
 
 
 def limited_qdot(
@@ -213,7 +213,7 @@ def limited_qdot(
     y = undamped_pinv_solve(J, V_feedback + V_feedforward - J.dot(h), sigma_min)
     if y is not None:
         x = h + y
-        if _inside(x, q, lower, upper, vmax, dt):
+        if _inside(x, q, _bounds(lower, upper, vmax), dt):
             return x, 1.0, None
         svd = damped_svd(J, sigma_min, max_damping)
     else:  # near a singularity: damped, maybe rank-deficient
@@ -221,7 +221,7 @@ def limited_qdot(
         U, g, Vt, rank = svd
         if rank == Vt.shape[0]:
             x = h + Vt.T @ (g * ((V_feedback + V_feedforward) @ U) - Vt @ h)
-            if _inside(x, q, lower, upper, vmax, dt):
+            if _inside(x, q, _bounds(lower, upper, vmax), dt):
                 return x, 1.0, None
     lo, hi = velocity_bounds(q, lower, upper, vmax, dt)
     return saturated_qdot(J, V_feedback, V_feedforward, h, lo, hi, vmax, sigma_min, max_damping, svd=svd)
