@@ -18,7 +18,7 @@ from tooluse.motion import (
     range_normalized_weights,
     scale_to_velocity_limits,
 )
-from tooluse.motion.limits import max_feasible_fraction, step_within_range
+from tooluse.motion.limits import bounded_fraction, max_feasible_fraction, step_within_range
 
 
 def test_joint_limits_validates_and_freezes() -> None:
@@ -148,3 +148,11 @@ def test_step_within_range_is_the_numpy_test() -> None:
     qdot = np.zeros(7)
     qdot[3] = np.spacing(upper[3]) / dt * 2
     assert not step_within_range(q, qdot, lower, upper, dt)
+
+
+def test_bounded_fraction_stops_at_the_first_bound_reached() -> None:
+    lo, hi = np.array([-1.0, 0.0]), np.array([1.0, 2.0])
+    assert bounded_fraction(np.array([0.0, 1.0]), np.array([0.5, 0.5]), lo, hi) == 1.0
+    assert bounded_fraction(np.array([0.0, 1.0]), np.array([4.0, 0.0]), lo, hi) == pytest.approx(0.25)
+    assert bounded_fraction(np.array([0.0, 1.0]), np.array([0.0, -4.0]), lo, hi) == pytest.approx(0.25)
+    assert bounded_fraction(np.array([1.0, 1.0]), np.array([1.0, 0.0]), lo, hi) == 0.0

@@ -36,6 +36,7 @@ __all__ = [
     "check_joint_positions",
     "limit_proximity_weights",
     "limit_step_to_range",
+    "bounded_fraction",
     "max_feasible_fraction",
     "range_normalized_weights",
     "scale_to_velocity_limits",
@@ -149,6 +150,24 @@ def scale_to_velocity_limits(qdot: ArrayLike, vmax: ArrayLike) -> NDArray[np.flo
     return v
 
 
+def bounded_fraction(
+    base: NDArray[np.float64], extra: NDArray[np.float64], lo: NDArray[np.float64], hi: NDArray[np.float64]
+) -> float:
+    """The largest ``β`` in [0, 1] with ``lo <= base + β extra <= hi`` (``base`` inside)."""
+    beta = 1.0
+    for x, y, a, b in zip(base.tolist(), extra.tolist(), lo.tolist(), hi.tolist()):
+        t = x + y
+        if t > b and y > 0.0:
+            f = (b - x) / y
+        elif t < a and y < 0.0:
+            f = (a - x) / y
+        else:
+            continue
+        if f < beta:
+            beta = f
+    return beta if beta > 0.0 else 0.0
+
+
 def max_feasible_fraction(
     base: NDArray[np.float64], extra: NDArray[np.float64], vmax: NDArray[np.float64]
 ) -> float:
@@ -158,18 +177,7 @@ def max_feasible_fraction(
     (path feed-forward, null-space centering) use only the speed left over by a
     higher-priority one, instead of slowing everything down.
     """
-    beta = 1.0
-    for x, y, v in zip(base.tolist(), extra.tolist(), vmax.tolist()):
-        t = x + y
-        if t > v and y > 0.0:
-            f = (v - x) / y
-        elif t < -v and y < 0.0:
-            f = (-v - x) / y
-        else:
-            continue
-        if f < beta:
-            beta = f
-    return beta if beta > 0.0 else 0.0
+    return bounded_fraction(base, extra, -vmax, vmax)
 
 
 def step_within_range(

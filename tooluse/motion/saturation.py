@@ -31,6 +31,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tooluse.motion.pseudo_inverse import damped_svd, damping_lambda2, thin_svd, undamped_pinv_solve
+from tooluse.motion.limits import bounded_fraction
 
 __all__ = ["fast_qdot", "limited_qdot", "saturated_qdot", "velocity_bounds"]
 
@@ -54,24 +55,6 @@ def velocity_bounds(
 
 def _fit(x: NDArray[np.float64], lo: NDArray[np.float64], hi: NDArray[np.float64]) -> bool:
     return not (np.count_nonzero(x > hi) or np.count_nonzero(x < lo))
-
-
-def _bounded_fraction(
-    base: NDArray[np.float64], extra: NDArray[np.float64], lo: NDArray[np.float64], hi: NDArray[np.float64]
-) -> float:
-    """The largest β in [0, 1] with ``lo <= base + β extra <= hi`` (``base`` inside)."""
-    beta = 1.0
-    for x, y, a, b in zip(base.tolist(), extra.tolist(), lo.tolist(), hi.tolist()):
-        t = x + y
-        if t > b and y > 0.0:
-            f = (b - x) / y
-        elif t < a and y < 0.0:
-            f = (a - x) / y
-        else:
-            continue
-        if f < beta:
-            beta = f
-    return beta if beta > 0.0 else 0.0
 
 
 def saturated_qdot(
@@ -135,12 +118,12 @@ def saturated_qdot(
         # no joint left to saturate: shorten the feed-forward, then the null-space term
         a = VtT @ (g * (r_fb @ U))
         if not _fit(a, lof, hif):
-            qdot[free] = a * _bounded_fraction(np.zeros_like(a), a, lof, hif)
+            qdot[free] = a * bounded_fraction(np.zeros_like(a), a, lof, hif)
             return qdot, 0.0, last
         b = VtT @ (g * (V_feedforward @ U))
-        sigma = _bounded_fraction(a, b, lof, hif)
+        sigma = bounded_fraction(a, b, lof, hif)
         a = a + sigma * b
-        qdot[free] = a + _bounded_fraction(a, nh, lof, hif) * nh
+        qdot[free] = a + bounded_fraction(a, nh, lof, hif) * nh
         return qdot, sigma, last
 
 
