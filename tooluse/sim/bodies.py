@@ -15,6 +15,7 @@ from tooluse.scene import BlockSpec, ScrewSpec, TableSpec, ToolSpec
 
 __all__ = [
     "iso",
+    "remove_shape_nodes",
     "build_table",
     "build_block",
     "build_screw",
@@ -35,6 +36,18 @@ COLORS = {
 def iso(T: np.ndarray) -> dart.math.Isometry3:
     """A 4x4 numpy transform as a DART Isometry3."""
     return dart.math.Isometry3(np.asarray(T, dtype=float))
+
+
+def remove_shape_nodes(bn) -> None:  # type: ignore[no-untyped-def]
+    """Remove every shape node of ``bn``: dartpy 6.20's ``removeAllShapeNodes()`` removes
+    only about half of them per call (checked: 3 -> 1, 5 -> 2), so call it until none is left."""
+    left = bn.getNumShapeNodes()
+    while left:
+        bn.removeAllShapeNodes()
+        now = bn.getNumShapeNodes()
+        if now >= left:  # pragma: no cover - a dartpy that removes none
+            raise RuntimeError(f"dartpy did not remove the shapes of {bn.getName()!r}")
+        left = now
 
 
 def _shape(bn, shape, color, T_body_shape: np.ndarray | None = None):  # type: ignore[no-untyped-def]

@@ -20,7 +20,7 @@ import logging
 import dartpy as dart
 import numpy as np
 
-from tooluse.sim.bodies import iso
+from tooluse.sim.bodies import iso, remove_shape_nodes
 from tooluse.sim.robot import DartArm
 
 __all__ = ["Carriers"]
@@ -63,12 +63,4 @@ class Carriers:
 
     def detach(self, name: str) -> None:
         """The carrier of ``name`` gives up its shapes (take it off the collision checks first)."""
-        carrier = self._bodies[name]
-        # dartpy 6.20's removeAllShapeNodes() removes about half of them per call (checked)
-        left = carrier.getNumShapeNodes()
-        while left:
-            carrier.removeAllShapeNodes()
-            now = carrier.getNumShapeNodes()
-            if now >= left:  # pragma: no cover - a dartpy that removes none
-                raise RuntimeError(f"dartpy did not remove the shapes of carrier {name!r}")
-            left = now
+        remove_shape_nodes(self._bodies[name])

@@ -19,6 +19,10 @@ allowed pairs, the same answers:
   reports every contact and the allowed ones are dropped afterwards; a pair
   that touches all the time (an arm's base on the table, :meth:`allow_always`)
   gets a group of its own, checked without those bodies.
+
+After a control step, :meth:`CollisionMonitor.check_step` gives the same answer
+as a check, but skips the check where a certified clearance rules a contact
+out (tooluse.sim.clearance: most steps of a task).
 """
 
 from __future__ import annotations
@@ -27,6 +31,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 import dartpy as dart
+
+from tooluse.sim.clearance import Clearance
 
 __all__ = ["Contact", "CollisionMonitor"]
 
@@ -68,6 +74,7 @@ class CollisionMonitor:
         self.filtered = bool(filtered)
         self._robot_bodies: list = []  # type: ignore[type-arg]
         self._world_bodies: list = []  # type: ignore[type-arg]
+        self.clearance: Clearance | None = None  # see enable_clearance
         for bn in robot_bodies:
             self._add(self._robot, self._robot_bodies, bn)
         for bn in world_bodies:
@@ -79,10 +86,24 @@ class CollisionMonitor:
         self._filter = dart.collision.BodyNodeCollisionFilter() if self.filtered else None
         if self._filter is not None:
             self._option.collisionFilter = self._filter
+        self._option_any = dart.collision.CollisionOption()  # (whether there is one contact)
+        self._option_any.maxNumContacts = 1
+        self._option_any.collisionFilter = self._filter
         self._allowed: frozenset[frozenset[str]] | None = None  # None: rebuild the blacklist
         # unfiltered: world body name -> (its own group, robot group without the excluded bodies, excluded names)
         self._separate: dict[str, tuple[object, object, set[str]]] = {}
         self.always_allowed: set[frozenset[str]] = set()
+
+    def enable_clearance(self, arm, margins=None) -> Clearance:  # type: ignore[no-untyped-def]
+        """Skip the checks of :meth:`check_step` that a certified clearance rules out
+        (tooluse.sim.clearance; filtered monitors only). ``arm``: the DartArm whose
+        robot side this is."""
+        if not self.filtered:
+            raise ValueError("certified clearance needs a filtered (kinematic) monitor")
+        kwargs = {} if margins is None else {"margins": margins}
+        self.clearance = Clearance(self._detector, arm, **kwargs)
+        self.clearance.add_bodies(self._robot_bodies)
+        return self.clearance
 
     # ------------------------------------------------------------ membership
     def _add(self, group, bodies: list, bn) -> None:  # type: ignore[no-untyped-def,type-arg]
@@ -91,6 +112,11 @@ class CollisionMonitor:
         group.addShapeFramesOf(bn)
         bodies.append(bn)
         self._allowed = None
+        if self.clearance is not None:
+            if group is self._robot:
+                self.clearance.add_body(bn)
+            else:
+                self.clearance.invalidate()
 
     @staticmethod
     def _without(bodies: list, name: str) -> list:  # type: ignore[type-arg]
@@ -101,6 +127,7 @@ class CollisionMonitor:
         name = bn_world.getName()
         self.always_allowed.add(frozenset((bn_robot.getName(), name)))
         self._allowed = None
+        self.invalidate_clearance()
         if self.filtered:
             return
         if name not in self._separate:
@@ -119,6 +146,7 @@ class CollisionMonitor:
         """A grasped ``bn`` leaves the world side; it joins the robot side, or ``carrier``
         (a body of the same name that carries its shapes, tooluse.sim.carrier) does."""
         self._world.removeShapeFramesOf(bn)
+        self.invalidate_clearance()
         self._world_bodies = self._without(self._world_bodies, bn.getName())
         joining = bn if carrier is None else carrier
         self._add(self._robot, self._robot_bodies, joining)
@@ -133,6 +161,8 @@ class CollisionMonitor:
 
     def _remove_robot(self, bn) -> None:  # type: ignore[no-untyped-def]
         self._robot.removeShapeFramesOf(bn)
+        if self.clearance is not None:
+            self.clearance.remove_body(bn)
         self._robot_bodies = self._without(self._robot_bodies, bn.getName())
         self._allowed = None
         for _, others, _excluded in self._separate.values():
@@ -143,6 +173,7 @@ class CollisionMonitor:
 
     def replace_world_body(self, old, new) -> None:  # type: ignore[no-untyped-def]
         self._world.removeShapeFramesOf(old)
+        self.invalidate_clearance()
         self._world_bodies = [b for b in self._world_bodies if b is not old]
         if any(b.getName() == old.getName() for b in self._robot_bodies):
             self._remove_robot(old)
@@ -158,7 +189,8 @@ class CollisionMonitor:
             world = {}
             for bn in self._world_bodies:
                 world.setdefault(bn.getName(), []).append(bn)
-            for bn in self._robot_bodies:
+            ghosts = [] if self.clearance is None else self.clearance.ghost_bodies
+            for bn in [*self._robot_bodies, *ghosts]:
                 name = bn.getName()
                 for pair in pairs:
                     if name in pair:
@@ -167,15 +199,48 @@ class CollisionMonitor:
                             f.addBodyNodePairToBlackList(bn, bw)  # type: ignore[union-attr]
         self._allowed = allowed
 
+    def _use(self, allowed: Iterable[frozenset[str]]) -> None:
+        """Filtered: the blacklist for ``allowed``."""
+        if allowed is not self._allowed:  # a frozenset never changes: same object, same pairs
+            key = allowed if isinstance(allowed, frozenset) else frozenset(allowed)
+            if key != self._allowed:
+                self._blacklist(key)
+            elif isinstance(allowed, frozenset):
+                self._allowed = allowed
+
+    def invalidate_clearance(self) -> None:
+        """Something moved that the clearance certificate does not follow."""
+        if self.clearance is not None:
+            self.clearance.invalidate()
+
+    def check_step(self, allowed, key_before: object, key_after: object, qdot, dt: float) -> list[Contact]:  # type: ignore[no-untyped-def]
+        """:meth:`check` after a control step of the arm from the configuration with
+        bytes key ``key_before`` to ``key_after`` at joint velocity ``qdot`` for ``dt``:
+        the same answer, without a check where the clearance certificate rules a
+        contact out (and with an inflated check that renews it where it does not)."""
+        c = self.clearance
+        if c is None:
+            return self.check(allowed)
+        if c.skip(key_before, key_after, qdot, dt, allowed):
+            return []
+        i = c.due()
+        if i is not None:
+            self._use(allowed)
+            result = self._result
+            result.clear()
+            c.checks += 1
+            c.sync()
+            if not c.groups[i].collide(self._world, self._option_any, result):
+                c.certify(i, key_after, allowed)
+                return []
+            result.clear()
+            c.missed(i)
+        return self.check(allowed)
+
     def check(self, allowed: Iterable[frozenset[str]] = ()) -> list[Contact]:
         """Contacts between the two sides that no allowed pair covers."""
         if self.filtered:
-            if allowed is not self._allowed:  # a frozenset never changes: same object, same pairs
-                key = allowed if isinstance(allowed, frozenset) else frozenset(allowed)
-                if key != self._allowed:
-                    self._blacklist(key)
-                elif isinstance(allowed, frozenset):
-                    self._allowed = allowed
+            self._use(allowed)
             result = self._result  # reused: its contacts are read before the next check
             result.clear()
             if not self._robot.collide(self._world, self._option, result):

@@ -329,8 +329,7 @@ class DartArm:
         For goal selection and dry runs: ``forward``/``jacobian`` set the skeleton's
         joints, so they must never run on an arm that a World is stepping.
         """
-        with _captured_stderr():  # clone() repeats the load's zero-mass warnings
-            skeleton = self.skeleton.clone()
+        skeleton = self.clone_skeleton()
         copy = DartArm(
             skeleton, self._base_link, self.tip_body.getName(), self._locked,
             source=f"{self.source} (kinematic copy)",
@@ -338,6 +337,11 @@ class DartArm:
         copy.set_positions(self.positions())
         copy.copy_frame_from(self)
         return copy
+
+    def clone_skeleton(self):  # type: ignore[no-untyped-def]
+        """A clone of the arm's skeleton (DART's load warnings, which clone() repeats, are dropped)."""
+        with _captured_stderr():
+            return self.skeleton.clone()
 
     def copy_frame_from(self, other: DartArm) -> None:
         """Control the same frame as ``other`` (same tip body name assumed)."""

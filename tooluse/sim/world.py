@@ -34,6 +34,7 @@ from tooluse.perception import Snapshot
 from tooluse.scene import Scene
 from tooluse.sim.bodies import add_screw_shapes, build_block, build_screw, build_table, build_tool, iso
 from tooluse.sim.carrier import Carriers
+from tooluse.sim.clearance import reach_from_axis
 from tooluse.sim.collision import CollisionMonitor, Contact
 from tooluse.sim.robot import DartArm, load_scene_arm
 
@@ -60,6 +61,7 @@ class _SeatedScrew(NamedTuple):
     upper: float
     depth0: float  # tip depth below the hole's entry at q = 0 (m)
     pitch: float  # m per revolution
+    radius: float  # how far the screw's shapes reach from its axis, at most (m)
 
 
 class SimWorld:
@@ -98,6 +100,8 @@ class SimWorld:
         # the kinematic copy for goal selection and dry runs, with its own collision check
         self.model: DartArm = self.arm.kinematic_copy()
         self._dry_collisions = CollisionMonitor(self.model.bodies(), self.bodies.values(), filtered)
+        if filtered:  # most steps then need no check (tooluse.sim.clearance)
+            self.collisions.enable_clearance(self.arm)
         for name in self._base_body_names():
             self.collisions.allow_always(self.arm.skeleton.getBodyNode(name), self.bodies["table"])
             self._dry_collisions.allow_always(self.model.skeleton.getBodyNode(name), self.bodies["table"])
@@ -251,6 +255,7 @@ class SimWorld:
     def _forget_poses(self) -> None:
         self._still.clear()
         self._depths = None
+        self.collisions.invalidate_clearance()  # (what moved, it does not know)
 
     def snapshot(self) -> Snapshot:
         objects = [s.name for s in self.scene.screws] + [t.name for t in self.scene.tools]
@@ -284,12 +289,17 @@ class SimWorld:
                 self.world.step()
             self.arm.invalidate_cache()  # the skeleton moved under the arm's pose cache
         else:  # nothing but this arm moves the skeleton: its last q is the measured one
-            q_before = self.arm.applied_positions()
+            key_before = self.arm.applied_positions_bytes()
+            q_before = np.frombuffer(key_before)
             q_new = q_before + qdot * dt  # what a VELOCITY actuator integrates
             self.arm.set_positions(q_new)
             self._follow_welds()
         self.time += dt
-        hits = self.collisions.check(allowed)
+        if self.physics:
+            hits = self.collisions.check(allowed)
+        else:  # (most steps: no check needed, tooluse.sim.clearance)
+            key_after = self.arm.applied_positions_bytes()
+            hits = self.collisions.check_step(allowed, key_before, key_after, qdot, dt)
         if hits:
             self.arm.set_positions(q_before)
             self.arm.set_velocity_commands(np.zeros(self.arm.n_dofs))
@@ -483,10 +493,11 @@ class SimWorld:
                     iso(self.T_world(screw) @ np.linalg.inv(T_tool_screw))
                 )
                 self._still.pop(tool, None)
+                self.collisions.invalidate_clearance()
 
     def _turn_screw(self, screw: str, T_world_wanted: np.ndarray) -> None:
         """Set the screw's joint to the turn about its axis closest to ``T_world_wanted``."""
-        skel, dof, block_bn, R_block_joint, axis, lower, upper, _, _ = self._screw_frames[screw]
+        skel, dof, block_bn, R_block_joint, axis, lower, upper, _, pitch, radius = self._screw_frames[screw]
         R0T = self._zero_rotation.get(screw)
         if R0T is None:  # the joint's zero frame in the world, transposed
             R0T = self._zero_rotation[screw] = (block_bn.getTransform().matrix()[:3, :3] @ R_block_joint).T
@@ -502,6 +513,9 @@ class SimWorld:
             skel.setPosition(dof, q)
             self._still.pop(screw, None)
             self._depths = None
+            clearance = self.collisions.clearance
+            if clearance is not None:  # the screw's points moved this far at most
+                clearance.world_moved(clearance.turn_distance(q - q_prev, radius, pitch))
 
     def _stop(self, name: str) -> None:
         """Zero the velocities of the skeleton that carries ``name`` (not the arm's)."""
@@ -560,7 +574,7 @@ class SimWorld:
         self._screw_frames[screw] = _SeatedScrew(
             block_bn.getSkeleton(), 0, block_bn, T_block_screw[:3, :3].copy(), tuple(unit.tolist()),
             float(joint.getPositionLowerLimit(0)), float(joint.getPositionUpperLimit(0)),
-            depth, float(spec.pitch),
+            depth, float(spec.pitch), reach_from_axis(bn, unit),
         )
         self._zero_rotation.pop(screw, None)
         for name, frames in self._screw_frames.items():  # dof indices change with the skeleton
