@@ -133,7 +133,10 @@ def breakdown_run(scene_file: Path, physics: bool) -> dict:  # type: ignore[type
         return wrapper
 
     world.step = timed(world.step, "step")  # type: ignore[method-assign]
-    world.collisions.check = timed(world.collisions.check, "check")  # type: ignore[method-assign]
+    if physics:
+        world.collisions.check = timed(world.collisions.check, "check")  # type: ignore[method-assign]
+    else:  # a step's check, skipped where the certified clearance rules a contact out
+        world.collisions.check_step = timed(world.collisions.check_step, "check")  # type: ignore[method-assign]
     world.path_collision = timed(world.path_collision, "planning", nested=True)  # type: ignore[method-assign]
     saved = motions.solve_ik, motions.dry_run_line
     motions.solve_ik = timed(motions.solve_ik, "planning", nested=True)
