@@ -6,6 +6,8 @@ with faults, is run on both arms with a real check after every step to compare.
 
 from __future__ import annotations
 
+import dataclasses
+
 import dartpy as dart
 import numpy as np
 import pytest
@@ -292,3 +294,23 @@ def test_a_turning_screw_moves_no_farther_than_its_turn_distance() -> None:
         assert moved <= bound
         worst = max(worst, moved / bound)
     assert worst > 0.5
+
+
+def test_a_chain_with_a_prismatic_joint_is_checked_every_step() -> None:
+    """The bound holds for revolute joints only: with a finger's slide in the chain the
+    clearance stays off, and every step is checked."""
+    from tooluse.sim.robot import load_scene_arm
+
+    spec = load_scene(SCENES["panda"]).robot
+    finger = dataclasses.replace(spec, tip_link="panda_leftfinger", locked_joints=("panda_finger_joint2",))
+    arm = load_scene_arm(finger, visuals=False)
+    assert "panda_finger_joint1" in arm.joint_names
+    monitor = CollisionMonitor(arm.bodies(), [], filtered=True)
+    clearance = monitor.enable_clearance(arm)
+    assert clearance._reach is None
+    qdot = np.zeros(arm.n_dofs)
+    for _ in range(5):
+        before = arm.applied_positions_bytes()
+        arm.set_positions(arm.applied_positions() + 0.001)
+        assert monitor.check_step((), before, arm.applied_positions_bytes(), qdot, 0.005) == []
+    assert clearance.skips == 0 and clearance.checks == 0
