@@ -270,7 +270,7 @@ def test_a_turning_screw_moves_no_farther_than_its_turn_distance() -> None:
     world.forget_object_poses()
     screw_at_hole_entry(world, 0.002)
     world.seat_screw("screw1", "hole1")
-    frames = world._screw_frames["screw1"]
+    frames = world.screws.frame("screw1")
     bn = world.body("screw1")
 
     def corners() -> np.ndarray:

@@ -8,7 +8,8 @@ import pytest
 from tests.helpers import DEMO_SCENE
 from tooluse.scene import load_scene
 from tooluse.sim import SimWorld
-from tooluse.sim.world import GRAVITY, PHYSICS_SUBSTEPS, SCREW_FRICTION
+from tooluse.sim.screw_joints import SCREW_FRICTION
+from tooluse.sim.world import GRAVITY, PHYSICS_SUBSTEPS
 
 
 @pytest.fixture

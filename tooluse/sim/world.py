@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import logging
 import math
-from typing import NamedTuple
 
 import dartpy as dart
 import numpy as np
@@ -32,11 +31,11 @@ import numpy as np
 from tooluse.errors import CollisionError, ToolUseError, UnknownName
 from tooluse.perception import Snapshot
 from tooluse.scene import Scene
-from tooluse.sim.bodies import add_screw_shapes, build_block, build_screw, build_table, build_tool, iso
+from tooluse.sim.bodies import build_block, build_screw, build_table, build_tool, iso
 from tooluse.sim.carrier import Carriers
-from tooluse.sim.clearance import reach_from_axis
 from tooluse.sim.collision import CollisionMonitor, Contact
 from tooluse.sim.robot import DartArm, load_scene_arm
+from tooluse.sim.screw_joints import ScrewJoints
 
 __all__ = ["SimWorld", "HAND"]
 
@@ -46,22 +45,6 @@ HAND = "<hand>"  # in allowed contact pairs: any body rigidly attached to the ar
 
 GRAVITY = 9.81  # m/s², physics mode
 PHYSICS_SUBSTEPS = 2  # DART steps per control step in physics mode (contacts want dt ≤ 2.5 ms)
-SCREW_FRICTION = 0.05  # N·m of Coulomb friction on a seated screw's joint (physics: no back-driving)
-
-
-class _SeatedScrew(NamedTuple):
-    """What the kinematic mode needs per seated screw (see SimWorld.seat_screw)."""
-
-    skeleton: object  # the block's skeleton, which carries the screw joint
-    dof: int  # the screw joint's dof index in that skeleton
-    block: object  # the block's BodyNode (the joint's parent)
-    R_block_joint: np.ndarray  # the joint's zero frame in the block's frame
-    axis: tuple[float, float, float]  # the joint axis in its zero frame (unit)
-    lower: float  # joint range (rad)
-    upper: float
-    depth0: float  # tip depth below the hole's entry at q = 0 (m)
-    pitch: float  # m per revolution
-    radius: float  # how far the screw's shapes reach from its axis, at most (m)
 
 
 class SimWorld:
@@ -124,12 +107,9 @@ class SimWorld:
         # world) until grasped: the tray and the rack keep slender objects upright
         self._place_welds: dict[str, object] = {}
         self._T_tool_screw: dict[tuple[str, str], np.ndarray] = {}  # kinematic tool-screw welds
-        self._screw_frames: dict[str, _SeatedScrew] = {}  # see seat_screw
-        # kinematic: R_world_joint0ᵀ of a welded, seated screw (its block cannot move while
-        # a tool is welded to it: moving a block unwelds first), see _turn_screw
-        self._zero_rotation: dict[str, np.ndarray] = {}
-        self.seated_in: dict[str, str] = {}
-        self.screw_joints: dict[str, object] = {}
+        self.screws = ScrewJoints(self.physics)  # seated screws (see seat_screw)
+        self.seated_in = self.screws.seated_in  # screw -> hole
+        self.screw_joints = self.screws.joints  # screw -> its ScrewJoint
         self.time = 0.0
         self.obstacles: dict[str, np.ndarray] = {}  # name -> centre, added by faults
         home = np.radians(np.array(spec.home_deg))
@@ -348,7 +328,7 @@ class SimWorld:
 
     def forget_block_poses(self) -> None:
         """A block moved: the screw joints' zero frames and the object poses are read again."""
-        self._zero_rotation.clear()
+        self.screws.forget_zero_frame()
         self._forget_poses()
 
     def screw_depths(self, names: list[str]) -> tuple[float, ...]:
@@ -372,10 +352,7 @@ class SimWorld:
         The ScrewJoint advances ``pitch · q / 2π`` along the hole axis from the depth
         it was seated at (q = 0), so this needs no pose (cheap enough for every step).
         """
-        frames = self._screw_frames.get(screw)
-        if frames is None:
-            return None
-        return frames.depth0 + frames.pitch * frames.skeleton.getPosition(frames.dof) / (2.0 * math.pi)
+        return self.screws.depth(screw)
 
     # ----------------------------------------------------------------- grasps
     def grasp(self, name: str) -> np.ndarray:
@@ -443,7 +420,7 @@ class SimWorld:
     def unweld_tool(self, tool: str, screw: str) -> None:
         weld = self._tool_welds.pop((tool, screw), None)
         self._T_tool_screw.pop((tool, screw), None)
-        self._zero_rotation.pop(screw, None)
+        self.screws.forget_zero_frame(screw)
         if weld is not None and self.physics:
             self.world.getConstraintSolver().removeConstraint(weld)
         self._stop(screw)
@@ -496,26 +473,15 @@ class SimWorld:
                 self.collisions.invalidate_clearance()
 
     def _turn_screw(self, screw: str, T_world_wanted: np.ndarray) -> None:
-        """Set the screw's joint to the turn about its axis closest to ``T_world_wanted``."""
-        skel, dof, block_bn, R_block_joint, axis, lower, upper, _, pitch, radius = self._screw_frames[screw]
-        R0T = self._zero_rotation.get(screw)
-        if R0T is None:  # the joint's zero frame in the world, transposed
-            R0T = self._zero_rotation[screw] = (block_bn.getTransform().matrix()[:3, :3] @ R_block_joint).T
-        # the wanted rotation relative to the joint's zero frame: a turn about ``axis``
-        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R0T.dot(T_world_wanted[:3, :3]).tolist()
-        ax, ay, az = axis
-        sin = 0.5 * (ax * (r21 - r12) + ay * (r02 - r20) + az * (r10 - r01))
-        theta = math.atan2(sin, 0.5 * (r00 + r11 + r22 - 1.0))
-        q_prev = skel.getPosition(dof)  # the Skeleton's accessors: 30x faster than ScrewJoint's
-        q = q_prev + (theta - q_prev + math.pi) % (2 * math.pi) - math.pi
-        q = lower if q < lower else (upper if q > upper else q)
-        if q != q_prev:
-            skel.setPosition(dof, q)
+        """Turn the screw's joint to the turn about its axis closest to ``T_world_wanted``."""
+        angle = self.screws.turn(screw, T_world_wanted)
+        if angle:
             self._still.pop(screw, None)
             self._depths = None
             clearance = self.collisions.clearance
             if clearance is not None:  # the screw's points moved this far at most
-                clearance.world_moved(clearance.turn_distance(q - q_prev, radius, pitch))
+                frame = self.screws.frame(screw)
+                clearance.world_moved(clearance.turn_distance(angle, frame.radius, frame.pitch))
 
     def _stop(self, name: str) -> None:
         """Zero the velocities of the skeleton that carries ``name`` (not the arm's)."""
@@ -541,48 +507,15 @@ class SimWorld:
         hole's bottom and at the entry.
         """
         spec, hole_spec = self.scene.screw(screw), self.scene.hole(hole)
-        block_bn = self.body(hole_spec.block)
         old = self.body(screw)
         T_world_screw = self.T_world(screw)
-        T_block_screw = np.linalg.inv(block_bn.getWorldTransform().matrix()) @ T_world_screw
-        T_block_hole = hole_spec.T_block_hole()
-        axis_block = T_block_hole[:3, 2]
-        axis_screw = T_block_screw[:3, :3].T @ axis_block
-        depth = float((T_block_screw[:3, 3] - T_block_hole[:3, 3]) @ axis_block)
         self._free_from_place(screw)
         self._held_pose = None
         self._forget_poses()
         self.world.removeSkeleton(old.getSkeleton())
-        props = dart.dynamics.ScrewJointProperties()
-        props.mName = f"{screw}_in_{hole}"
-        props.mAxis = axis_screw
-        props.mPitch = spec.pitch
-        props.mT_ParentBodyToJoint = iso(T_block_screw)
-        props.mIsPositionLimitEnforced = True
-        turns_per_m = 2 * math.pi / spec.pitch
-        props.mPositionLowerLimits = np.array([-depth * turns_per_m])
-        props.mPositionUpperLimits = np.array([(hole_spec.depth - depth) * turns_per_m])
-        joint, bn = block_bn.getSkeleton().createScrewJointAndBodyNodePair(block_bn, props)
-        bn.setName(screw)
-        add_screw_shapes(bn, spec)
-        bn.setCollidable(False)
-        joint.setActuatorType(dart.dynamics.ActuatorType.FORCE)
-        if self.physics:
-            joint.setCoulombFriction(0, SCREW_FRICTION)
-            bn.setCollidable(False)  # the thread is the joint; the shaft would fight the block
-        unit = np.asarray(axis_screw, dtype=float) / np.linalg.norm(axis_screw)
-        self._screw_frames[screw] = _SeatedScrew(
-            block_bn.getSkeleton(), 0, block_bn, T_block_screw[:3, :3].copy(), tuple(unit.tolist()),
-            float(joint.getPositionLowerLimit(0)), float(joint.getPositionUpperLimit(0)),
-            depth, float(spec.pitch), reach_from_axis(bn, unit),
-        )
-        self._zero_rotation.pop(screw, None)
-        for name, frames in self._screw_frames.items():  # dof indices change with the skeleton
-            index = self.screw_joints.get(name, joint).getIndexInSkeleton(0)
-            self._screw_frames[name] = frames._replace(dof=index)
+        bn = self.screws.seat(screw, hole, spec, hole_spec, self.body(hole_spec.block), T_world_screw)
         self.bodies[screw] = bn
         for monitor in (self.collisions, self._dry_collisions):
             monitor.replace_world_body(old, bn)
-        self.seated_in[screw] = hole
-        self.screw_joints[screw] = joint
+        depth = self.screws.frame(screw).depth0
         log.info("%s seated in %s on a ScrewJoint (pitch %.4g m/rev, depth %.4g m)", screw, hole, spec.pitch, depth)
