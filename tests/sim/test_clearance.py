@@ -17,7 +17,7 @@ from tooluse.errors import CollisionError
 from tooluse.execution import RunOptions, parse_fault, run_scene
 from tooluse.scene import load_scene
 from tooluse.sim import CollisionMonitor, SimWorld
-from tooluse.sim.clearance import MARGINS, RESERVE, Clearance, _inflated
+from tooluse.sim.clearance import MARGIN, RESERVE, Clearance, _inflated
 from tooluse.sim.collision import _contacts
 
 SCENES = {"lwa4d": DEMO_SCENE, "panda": ROOT / "worlds" / "screwdriver_panda.toml"}
@@ -130,13 +130,13 @@ class _Probe:
         m = self.monitor
         names = [b.getName() for b in m._robot_bodies]
         if names != self.names:
-            self.clearance = Clearance(m._detector, self.arm, margins=(PROBE,))
+            self.clearance = Clearance(m._detector, self.arm, margin=PROBE)
             self.clearance.add_bodies(m._robot_bodies)
             self.names = names
         self.clearance.sync()
         result = dart.collision.CollisionResult()
-        self.clearance.groups[0].collide(m._world, self.option, result)
-        found = pairs(_contacts(result, self.clearance.groups[0]))
+        self.clearance.group.collide(m._world, self.option, result)
+        found = pairs(_contacts(result, self.clearance.group))
         ok = m.always_allowed | set(allowed)
         return {p for p in found if frozenset(p) not in ok}
 
@@ -234,7 +234,7 @@ def test_other_allowed_pairs_end_the_certificate() -> None:
 def test_the_budget_runs_out() -> None:
     """Skips go on exactly while the certified margin covers the bound of the motion."""
     world, clearance, (qdot, allowed) = _certified_world()
-    left = MARGINS[0] - RESERVE - 0.005 * float(np.abs(qdot) @ clearance._reach)  # after one skip
+    left = MARGIN - RESERVE - 0.005 * float(np.abs(qdot) @ clearance._reach)  # after one skip
     fast = qdot * 20  # 1 rad/s on joint 1
     per_step = 0.005 * float(np.abs(fast) @ clearance._reach)
     skipped = 0
@@ -256,7 +256,7 @@ def test_grasps_put_the_held_object_on_the_ghost_and_take_it_off() -> None:
     for _ in range(3):
         world.grasp("screw1")
         ghost = next(g for g in clearance.ghost_bodies if g.getName() == "screw1")
-        assert ghost.getNumShapeNodes() == 2 * len(MARGINS)  # the screw's two shapes, inflated
+        assert ghost.getNumShapeNodes() == 2  # the screw's two shapes, inflated
         world.release()
         assert sorted(g.getName() for g in clearance.ghost_bodies) == names
         assert ghost.getNumShapeNodes() == 0

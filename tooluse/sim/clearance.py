@@ -40,12 +40,12 @@ import numpy as np
 
 from tooluse.sim.bodies import remove_shape_nodes
 
-__all__ = ["Clearance", "MARGINS", "RESERVE", "reach_from_axis"]
+__all__ = ["Clearance", "MARGIN", "RESERVE", "reach_from_axis"]
 
 log = logging.getLogger(__name__)
 
-#: Inflations of the robot side's shapes (m), tried in this order: the certified clearances.
-MARGINS = (0.03,)
+#: Inflation of the robot side's shapes (m): the clearance a check certifies.
+MARGIN = 0.03
 #: Part of the margin not spent, for the collision detector's own tolerance (m).
 RESERVE = 0.001
 #: Steps checked plainly after an inflated check found a contact, before the next try.
@@ -107,13 +107,11 @@ class Clearance:
     of allowed pairs covers it too (:attr:`ghost_bodies`).
     """
 
-    def __init__(self, detector, arm, margins=MARGINS) -> None:  # type: ignore[no-untyped-def]
-        margins = tuple(float(m) for m in margins)
-        if not margins or not all(m > RESERVE for m in margins):
-            raise ValueError(f"clearance margins: expected each more than {RESERVE} m, got {margins!r}")
-        self.margins = margins
-        # the robot side inflated by each margin
-        self.groups = tuple(detector.createCollisionGroup() for _ in margins)
+    def __init__(self, detector, arm, margin: float = MARGIN) -> None:  # type: ignore[no-untyped-def]
+        if not margin > RESERVE:
+            raise ValueError(f"clearance margin: expected more than {RESERVE} m, got {margin!r}")
+        self.margin = float(margin)
+        self.group = detector.createCollisionGroup()  # the robot side inflated by the margin
         self.arm = arm
         self._skeleton = arm.skeleton
         self._joints = list(arm.joint_names)
@@ -127,7 +125,7 @@ class Clearance:
         self._budget = 0.0  # displacement still certified free of contact
         self._key: object = None  # the arm configuration (its bytes key) the budget is for; None: none
         self._allowed: object = None  # the allowed pairs it was certified with
-        self._cooldown = [0] * len(margins)
+        self._cooldown = 0  # checked steps left before the next inflated check
         self.checks = 0  # inflated checks taken
         self.skips = 0  # steps whose check was skipped
 
@@ -155,17 +153,16 @@ class Clearance:
         ghost = self._ghost_of(bn)
         if ghost is None:
             return
-        for margin, group in zip(self.margins, self.groups):
-            for shape, T_body_shape, _ in shapes:
-                grown, offset = _inflated(shape, margin)
-                node = ghost.createShapeNode(grown)
-                T = T_body_shape.copy()
-                if offset is not None:
-                    T[:3, 3] += T[:3, :3] @ offset
-                node.setRelativeTransform(dart.math.Isometry3(T))
-                node.createCollisionAspect()
-                group.addShapeFrame(node)
-                del node
+        for shape, T_body_shape, _ in shapes:
+            grown, offset = _inflated(shape, self.margin)
+            node = ghost.createShapeNode(grown)
+            T = T_body_shape.copy()
+            if offset is not None:
+                T[:3, 3] += T[:3, :3] @ offset
+            node.setRelativeTransform(dart.math.Isometry3(T))
+            node.createCollisionAspect()
+            self.group.addShapeFrame(node)
+            del node
         ghost.setCollidable(True)  # (the filter of allowed pairs ignores bodies that are not)
         self.ghost_bodies.append(ghost)
 
@@ -173,7 +170,7 @@ class Clearance:
         """The ghost body for arm body ``bn`` (a carrier's is made at its first grasp);
         None for a body of another skeleton."""
         name = bn.getName()
-        if bn.getSkeleton().getName() != self._skeleton.getName():
+        if bn.getSkeleton() is not self._skeleton:
             return None
         ghost = self._ghosts.get(name)
         if ghost is None:
@@ -195,8 +192,7 @@ class Clearance:
         self._reach = self._chain_reach()
         ghost = self._ghosts.get(bn.getName())
         if ghost is not None and ghost in self.ghost_bodies:
-            for group in self.groups:
-                group.removeShapeFramesOf(ghost)
+            self.group.removeShapeFramesOf(ghost)
             remove_shape_nodes(ghost)
             self.ghost_bodies = [g for g in self.ghost_bodies if g is not ghost]
 
@@ -220,7 +216,7 @@ class Clearance:
         """``R_j`` of one body's shapes (``spheres``: world centre and radius of each)."""
         if joints is None:
             return None
-        if bn.getSkeleton().getName() != self._skeleton.getName():
+        if bn.getSkeleton() is not self._skeleton:
             log.debug("clearance off: %s is not on the arm's skeleton", bn.getName())
             return None
         path = []  # the chain joints from bn up to the root: (index, origin)
@@ -270,28 +266,23 @@ class Clearance:
         self.skips += 1
         return True
 
-    def due(self) -> int | None:
-        """The inflated group to check at this step (the largest margin not right after a
-        check of it found a contact), or None."""
+    def due(self) -> bool:
+        """Whether to try an inflated check at this step (not right after one that found a contact)."""
         if self._reach is None:
-            return None
-        cooldown = self._cooldown
-        due = None
-        for i, left in enumerate(cooldown):
-            if left:
-                cooldown[i] = left - 1
-            elif due is None:
-                due = i
-        return due
+            return False
+        if self._cooldown:
+            self._cooldown -= 1
+            return False
+        return True
 
-    def missed(self, i: int) -> None:
-        """The check of inflated group ``i`` found a contact: leave it out for a while."""
-        self._cooldown[i] = COOLDOWN
+    def missed(self) -> None:
+        """The inflated check found a contact: check plainly for a while."""
+        self._cooldown = COOLDOWN
 
-    def certify(self, i: int, key: object, allowed: object) -> None:
-        """The check of inflated group ``i`` found nothing at configuration ``key``."""
+    def certify(self, key: object, allowed: object) -> None:
+        """The inflated check found nothing at configuration ``key``."""
         if self._reach is not None:
-            self._budget, self._key, self._allowed = self.margins[i] - RESERVE, key, allowed
+            self._budget, self._key, self._allowed = self.margin - RESERVE, key, allowed
 
     @staticmethod
     def turn_distance(angle: float, radius: float, pitch: float) -> float:

@@ -94,13 +94,13 @@ class CollisionMonitor:
         self._separate: dict[str, tuple[object, object, set[str]]] = {}
         self.always_allowed: set[frozenset[str]] = set()
 
-    def enable_clearance(self, arm, margins=None) -> Clearance:  # type: ignore[no-untyped-def]
+    def enable_clearance(self, arm, margin: float | None = None) -> Clearance:  # type: ignore[no-untyped-def]
         """Skip the checks of :meth:`check_step` that a certified clearance rules out
         (tooluse.sim.clearance; filtered monitors only). ``arm``: the DartArm whose
         robot side this is."""
         if not self.filtered:
             raise ValueError("certified clearance needs a filtered (kinematic) monitor")
-        kwargs = {} if margins is None else {"margins": margins}
+        kwargs = {} if margin is None else {"margin": margin}
         self.clearance = Clearance(self._detector, arm, **kwargs)
         self.clearance.add_bodies(self._robot_bodies)
         return self.clearance
@@ -223,18 +223,17 @@ class CollisionMonitor:
             return self.check(allowed)
         if c.skip(key_before, key_after, qdot, dt, allowed):
             return []
-        i = c.due()
-        if i is not None:
+        if c.due():
             self._use(allowed)
             result = self._result
             result.clear()
             c.checks += 1
             c.sync()
-            if not c.groups[i].collide(self._world, self._option_any, result):
-                c.certify(i, key_after, allowed)
+            if not c.group.collide(self._world, self._option_any, result):
+                c.certify(key_after, allowed)
                 return []
             result.clear()
-            c.missed(i)
+            c.missed()
         return self.check(allowed)
 
     def check(self, allowed: Iterable[frozenset[str]] = ()) -> list[Contact]:

@@ -17,7 +17,9 @@ Two modes, the same API (``SimWorld(scene, physics=False)``):
 
 In both modes the contacts between the robot side and the world side are
 *checked* every step (tooluse.sim.collision): only the pairs a skill allows
-are not collisions.
+are not collisions. Kinematic mode leaves out the checks a certified
+clearance rules out (tooluse.sim.clearance), with the same answers. Seated
+screws are ScrewJoint bodies of their blocks (tooluse.sim.screw_joints).
 """
 
 from __future__ import annotations
