@@ -71,7 +71,7 @@ def _bounding_sphere(shape_node) -> tuple[np.ndarray, float]:  # type: ignore[no
     box = shape_node.getShape().getBoundingBox()
     lo, hi = np.asarray(box.getMin(), dtype=float), np.asarray(box.getMax(), dtype=float)
     T = shape_node.getWorldTransform().matrix()
-    return T[:3, :3] @ (0.5 * (lo + hi)) + T[:3, 3], 0.5 * float(np.linalg.norm(hi - lo))
+    return T[:3, :3] @ (0.5 * (lo + hi)) + T[:3, 3], 0.5 * math.dist(lo, hi)
 
 
 def reach_from_axis(bn, axis) -> float:  # type: ignore[no-untyped-def]
@@ -226,15 +226,16 @@ class Clearance:
             if name in joints:
                 path.append(joints[name])
             body = body.getParentBodyNode()
-        reach = np.zeros(len(self._joints))
+        reach = [0.0] * len(self._joints)
+        # the distances from joint origin to joint origin are the same in every configuration
+        links = [(k, math.dist(near, far)) for (_, near), (k, far) in zip(path, path[1:])]
         for centre, radius in spheres if path else ():
-            # the distances from joint origin to joint origin are the same in every configuration
-            r = float(np.linalg.norm(centre - path[0][1])) + radius
+            r = math.dist(centre, path[0][1]) + radius
             reach[path[0][0]] = max(reach[path[0][0]], r)
-            for (_, near), (k, far) in zip(path, path[1:]):
-                r += float(np.linalg.norm(near - far))
+            for k, length in links:
+                r += length
                 reach[k] = max(reach[k], r)
-        return reach
+        return np.array(reach)
 
     def _chain_reach(self) -> np.ndarray | None:
         """``R_j`` per chain joint over the robot side, or None when the bound does not apply."""
