@@ -52,6 +52,12 @@ RESERVE = 0.001
 COOLDOWN = 10
 
 
+def _box(shape) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]
+    """The corners ``(lo, hi)`` of a shape's bounding box in its own frame."""
+    box = shape.getBoundingBox()
+    return np.asarray(box.getMin(), dtype=float), np.asarray(box.getMax(), dtype=float)
+
+
 def _inflated(shape, m: float):  # type: ignore[no-untyped-def]
     """``(shape, offset)``: a shape that contains ``shape`` grown by ``m``, and the offset
     of its centre in the original shape's frame (None: no offset)."""
@@ -61,15 +67,13 @@ def _inflated(shape, m: float):  # type: ignore[no-untyped-def]
         return dart.dynamics.CylinderShape(shape.getRadius() + m, shape.getHeight() + 2 * m), None
     if isinstance(shape, dart.dynamics.BoxShape):
         return dart.dynamics.BoxShape(np.asarray(shape.getSize(), dtype=float) + 2 * m), None
-    box = shape.getBoundingBox()
-    lo, hi = np.asarray(box.getMin(), dtype=float), np.asarray(box.getMax(), dtype=float)
+    lo, hi = _box(shape)
     return dart.dynamics.BoxShape(hi - lo + 2 * m), 0.5 * (lo + hi)
 
 
 def _bounding_sphere(shape_node) -> tuple[np.ndarray, float]:  # type: ignore[no-untyped-def]
     """World centre and radius of a sphere around a shape node's shape."""
-    box = shape_node.getShape().getBoundingBox()
-    lo, hi = np.asarray(box.getMin(), dtype=float), np.asarray(box.getMax(), dtype=float)
+    lo, hi = _box(shape_node.getShape())
     T = shape_node.getWorldTransform().matrix()
     return T[:3, :3] @ (0.5 * (lo + hi)) + T[:3, 3], 0.5 * math.dist(lo, hi)
 
@@ -83,8 +87,7 @@ def reach_from_axis(bn, axis) -> float:  # type: ignore[no-untyped-def]
     for i in range(bn.getNumShapeNodes()):
         sn = bn.getShapeNode(i)
         if sn.hasCollisionAspect():
-            box = sn.getShape().getBoundingBox()
-            corners = np.array(np.meshgrid(*zip(box.getMin(), box.getMax()))).reshape(3, -1).T
+            corners = np.array(np.meshgrid(*zip(*_box(sn.getShape())))).reshape(3, -1).T
             T = sn.getRelativeTransform().matrix()
             points = corners @ T[:3, :3].T + T[:3, 3]
             off_axis = points - np.outer(points @ a, a)
@@ -281,9 +284,8 @@ class Clearance:
         self._cooldown = COOLDOWN
 
     def certify(self, key: object, allowed: object) -> None:
-        """The inflated check found nothing at configuration ``key``."""
-        if self._reach is not None:
-            self._budget, self._key, self._allowed = self.margin - RESERVE, key, allowed
+        """The inflated check found nothing at configuration ``key`` (asked only when :meth:`due`)."""
+        self._budget, self._key, self._allowed = self.margin - RESERVE, key, allowed
 
     @staticmethod
     def turn_distance(angle: float, radius: float, pitch: float) -> float:
