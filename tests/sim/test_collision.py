@@ -9,6 +9,7 @@ import pytest
 from tests.helpers import DEMO_SCENE
 from tooluse.scene import load_scene
 from tooluse.sim import HAND, CollisionMonitor, SimWorld
+from tooluse.sim.arm_parts import base_body_names
 from tooluse.sim.collision import MAX_CONTACTS
 
 
@@ -20,7 +21,7 @@ def world() -> SimWorld:
 def unfiltered_twin(world: SimWorld) -> CollisionMonitor:
     """A monitor of the same bodies that drops allowed contacts after FCL reports them."""
     twin = CollisionMonitor(world.arm.bodies(), world.bodies.values(), filtered=False)
-    for name in world._base_body_names():
+    for name in base_body_names(world.arm):
         twin.allow_always(world.arm.skeleton.getBodyNode(name), world.bodies["table"])
     return twin
 

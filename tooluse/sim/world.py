@@ -33,6 +33,7 @@ import numpy as np
 from tooluse.errors import CollisionError, ToolUseError, UnknownName
 from tooluse.perception import Snapshot
 from tooluse.scene import Scene
+from tooluse.sim.arm_parts import base_body_names, hand_body_names
 from tooluse.sim.bodies import build_block, build_screw, build_table, build_tool, iso
 from tooluse.sim.carrier import Carriers
 from tooluse.sim.collision import CollisionMonitor, Contact
@@ -78,7 +79,7 @@ class SimWorld:
                 skel.getBodyNode(i).setCollidable(self.physics and skel is not self.arm.skeleton)
         if not self.physics:
             self.world.getConstraintSolver().getCollisionGroup().removeAllShapeFrames()
-        self.hand_bodies = self._hand_body_names()
+        self.hand_bodies = hand_body_names(self.arm)
         # kinematic: no solver sees the shapes, so the checks may use a collision filter
         filtered = not self.physics
         self.collisions = CollisionMonitor(self.arm.bodies(), self.bodies.values(), filtered)
@@ -87,7 +88,7 @@ class SimWorld:
         self._dry_collisions = CollisionMonitor(self.model.bodies(), self.bodies.values(), filtered)
         if filtered:  # most steps then need no check (tooluse.sim.clearance)
             self.collisions.enable_clearance(self.arm)
-        for name in self._base_body_names():
+        for name in base_body_names(self.arm):
             self.collisions.allow_always(self.arm.skeleton.getBodyNode(name), self.bodies["table"])
             self._dry_collisions.allow_always(self.model.skeleton.getBodyNode(name), self.bodies["table"])
         self.held: str | None = None
@@ -134,46 +135,6 @@ class SimWorld:
         self.world.addSkeleton(skel)
         self._keep.append(skel)
         self.bodies[name] = bn
-
-    def _base_body_names(self) -> list[str]:
-        """Bodies that stand on the table: the root and, when the first joint turns about
-        the vertical (a base yaw joint, as on most arms), the link it turns: neither can
-        be moved into the table, so their contact with it is not a collision."""
-        root = self.arm.skeleton.getRootBodyNode()
-        names = [root.getName()]
-        chain = [self.arm.skeleton.getJoint(n) for n in self.arm.joint_names]
-        first = chain[0]
-        axis = first.getChildBodyNode().getWorldTransform().rotation() @ np.asarray(first.getAxis())
-        if first.getParentBodyNode() is not None and first.getParentBodyNode().getName() == root.getName() and abs(axis[2]) > 0.999:
-            names.append(first.getChildBodyNode().getName())
-        return names
-
-    def _hand_body_names(self) -> frozenset[str]:
-        """The tip body and every body attached to it by fixed or locked joints (fingers)."""
-        tip = self.arm.tip_body
-        names = {tip.getName()}
-        bn = tip
-        arm_joints = set(self.arm.joint_names)
-
-        def rigid(joint) -> bool:  # type: ignore[no-untyped-def]
-            return joint.getNumDofs() == 0 or joint.getName() not in arm_joints
-
-        while bn.getParentJoint() is not None and rigid(bn.getParentJoint()):
-            parent = bn.getParentBodyNode()
-            if parent is None:
-                break
-            names.add(parent.getName())
-            bn = parent
-        # children of that rigid group (fingers)
-        frontier = [bn]
-        while frontier:
-            cur = frontier.pop()
-            for i in range(cur.getNumChildBodyNodes()):
-                child = cur.getChildBodyNode(i)
-                if rigid(child.getParentJoint()):
-                    names.add(child.getName())
-                    frontier.append(child)
-        return frozenset(names)
 
     def expand_allowed(self, pairs) -> frozenset[frozenset[str]]:  # type: ignore[no-untyped-def]
         """Expand HAND in allowed pairs into the hand's body names (a frozenset: the
