@@ -11,6 +11,12 @@ geodesic orientation at the same point (:func:`tooluse.motion.line_deviation`,
 the tolerances of the skills' dry runs); the table gives each line method's
 worst deviation per run (median and maximum over the runs that reached).
 
+The ``ceiling, position only`` row: the fraction of lines on which every
+waypoint's position (every 2 cm) has a configuration inside the ranges with any
+orientation: an upper bound for any method that keeps the position on the line,
+whatever orientation path it takes (on the LWA-4D, 4.4 % of the seed-1 lines
+cross the ball of 0.104 m around the shoulder that no configuration reaches).
+
 The ``ceiling`` row: the fraction of lines on which every waypoint (every 2 cm
 and 0.05 rad) has an IK solution inside the joint ranges (goal selection with
 200 restarts per waypoint, seeded from the previous waypoint). Below that no
@@ -225,6 +231,61 @@ def line_ceiling(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> Outcome:
     return q, its, None
 
 
+def position_ik(arm: DartArm, p_goal: np.ndarray, q_seed: np.ndarray, rng: np.random.Generator,
+                attempts: int = CEILING_ATTEMPTS, iterations: int = 100) -> tuple[np.ndarray | None, int]:
+    """A configuration inside the ranges that puts the frame's origin at ``p_goal``, any orientation.
+
+    Damped least squares on the three linear rows of the Jacobian, capped steps, clipped to
+    the ranges; the seed first, then perturbations of it, then uniform random restarts.
+    Returns (the configuration or ``None``, iterations).
+    """
+    its = 0
+    for a in range(attempts):
+        if a == 0:
+            q = q_seed.copy()
+        elif a < 6:
+            q = np.clip(q_seed + rng.normal(0.0, 0.3, q_seed.size), arm.lower, arm.upper)
+        else:
+            q = rng.uniform(arm.lower, arm.upper)
+        for _ in range(iterations):
+            its += 1
+            e = p_goal - arm.forward(q)[:3, 3]
+            if float(e @ e) < 1e-8:  # 0.1 mm
+                return q, its
+            J = arm.jacobian(q)[:3]
+            dq = J.T @ np.linalg.solve(J @ J.T + (1e-6 + 0.05 * float(e @ e)) * np.eye(3), e)
+            dq *= min(1.0, 0.5 / max(float(np.abs(dq).max()), 1e-12))
+            q = np.clip(q + dq, arm.lower, arm.upper)
+    return None, its
+
+
+def position_ceiling(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> Outcome:
+    """Is every waypoint's *position* reachable (any orientation)? Then goal selection for ``T``.
+
+    An upper bound for any method that keeps the position on the straight line, whatever
+    it does with the orientation on the way (on the LWA-4D, lines through the ball of
+    0.104 m around the shoulder fail here: see :data:`LWA4D_SHOULDER_BALL_M`).
+    """
+    path = LinePath(arm.forward(q0), T, 1.0, 1.0)
+    m = max(1, math.ceil(path.distance / CEILING_STEP_M))
+    q, its = q0, 0
+    for k in range(m + 1):
+        r, n = position_ik(arm, path.pose(path.duration * k / m)[:3, 3], q, np.random.default_rng(k))
+        its += n
+        if r is None:
+            return q0, its, None
+        q = r
+    q_goal, n, _ = goal_selection(arm, q, T)
+    return q_goal, its + n, None
+
+
+#: No LWA-4D configuration puts the TCP closer than this to the shoulder (the point where
+#: joints 1-3 meet, 0.24 m above the base): the elbow's range (±123.8°) keeps the wrist
+#: point (joints 6/7) at least sqrt(a² + b² − 2ab·cos 56.2°) = 0.3067 m from the shoulder
+#: (upper arm a = 0.328 m, forearm b = 0.323 m), and the TCP is 0.2024 m from the wrist point.
+LWA4D_SHOULDER_BALL_M = 0.3067 - 0.2024
+
+
 def dart_ik(attempts: int):  # type: ignore[no-untyped-def]
     import dartpy as dart
 
@@ -334,6 +395,7 @@ def bench_arm(spec: ArmSpec, n: int, seed: int, only: set[str] | None,  # type: 
     q0 = 0.5 * (arm.lower + arm.upper) if spec.start_deg is None else np.radians(spec.start_deg)
     T0 = arm.forward(q0).copy()
     methods = {
+        "ceiling, position only (any orientation)": position_ceiling,
         "ceiling (every waypoint has IK)": line_ceiling,
         "our planned line": our_planned_line,
         "our line": our_line,
