@@ -20,6 +20,9 @@ from tests.motion.toy_arm import Q_READY, ToyArm  # noqa: E402
 from tooluse.geometry import rotation_about_axis  # noqa: E402
 from tooluse.motion import LinePath, ResolvedRateParams, ScrewPath, follow_path  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import machine  # noqa: E402
+
 
 class Recorder:
     def __init__(self, arm: ToyArm) -> None:
@@ -74,6 +77,7 @@ def bench(path, params: ResolvedRateParams, label: str, repeats: int = 20) -> No
 
 
 def main() -> None:
+    print(machine.summary())
     params = ResolvedRateParams()
     arm = ToyArm()
     T0 = arm.forward(Q_READY)

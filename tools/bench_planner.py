@@ -45,7 +45,9 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
+sys.path.insert(0, str(REPO / "tools"))
 
+import machine  # noqa: E402
 from tooluse.planning import (CONFIGS, ground, parse_domain, parse_problem,  # noqa: E402
                               read_plan, validate_plan)
 from tooluse.planning.api import read_text  # noqa: E402
@@ -303,6 +305,7 @@ def main(argv: list[str] | None = None) -> int:
     work = Path(tempfile.mkdtemp(prefix="bench-planner-"))
     try:
         if args.scaling:
+            print(machine.summary())
             print(scaling([int(x) for x in args.scaling.split(",")], ours, peers,
                           args.time_limit, work))
             return 0
@@ -329,6 +332,7 @@ def main(argv: list[str] | None = None) -> int:
                       f"cpu {r.cpu:7.3f} wall {r.wall:7.3f} cost {_fmt(r.cost, 0):>5} "
                       f"exp {r.expanded if r.expanded is not None else '-'} {r.note}", flush=True)
         print()
+        print(machine.summary())
         print(summarize(runs, ours + peers, ours, len(tasks)))
         if len(seeds) > 1:
             print(f"determinism over PYTHONHASHSEED={args.hash_seeds}: "

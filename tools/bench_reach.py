@@ -75,6 +75,9 @@ from tooluse.motion.redundancy import RedundancyParams, plan_path  # noqa: E402
 from tooluse.scene.packages import find_package_dir  # noqa: E402
 from tooluse.sim.robot import DartArm, load_arm  # noqa: E402
 
+sys.path.insert(0, str(ROOT / "tools"))
+import machine  # noqa: E402
+
 POS_TOL, ROT_TOL = 1e-3, 0.01
 #: Staying on the line: the skills' dry-run tolerances (tooluse.skills.motions.dry_run_line).
 LINE_POS_TOL, LINE_ROT_TOL = 1e-3, 0.01
@@ -502,9 +505,12 @@ def main(argv: list[str] | None = None) -> int:
         arms = [spec for spec in default_arms() if a.arm is None or spec.name == a.arm]
     rows = [r for spec in arms
             for r in bench_arm(spec, a.n, a.seed, set(a.only) if a.only else None, a.dense_ceiling)]
+    info = machine.describe()
     if a.json:
-        print(json.dumps(rows, indent=1))
+        print(json.dumps([{**r, "machine": info} for r in rows], indent=1))
         return 0
+    print(machine.summary(info))
+    print()
     print("| arm | solver | success % | reached % | left the line | line dev. median / max mm "
           "| max rad | median ms | p95 ms | median iterations |")
     print("|---|---|---|---|---|---|---|---|---|---|")

@@ -71,3 +71,4 @@ def test_bench_reach_json_rows() -> None:
     for r in rows:
         assert 0.0 <= r["success_rate"] <= 1.0 and r["median_ms"] > 0.0 and r["n"] == 3
     assert rows[1]["success_rate"] == 1.0
+    assert rows[0]["machine"] == rows[1]["machine"] and rows[0]["machine"]["numpy"] == np.__version__

@@ -22,6 +22,7 @@ def test_bench_run_json_has_the_timing_fields_and_the_breakdown() -> None:
     (row,) = json.loads(proc.stdout)
     assert row["scene"] == "screwdriver" and row["mode"] == "kinematic" and row["success"] is True
     assert row["control_steps"] > 1000 and row["sim_s"] > 10.0
+    assert row["machine"]["cpus"] >= 1 and row["machine"]["cpu"] and row["machine"]["dartpy"] != "not installed"
     for key in ("wall_s", "cpu_s", "real_time_factor", "cpu_real_time_factor", "median_step_us",
                 "p95_step_us", "controller_step_us"):
         assert row[key] > 0.0, key
