@@ -19,9 +19,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from tests.motion.toy_arm import Q_READY, ToyArm  # noqa: E402
 from tooluse.geometry import rotation_about_axis  # noqa: E402
 from tooluse.motion import LinePath, ResolvedRateParams, ScrewPath, follow_path  # noqa: E402
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import machine  # noqa: E402
+from tooluse import machine  # noqa: E402
 
 
 class Recorder:

@@ -45,9 +45,8 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
-sys.path.insert(0, str(REPO / "tools"))
 
-import machine  # noqa: E402
+from tooluse import machine  # noqa: E402
 from tooluse.planning import (CONFIGS, ground, parse_domain, parse_problem,  # noqa: E402
                               read_plan, validate_plan)
 from tooluse.planning.api import read_text  # noqa: E402

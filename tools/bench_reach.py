@@ -74,9 +74,7 @@ from tooluse.motion.line_deviation import line_deviation  # noqa: E402
 from tooluse.motion.redundancy import RedundancyParams, plan_path  # noqa: E402
 from tooluse.scene.packages import find_package_dir  # noqa: E402
 from tooluse.sim.robot import DartArm, load_arm  # noqa: E402
-
-sys.path.insert(0, str(ROOT / "tools"))
-import machine  # noqa: E402
+from tooluse import machine  # noqa: E402
 
 POS_TOL, ROT_TOL = 1e-3, 0.01
 #: Staying on the line: the skills' dry-run tolerances (tooluse.skills.motions.dry_run_line).

@@ -58,9 +58,7 @@ from tooluse.execution.recorder import Recorder  # noqa: E402
 from tooluse.perception import perceive  # noqa: E402
 from tooluse.scene import load_scene  # noqa: E402
 from tooluse.sim import SimWorld  # noqa: E402
-
-sys.path.insert(0, str(ROOT / "tools"))
-import machine  # noqa: E402
+from tooluse import machine  # noqa: E402
 from tooluse.skills import SKILLS, SkillContext  # noqa: E402
 
 SCENES = [ROOT / "worlds/screwdriver.toml", ROOT / "worlds/screwdriver_panda.toml"]

@@ -8,21 +8,21 @@ motion, ``facts_missing`` / ``facts_unexpected`` against the action's expected e
 ``quaternion_wxyz``), ``metrics`` (see :mod:`tooluse.execution.metrics`),
 ``replans`` (each: ``at_step``, ``sim_time_s``, ``reason``, ``facts_missing``,
 ``facts_unexpected``, ``plan``), ``faults`` (as applied, with their ``effect``),
-``seed``, ``options``, ``error``, ``error_type``, ``exit_code``, timings and ``versions``.
+``seed``, ``options``, ``error``, ``error_type``, ``exit_code``, timings, ``versions``
+and ``machine`` (``cpu``, ``cpus``, ``system``: :mod:`tooluse.machine`).
 """
 
 from __future__ import annotations
 
 import json
 import math
-import platform
 from dataclasses import asdict, dataclass, field
-from importlib import metadata
 from pathlib import Path
 from typing import Any
 
 from tooluse.execution.atomic import write_atomically
 from tooluse.geometry import quaternion_wxyz_from_matrix
+from tooluse.machine import machine, package_versions
 
 __all__ = ["StepReport", "Metrics", "RunReport", "object_poses", "versions"]
 
@@ -66,13 +66,7 @@ class Metrics:
 
 
 def versions() -> dict[str, str]:
-    out = {"python": platform.python_version()}
-    for pkg in ("tooluse", "dartpy", "numpy", "scipy", "networkx"):
-        try:
-            out[pkg] = metadata.version(pkg)
-        except metadata.PackageNotFoundError:
-            out[pkg] = "not installed"
-    return out
+    return package_versions(("tooluse", "dartpy", "numpy", "scipy", "networkx"))
 
 
 @dataclass
@@ -97,6 +91,7 @@ class RunReport:
     seed: int | None = None
     options: dict[str, Any] = field(default_factory=dict)
     versions: dict[str, str] = field(default_factory=versions)
+    machine: dict[str, Any] = field(default_factory=machine)
 
     def to_dict(self) -> dict[str, Any]:
         return _clean(asdict(self))

@@ -1,16 +1,13 @@
-"""The machine line the benchmarks print with their numbers."""
+"""The machine a run or a benchmark ran on (report.json, the benchmarks' tables)."""
 
 from __future__ import annotations
 
 import platform
-import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
-
-import machine  # noqa: E402
+from tooluse import machine
+from tooluse.execution.report import RunReport
 
 
 def test_describe_names_the_cpu_and_the_versions() -> None:
@@ -27,3 +24,16 @@ def test_summary_is_one_line_with_every_field() -> None:
     line = machine.summary(d)
     assert line == ("machine: Some CPU @ 1.0GHz, 3 CPUs, Linux 6, Python 3.11.7, "
                     "numpy 2.0, scipy 1.1, dartpy not installed")
+
+
+def test_package_versions_mark_what_is_missing() -> None:
+    v = machine.package_versions(["numpy", "no-such-distribution-xyz"])
+    assert v == {"python": platform.python_version(), "numpy": np.__version__,
+                 "no-such-distribution-xyz": "not installed"}
+
+
+def test_report_json_records_the_machine() -> None:
+    d = RunReport(scene="s.toml", goal="(g)").to_dict()
+    assert d["machine"] == machine.machine()
+    assert set(d["machine"]) == {"cpu", "cpus", "system"}
+    assert d["versions"]["dartpy"] != "not installed"
