@@ -46,6 +46,7 @@ Usage::
     tools/bench_reach.py                       # LWA-4D and Panda (example-robot-data)
     tools/bench_reach.py --urdf FILE --base LINK --tip LINK [--package-dir NAME=DIR] [--lock JOINT ...]
     tools/bench_reach.py --n 500 --seed 1 --json
+    tools/bench_reach.py --arm lwa4d --mid-start   # the LWA-4D from mid-range as well
 
 Times are CPU times (``time.process_time``) per target.
 """
@@ -488,6 +489,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--package-dir", action="append", default=[], metavar="NAME=DIR")
     ap.add_argument("--lock", nargs="*", default=[], metavar="JOINT")
     ap.add_argument("--arm", choices=("lwa4d", "panda"), help="only this one of the default arms")
+    ap.add_argument("--mid-start", action="store_true",
+                    help="start the LWA-4D at mid-range too (its singular straight-up pose) instead of its home pose")
     ap.add_argument("--n", type=int, default=500)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--only", nargs="*", help="run only the solvers whose label contains one of these")
@@ -501,6 +504,10 @@ def main(argv: list[str] | None = None) -> int:
                         {k: str(Path(v).resolve()) for k, v in pkgs.items()}, tuple(a.lock))]
     else:
         arms = [spec for spec in default_arms() if a.arm is None or spec.name == a.arm]
+        if a.mid_start:
+            for spec in arms:
+                if spec.start_deg is not None:
+                    spec.name, spec.start_deg = f"{spec.name}, mid-range start", None
     rows = [r for spec in arms
             for r in bench_arm(spec, a.n, a.seed, set(a.only) if a.only else None, a.dense_ceiling)]
     info = machine.describe()
