@@ -290,7 +290,7 @@ def test_a_turning_screw_moves_no_farther_than_its_turn_distance() -> None:
         before = corners()
         frames.skeleton.setPosition(frames.dof, angle)
         moved = float(np.linalg.norm(corners() - before, axis=1).max())
-        bound = Clearance.turn_distance(angle, frames.radius, frames.pitch)
+        bound = frames.turn_distance(angle)
         assert moved <= bound
         worst = max(worst, moved / bound)
     assert worst > 0.5

@@ -286,8 +286,3 @@ class Clearance:
     def certify(self, key: object, allowed: object) -> None:
         """The inflated check found nothing at configuration ``key`` (asked only when :meth:`due`)."""
         self._budget, self._key, self._allowed = self.margin - RESERVE, key, allowed
-
-    @staticmethod
-    def turn_distance(angle: float, radius: float, pitch: float) -> float:
-        """How far a point at most ``radius`` from a screw axis moves turning ``angle`` (rad)."""
-        return abs(angle) * (radius + abs(pitch) / (2.0 * math.pi))

@@ -39,6 +39,11 @@ class SeatedScrew(NamedTuple):
     pitch: float  # m per revolution
     radius: float  # how far the screw's shapes reach from its axis, at most (m)
 
+    def turn_distance(self, angle: float) -> float:
+        """How far any point of the screw's shapes moves, at most, when it turns ``angle`` (rad):
+        the arc at ``radius`` plus the advance along the axis."""
+        return abs(angle) * (self.radius + abs(self.pitch) / (2.0 * math.pi))
+
 
 class ScrewJoints:
     """The seated screws of one world: which hole each is in, their joints and frames."""

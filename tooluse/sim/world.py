@@ -443,8 +443,7 @@ class SimWorld:
             self._depths = None
             clearance = self.collisions.clearance
             if clearance is not None:  # the screw's points moved this far at most
-                frame = self.screws.frame(screw)
-                clearance.world_moved(clearance.turn_distance(angle, frame.radius, frame.pitch))
+                clearance.world_moved(self.screws.frame(screw).turn_distance(angle))
 
     def _stop(self, name: str) -> None:
         """Zero the velocities of the skeleton that carries ``name`` (not the arm's)."""
