@@ -68,6 +68,32 @@ def test_a_line_the_plain_follower_cannot_follow_is_followed_with_a_start_self_m
     assert max(position_error(arm.forward(q), T0) for q in still) < 1e-3
 
 
+#: Targets (the reach benchmark's first seed-1 draws, rounded) for lines from the singular
+#: mid-range pose q = 0, the arm stretched straight up.
+Q_FROM_SINGULAR = [
+    [0.074, 1.91, -2.222, 1.938, -1.175, -0.317, 1.927],
+    [-0.567, 0.21, -2.95, 1.095, 0.238, -0.705, 1.696],
+    [-1.229, -0.197, -2.285, -0.419, -1.851, -0.984, 1.472],
+    [-1.371, -0.063, 3.001, 1.994, 1.403, 0.171, -1.312],
+]
+
+
+@pytest.mark.parametrize("q_target", Q_FROM_SINGULAR)
+def test_a_planned_line_from_a_singular_start_stays_on_the_line(q_target: list[float]) -> None:
+    """Damping near the singularity would take the frame 1.7-15 mm off these lines (it did
+    with damping below a smallest singular value of 0.01); the planned chain needs none."""
+    arm = ToyArm()
+    q0 = np.zeros(arm.n_dofs)
+    assert np.linalg.svd(arm.jacobian(q0), compute_uv=False).min() < 1e-9  # singular
+    T0, T_goal = arm.forward(q0), arm.forward(np.array(q_target))
+    path = LinePath(T0, T_goal, PARAMS.linear_speed, PARAMS.angular_speed)
+    rec = StepRecorder(q0)
+    result, _ = follow_planned(arm, q0, path, PARAMS, on_step=rec)
+    assert position_error(arm.forward(result.q), T_goal) <= PARAMS.position_tolerance
+    dev = line_deviation(T0, T_goal, np.array([arm.forward(q) for q in rec.qs]))
+    assert dev.position_m.max() < 1e-3 and dev.orientation_rad.max() < 1e-2
+
+
 def test_without_start_self_motion_the_same_line_has_no_chain() -> None:
     arm = ToyArm()
     path = LinePath(arm.forward(HOME), arm.forward(Q_HARD), 0.25, 1.0)

@@ -65,7 +65,12 @@ logger = logging.getLogger(__name__)
 
 #: With a planned posture reference, damping starts below this smallest singular value
 #: (instead of ``params.damping_sigma_min``): the plan's timing already bounds the speeds.
-POSTURE_DAMPING_SIGMA = 0.01
+#: Damping trades line accuracy for speed: starting the LWA-4D's lines at its singular
+#: mid-range pose (tools/bench_reach.py --mid-start), 0.01 left 401 of 403 planned lines
+#: that reached their goal 1-10 mm off the line, 1e-4 left 82, 1e-6 leaves almost none
+#: (81.2 % succeed, of a ceiling of 82.4 %). From the benchmark's other starts the same
+#: lines succeed as with 0.01 (the LWA-4D's worst deviation fell from 0.72 to 0.28 mm).
+POSTURE_DAMPING_SIGMA = 1e-6
 #: A path step whose reference advances by less than this fraction of ``dt`` counts as stalled.
 _STALL_FRACTION = 0.01
 
