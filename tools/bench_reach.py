@@ -233,32 +233,28 @@ def line_ceiling(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> Outcome:
     return q, its, None
 
 
-def position_ik(arm: DartArm, p_goal: np.ndarray, q_seed: np.ndarray, rng: np.random.Generator,
-                attempts: int = CEILING_ATTEMPTS, iterations: int = 100) -> tuple[np.ndarray | None, int]:
-    """A configuration inside the ranges that puts the frame's origin at ``p_goal``, any orientation.
+class PositionOnly:
+    """The arm as a model whose orientation never errs: goal selection then solves for position only.
 
-    Damped least squares on the three linear rows of the Jacobian, capped steps, clipped to
-    the ranges; the seed first, then perturbations of it, then uniform random restarts.
-    Returns (the configuration or ``None``, iterations).
+    ``forward`` keeps the position and reports a fixed rotation (the goal's), and the
+    Jacobian's angular rows are zero, so :func:`solve_ik` (its restarts, limit handling and
+    capped steps) looks for any orientation.
     """
-    its = 0
-    for a in range(attempts):
-        if a == 0:
-            q = q_seed.copy()
-        elif a < 6:
-            q = np.clip(q_seed + rng.normal(0.0, 0.3, q_seed.size), arm.lower, arm.upper)
-        else:
-            q = rng.uniform(arm.lower, arm.upper)
-        for _ in range(iterations):
-            its += 1
-            e = p_goal - arm.forward(q)[:3, 3]
-            if float(e @ e) < 1e-8:  # 0.1 mm
-                return q, its
-            J = arm.jacobian(q)[:3]
-            dq = J.T @ np.linalg.solve(J @ J.T + (1e-6 + 0.05 * float(e @ e)) * np.eye(3), e)
-            dq *= min(1.0, 0.5 / max(float(np.abs(dq).max()), 1e-12))
-            q = np.clip(q + dq, arm.lower, arm.upper)
-    return None, its
+
+    def __init__(self, arm: DartArm, R_fixed: np.ndarray) -> None:
+        self.arm, self.R = arm, R_fixed
+        for name in ("n_dofs", "joint_names", "lower", "upper", "velocity_limits", "frame_name"):
+            setattr(self, name, getattr(arm, name))
+
+    def forward(self, q: np.ndarray) -> np.ndarray:
+        T = self.arm.forward(q).copy()
+        T[:3, :3] = self.R
+        return T
+
+    def jacobian(self, q: np.ndarray) -> np.ndarray:
+        J = self.arm.jacobian(q).copy()
+        J[3:] = 0.0
+        return J
 
 
 def position_ceiling(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> Outcome:
@@ -270,13 +266,17 @@ def position_ceiling(arm: DartArm, q0: np.ndarray, T: np.ndarray) -> Outcome:
     """
     path = LinePath(arm.forward(q0), T, 1.0, 1.0)
     m = max(1, math.ceil(path.distance / CEILING_STEP_M))
+    model = PositionOnly(arm, T[:3, :3])
+    params = IKParams(clear_margin=0.0, max_attempts=CEILING_ATTEMPTS)
     q, its = q0, 0
     for k in range(m + 1):
-        r, n = position_ik(arm, path.pose(path.duration * k / m)[:3, 3], q, np.random.default_rng(k))
-        its += n
-        if r is None:
+        W = T.copy()
+        W[:3, 3] = path.pose(path.duration * k / m)[:3, 3]
+        r = solve_ik(model, W, q, params, rng=k)
+        its += r.iterations
+        if not r.success:
             return q0, its, None
-        q = r
+        q = r.q
     q_goal, n, _ = goal_selection(arm, q, T)
     return q_goal, its + n, None
 
