@@ -78,7 +78,7 @@ from tooluse.sim.robot import DartArm, load_arm  # noqa: E402
 from tooluse import machine  # noqa: E402
 
 POS_TOL, ROT_TOL = 1e-3, 0.01
-#: Staying on the line: the skills' dry-run tolerances (tooluse.skills.motions.dry_run_line).
+#: Staying on the line: the skills' dry-run tolerances (tooluse.skills.moves.dry_run_line).
 LINE_POS_TOL, LINE_ROT_TOL = 1e-3, 0.01
 #: Waypoint spacing and restarts of the ceiling.
 CEILING_STEP_M, CEILING_STEP_RAD, CEILING_ATTEMPTS = 0.02, 0.05, 200

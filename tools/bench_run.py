@@ -51,7 +51,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-import tooluse.skills.motions as motions  # noqa: E402
+import tooluse.skills.moves as moves  # noqa: E402
 from tooluse.execution import control_params  # noqa: E402
 from tooluse.execution.executor import plan_scene  # noqa: E402
 from tooluse.execution.recorder import Recorder  # noqa: E402
@@ -139,9 +139,9 @@ def breakdown_run(scene_file: Path, physics: bool) -> dict:  # type: ignore[type
     else:  # a step's check, skipped where the certified clearance rules a contact out
         world.collisions.check_step = timed(world.collisions.check_step, "check")  # type: ignore[method-assign]
     world.path_collision = timed(world.path_collision, "planning", nested=True)  # type: ignore[method-assign]
-    saved = motions.solve_ik, motions.dry_run_line
-    motions.solve_ik = timed(motions.solve_ik, "planning", nested=True)
-    motions.dry_run_line = timed(motions.dry_run_line, "planning", nested=True)
+    saved = moves.solve_ik, moves.dry_run_line
+    moves.solve_ik = timed(moves.solve_ik, "planning", nested=True)
+    moves.dry_run_line = timed(moves.dry_run_line, "planning", nested=True)
     steps = [0]
     record = timed(recorder.record, "recorder")
 
@@ -156,7 +156,7 @@ def breakdown_run(scene_file: Path, physics: bool) -> dict:  # type: ignore[type
             SKILLS[op.schema](ctx, *op.args)
         total = clock() - t0
     finally:
-        motions.solve_ik, motions.dry_run_line = saved
+        moves.solve_ik, moves.dry_run_line = saved
     n = max(steps[0], 1)
     us = {k: v / n * 1e6 for k, v in spent.items()}
     out = {
@@ -197,7 +197,7 @@ def controller_step_us(scene_file: Path, repeats: int = 5) -> float:
     from tooluse.motion import LinePath, follow_path
 
     scene = load_scene(scene_file)
-    model = SimWorld(scene).kinematic_model()
+    model = SimWorld(scene).kinematic_copy()
     q0 = model.positions()
     T0 = model.forward(q0).copy()
     T1 = T0.copy()

@@ -27,11 +27,11 @@ tolerances below are the documented meaning of each predicate:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 
 import numpy as np
 
 from tooluse.scene import HoleSpec, Scene, ScrewSpec, ToolSpec
+from tooluse.snapshot import Snapshot, T_world_hole, axis_angle, screw_alignment, stands_in
 
 __all__ = [
     "Snapshot",
@@ -59,51 +59,14 @@ ENGAGE_ANGLE_TOL = math.radians(2.0)  # rad: tool axis vs screw axis
 Atom = tuple[str, ...]
 
 
-@dataclass(frozen=True)
-class Snapshot:
-    """What perception reads: poses, the hand's weld, the screws on screw joints."""
-
-    time: float
-    poses: dict[str, np.ndarray]  # object name -> T_world_object (screws and tools)
-    blocks: dict[str, np.ndarray]  # block name -> T_world_block
-    T_world_tcp: np.ndarray
-    held: str | None
-    tool_welds: frozenset[tuple[str, str]] = field(default_factory=frozenset)
-    obstacles: dict[str, np.ndarray] = field(default_factory=dict)  # name -> centre (world)
-
-
-def _angle(a: np.ndarray, b: np.ndarray) -> float:
-    c = float(np.clip(a @ b / (np.linalg.norm(a) * np.linalg.norm(b)), -1.0, 1.0))
-    return math.acos(c)
-
-
-def T_world_hole(snap: Snapshot, hole: HoleSpec) -> np.ndarray:
-    return snap.blocks[hole.block] @ hole.T_block_hole()
-
-
 def screw_depth(snap: Snapshot, screw: ScrewSpec, hole: HoleSpec) -> float:
     """Depth of the screw tip below the hole's entry, along the hole axis (m)."""
     T_h = T_world_hole(snap, hole)
     return float((snap.poses[screw.name][:3, 3] - T_h[:3, 3]) @ T_h[:3, 2])
 
 
-def screw_alignment(snap: Snapshot, screw: ScrewSpec, hole: HoleSpec) -> tuple[float, float, float]:
-    """(axis angle rad, radial offset m, depth m) of a screw relative to a hole."""
-    T_s, T_h = snap.poses[screw.name], T_world_hole(snap, hole)
-    into = -T_s[:3, 2]  # from head to tip
-    d = T_s[:3, 3] - T_h[:3, 3]
-    depth = float(d @ T_h[:3, 2])
-    radial = float(np.linalg.norm(d - depth * T_h[:3, 2]))
-    return _angle(into, T_h[:3, 2]), radial, depth
-
-
 def is_aligned(snap: Snapshot, screw: ScrewSpec, hole: HoleSpec) -> bool:
-    angle, radial, depth = screw_alignment(snap, screw, hole)
-    return (
-        angle <= ALIGN_ANGLE_TOL
-        and radial <= ALIGN_RADIAL_TOL
-        and ENTRY_MIN_DEPTH <= depth <= hole.depth + SEATED_TOL
-    )
+    return stands_in(snap, screw, hole, ALIGN_ANGLE_TOL, ALIGN_RADIAL_TOL, ENTRY_MIN_DEPTH, SEATED_TOL)
 
 
 def tool_engagement(snap: Snapshot, tool: ToolSpec, screw: ScrewSpec) -> tuple[float, float]:
@@ -111,7 +74,7 @@ def tool_engagement(snap: Snapshot, tool: ToolSpec, screw: ScrewSpec) -> tuple[f
     T_tip = snap.poses[tool.name] @ tool.T_tool_tip()
     T_head = snap.poses[screw.name] @ screw.T_screw_head()
     dist = float(np.linalg.norm(T_tip[:3, 3] - T_head[:3, 3]))
-    return dist, _angle(T_tip[:3, 2], -T_head[:3, 2])
+    return dist, axis_angle(T_tip[:3, 2], -T_head[:3, 2])
 
 
 def perceive(snap: Snapshot, scene: Scene) -> frozenset[Atom]:

@@ -32,7 +32,7 @@ def test_the_carrier_holds_the_object_shapes_where_the_object_is(world: SimWorld
     T_before = world.T_world("screw1")
     object_shapes = shape_poses(world.body("screw1"))
     world.grasp("screw1")
-    carrier = world._carried[1]  # type: ignore[index]
+    carrier = world.hand.carrier
     assert carrier.getName() == "screw1" and carrier.getSkeleton() is world.arm.skeleton
     carried = shape_poses(carrier)
     assert [k for k, _ in carried] == [k for k, _ in object_shapes] and carried
@@ -52,9 +52,9 @@ def test_the_carrier_holds_the_object_shapes_where_the_object_is(world: SimWorld
     assert shape_poses(carrier) == []  # the carrier gave its shapes up
     # the released screw is a world body again, its carrier is off the robot side
     monitor = world.collisions
-    assert "screw1" in {b.getName() for b in monitor._world_bodies}
-    assert "screw1" not in {b.getName() for b in monitor._robot_bodies}
-    assert monitor._robot.getNumShapeFrames() == len(shape_poses_of_robot(world))
+    assert "screw1" in {b.getName() for b in monitor.world_bodies}
+    assert "screw1" not in {b.getName() for b in monitor.robot_bodies}
+    assert monitor.robot_group.getNumShapeFrames() == len(shape_poses_of_robot(world))
 
 
 def shape_poses_of_robot(world: SimWorld) -> list:  # type: ignore[type-arg]
@@ -67,7 +67,7 @@ def test_a_second_grasp_reuses_the_carrier(world: SimWorld) -> None:
     for _ in range(3):
         go_to_grip(world)
         world.grasp("screw1")
-        assert len(shape_poses(world._carried[1])) == n_shapes  # type: ignore[index]
+        assert len(shape_poses(world.hand.carrier)) == n_shapes
         world.release()
     assert world.arm.skeleton.getNumBodyNodes() == n_bodies + 1
 

@@ -17,8 +17,8 @@ from tooluse.errors import CollisionError
 from tooluse.execution import RunOptions, parse_fault, run_scene
 from tooluse.scene import load_scene
 from tooluse.sim import CollisionMonitor, SimWorld
-from tooluse.sim.clearance import MARGIN, RESERVE, Clearance, _inflated
-from tooluse.sim.collision import _contacts
+from tooluse.sim.clearance import MARGIN, RESERVE, Clearance, inflated
+from tooluse.sim.collision import contacts_in
 
 SCENES = {"lwa4d": DEMO_SCENE, "panda": ROOT / "worlds" / "screwdriver_panda.toml"}
 
@@ -51,7 +51,7 @@ def _touch(shape_a, T_a: np.ndarray, shape_b, T_b: np.ndarray) -> bool:
 def test_an_inflated_shape_reaches_every_point_within_the_margin(shape) -> None:
     """A small probe sphere at distance < m from the shape touches the inflated shape."""
     m, probe = 0.02, 1e-4
-    grown, offset = _inflated(shape, m)
+    grown, offset = inflated(shape, m)
     T_grown = np.eye(4)
     if offset is not None:
         T_grown[:3, 3] = offset
@@ -80,7 +80,7 @@ def test_no_point_moves_farther_than_the_bound(arm_name: str) -> None:
     world = SimWorld(load_scene(SCENES[arm_name]))
     arm, clearance = world.arm, world.collisions.clearance
     assert clearance is not None
-    reach = clearance._reach
+    reach = clearance.reach
     assert reach is not None and np.all(reach > 0)
     rng = np.random.default_rng(11)
 
@@ -128,15 +128,15 @@ class _Probe:
 
     def contacts(self, allowed) -> set[tuple[str, str]]:  # type: ignore[no-untyped-def]
         m = self.monitor
-        names = [b.getName() for b in m._robot_bodies]
+        names = [b.getName() for b in m.robot_bodies]
         if names != self.names:
-            self.clearance = Clearance(m._detector, self.arm, margin=PROBE)
-            self.clearance.add_bodies(m._robot_bodies)
+            self.clearance = Clearance(m.detector, self.arm, margin=PROBE)
+            self.clearance.add_bodies(m.robot_bodies)
             self.names = names
         self.clearance.sync()
         result = dart.collision.CollisionResult()
-        self.clearance.group.collide(m._world, self.option, result)
-        found = pairs(_contacts(result, self.clearance.group))
+        self.clearance.group.collide(m.world_group, self.option, result)
+        found = pairs(contacts_in(result, self.clearance.group))
         ok = m.always_allowed | set(allowed)
         return {p for p in found if frozenset(p) not in ok}
 
@@ -169,8 +169,8 @@ def test_a_skipped_check_would_have_found_nothing(arm_name: str, faults, monkeyp
         counts["steps"] += 1
         if self.clearance.skips > skips:
             counts["skipped"] += 1
-            if self.clearance._budget > PROBE:
-                assert probe.contacts(allowed) == set(), self.clearance._budget
+            if self.clearance.budget > PROBE:
+                assert probe.contacts(allowed) == set(), self.clearance.budget
                 counts["probed"] += 1
         elif probe.contacts(allowed):
             counts["near"] += 1
@@ -204,14 +204,7 @@ def _certified_world() -> tuple[SimWorld, Clearance, tuple]:  # type: ignore[typ
 
 def test_an_obstacle_that_appears_is_found_at_once() -> None:
     world, clearance, (qdot, allowed) = _certified_world()
-    T = world.arm.T_world_tip()
-    skel = dart.dynamics.Skeleton("obstacle")
-    _, bn = skel.createWeldJointAndBodyNodePair()
-    shape = bn.createShapeNode(dart.dynamics.BoxShape(np.array([0.1, 0.1, 0.1])))
-    shape.createCollisionAspect()
-    del shape
-    skel.getRootJoint().setTransformFromParentBodyNode(dart.math.Isometry3(T))
-    world.add_obstacle("obstacle1", skel, bn, T[:3, 3])
+    world.add_obstacle("obstacle1", np.array([0.1, 0.1, 0.1]), world.arm.T_world_tip())
     with pytest.raises(CollisionError):
         world.step(qdot, 0.005, allowed)
 
@@ -234,9 +227,9 @@ def test_other_allowed_pairs_end_the_certificate() -> None:
 def test_the_budget_runs_out() -> None:
     """Skips go on exactly while the certified margin covers the bound of the motion."""
     world, clearance, (qdot, allowed) = _certified_world()
-    left = MARGIN - RESERVE - 0.005 * float(np.abs(qdot) @ clearance._reach)  # after one skip
+    left = MARGIN - RESERVE - 0.005 * float(np.abs(qdot) @ clearance.reach)  # after one skip
     fast = qdot * 20  # 1 rad/s on joint 1
-    per_step = 0.005 * float(np.abs(fast) @ clearance._reach)
+    per_step = 0.005 * float(np.abs(fast) @ clearance.reach)
     skipped = 0
     for _ in range(100):
         skips = clearance.skips
@@ -267,7 +260,7 @@ def test_a_turning_screw_moves_no_farther_than_its_turn_distance() -> None:
     from tests.sim.test_world import screw_at_hole_entry
 
     world = SimWorld(load_scene(DEMO_SCENE))
-    world.forget_object_poses()
+    world.cache.invalidate()
     screw_at_hole_entry(world, 0.002)
     world.seat_screw("screw1", "hole1")
     frames = world.screws.frame("screw1")
@@ -307,7 +300,7 @@ def test_a_chain_with_a_prismatic_joint_is_checked_every_step() -> None:
     assert "panda_finger_joint1" in arm.joint_names
     monitor = CollisionMonitor(arm.bodies(), [], filtered=True)
     clearance = monitor.enable_clearance(arm)
-    assert clearance._reach is None
+    assert clearance.reach is None
     qdot = np.zeros(arm.n_dofs)
     for _ in range(5):
         before = arm.applied_positions_bytes()

@@ -9,7 +9,7 @@ from tests.helpers import DEMO_SCENE
 from tooluse.scene import load_scene
 from tooluse.sim import SimWorld
 from tooluse.sim.screw_joints import SCREW_FRICTION
-from tooluse.sim.world import GRAVITY, PHYSICS_SUBSTEPS
+from tooluse.sim.building import GRAVITY, PHYSICS_SUBSTEPS
 
 
 @pytest.fixture
@@ -40,7 +40,7 @@ def test_the_arm_holds_its_pose_under_gravity(world: SimWorld) -> None:
 
 def test_a_released_object_falls_and_rests_on_the_table(world: SimWorld) -> None:
     """Out of its rack (moved 20 cm up and over), the driver falls onto the table by contact."""
-    world._free_from_place("driver1")
+    world.places.free("driver1")
     joint = world.body("driver1").getParentJoint()
     T = world.T_world("driver1")
     T[:3, 3] += [-0.15, 0.0, 0.2]
@@ -58,7 +58,7 @@ def test_a_released_object_falls_and_rests_on_the_table(world: SimWorld) -> None
 def test_seated_screw_has_friction_and_does_not_back_drive(world: SimWorld) -> None:
     from tests.sim.test_world import screw_at_hole_entry
 
-    world._free_from_place("screw1")
+    world.places.free("screw1")
     screw_at_hole_entry(world, 0.002)
     world.seat_screw("screw1", "hole1")
     joint = world.screw_joints["screw1"]

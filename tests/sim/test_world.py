@@ -15,7 +15,7 @@ from tooluse.motion import LinePath, ResolvedRateParams, follow_path
 from tooluse.perception import perceive
 from tooluse.scene import Scene, load_scene
 from tooluse.sim import HAND, SimWorld
-from tooluse.skills.motions import best_about_z, offset_along_z
+from tooluse.skills.moves import best_about_z, offset_along_z
 
 ARM_BODIES = (
     "lwa4d_base_link",
@@ -47,12 +47,14 @@ def world(scene: Scene) -> SimWorld:
 
 
 def move_tcp(world: SimWorld, T_goal: np.ndarray, allowed=()) -> None:  # type: ignore[no-untyped-def]
-    """Straight line of the arm's controlled frame to T_goal, stepping the DART world."""
+    """Straight line that takes the TCP to T_goal (whatever frame the arm controls: a grasp
+    controls the held object's tip), stepping the DART world."""
     ex = world.scene.execution
     params = ResolvedRateParams(dt=ex.dt, linear_speed=ex.linear_speed, angular_speed=ex.angular_speed)
     pairs = world.expand_allowed(allowed)
     q0 = world.arm.positions()
-    path = LinePath(world.arm.forward(q0), T_goal, params.linear_speed, params.angular_speed)
+    T_goal_frame = T_goal @ world.arm.T_tip_frame
+    path = LinePath(world.arm.forward(q0), T_goal_frame, params.linear_speed, params.angular_speed)
     follow_path(world.arm, q0, path, params, on_step=lambda qd, dt: world.step(qd, dt, pairs))
 
 
@@ -363,7 +365,7 @@ def test_screw_joint_is_clamped_to_its_range_when_turned_by_the_tool(seated) -> 
     T_hole = world.T_world("block1") @ hole.T_block_hole()
     for _ in range(400):  # 40 rad: far more than the hole's depth allows
         # the screw's +z points out of the hole: turning it about -z drives it in
-        world._turn_screw("screw1", world.T_world("screw1") @ _rot_z(-0.1))
+        world.couplings.turn("screw1", world.T_world("screw1") @ _rot_z(-0.1))
     depth = float((world.T_world("screw1")[:3, 3] - T_hole[:3, 3]) @ T_hole[:3, 2])
     assert depth == pytest.approx(hole.depth, abs=1e-9)
     assert joint.getPosition(0) == pytest.approx(joint.getPositionUpperLimit(0))
@@ -411,14 +413,14 @@ def put_tool_on_head(world: SimWorld) -> None:
     set_free_pose(world, "driver1", head)
 
 
-def test_weld_tool_to_screw_and_unweld(seated) -> None:  # type: ignore[no-untyped-def]
+def test_couple_and_uncouple(seated) -> None:  # type: ignore[no-untyped-def]
     world, _ = seated
     dt = world.scene.execution.dt
     joint = world.screw_joints["screw1"]
     put_tool_on_head(world)
     assert ("engaged", "driver1", "screw1") in perceive(world.snapshot(), world.scene)
-    world.weld_tool_to_screw("driver1", "screw1")
-    world.weld_tool_to_screw("driver1", "screw1")  # twice: a no-op
+    world.couple("driver1", "screw1")
+    world.couple("driver1", "screw1")  # twice: a no-op
     assert world.snapshot().tool_welds == frozenset({("driver1", "screw1")})
     rel0 = relative(world, world.T_world("screw1"), "driver1")
     tool0 = world.T_world("driver1")
@@ -428,7 +430,7 @@ def test_weld_tool_to_screw_and_unweld(seated) -> None:  # type: ignore[no-untyp
     assert dp < 1e-9 and dr < 1e-9  # ... and carries the (not held) tool with it
     assert pose_drift(tool0, world.T_world("driver1"))[1] > 0.5
 
-    world.unweld_tool("driver1", "screw1")
+    world.uncouple("driver1", "screw1")
     assert world.snapshot().tool_welds == frozenset()
     assert joint.getVelocity(0) == 0.0
     # no weld any more: turning the screw leaves the tool where it is
@@ -437,7 +439,7 @@ def test_weld_tool_to_screw_and_unweld(seated) -> None:  # type: ignore[no-untyp
     for _ in range(5):
         world.step(np.zeros(7), dt)
     np.testing.assert_allclose(world.T_world("driver1"), tool1, atol=1e-12)
-    world.unweld_tool("driver1", "screw1")  # not welded: a no-op
+    world.uncouple("driver1", "screw1")  # not welded: a no-op
 
 
 # ------------------------------------------------------------------ collisions

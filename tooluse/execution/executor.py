@@ -37,8 +37,6 @@ from tooluse.perception import perceive
 from tooluse.scene import Scene
 from tooluse.sim import SimWorld
 from tooluse.skills import SKILLS, MotionStats, SkillContext
-from tooluse.skills.grasping import object_frames
-from tooluse.skills.motions import hold_frame
 
 __all__ = ["PlannedTask", "RunOptions", "plan_scene", "run_scene", "control_params"]
 
@@ -116,16 +114,6 @@ def plan_scene(
     """
     world = world or SimWorld(scene)
     return _Planner(scene, goal, search, heuristic, **limits).plan(perceive(world.snapshot(), scene))
-
-
-def _refresh_grasp(ctx: SkillContext) -> None:
-    """Control the held object's tip as it really sits in the hand (it may have slipped)."""
-    name = ctx.world.held
-    if name is None:
-        ctx.arm.reset_controlled_frame()
-        return
-    T_tcp_object = np.linalg.inv(ctx.arm.T_world_tip()) @ ctx.world.T_world(name)
-    hold_frame(ctx, name, object_frames(ctx.scene, name)[1], T_tcp_object)
 
 
 class _Execution:
@@ -224,7 +212,7 @@ class _Execution:
             t_sim, t_wall = self.world.time, time.perf_counter()
             failure: MotionError | None = None
             try:
-                _refresh_grasp(ctx)
+                self.world.update_controlled_frame()  # the held object may have slipped
                 skill(ctx, *op.args)
             except MotionError as exc:
                 failure = exc

@@ -114,18 +114,18 @@ def random_offset(rng: np.random.Generator) -> tuple[float, float, float]:
 
 def apply_fault(world, fault: Fault, rng: np.random.Generator) -> tuple[Fault, str]:  # type: ignore[no-untyped-def]
     """Change the world; return the fault as applied (random offsets drawn) and what happened."""
-    from tooluse.sim import faults as sim_faults
+    from tooluse.sim import edits as sim_edits
 
     if fault.kind == "displace":
         offset = fault.offset if fault.offset is not None else random_offset(rng)
         fault = Fault(fault.kind, fault.at, fault.target, offset, spec=fault.spec)
         if world.held == fault.target or fault.target in world.seated_in:
             return fault, f"{fault.target} is held or screwed in: not displaced"
-        return fault, sim_faults.displace_object(world, fault.target, np.array(offset))
+        return fault, sim_edits.displace_object(world, fault.target, np.array(offset))
     if fault.kind == "drop":
-        return fault, sim_faults.drop_held(world)
+        return fault, sim_edits.drop_held(world)
     if fault.kind == "move-block":
-        return fault, sim_faults.move_block(world, fault.target, np.array(fault.offset))
+        return fault, sim_edits.move_block(world, fault.target, np.array(fault.offset))
     if fault.kind == "slip":
-        return fault, sim_faults.slip_grasp(world, fault.distance)
-    return fault, sim_faults.block_place(world, fault.target)
+        return fault, sim_edits.slip_grasp(world, fault.distance)
+    return fault, sim_edits.block_place(world, fault.target)

@@ -177,3 +177,15 @@ def build_tool(spec: ToolSpec):  # type: ignore[no-untyped-def]
     )
     _set_inertia(bn, spec.mass, moment, np.array([0.0, 0.0, com]))
     return skel, bn
+
+
+def build_obstacle(name: str, size: np.ndarray, T_world_body: np.ndarray):  # type: ignore[no-untyped-def]
+    """A fixed dark box of ``size`` (m) at ``T_world_body``, not collidable in the solver
+    (the collision checks see it; it appears during a run, tooluse.sim.edits)."""
+    skel, bn = _fixed_skeleton(name, T_world_body)
+    sn = bn.createShapeNode(dart.dynamics.BoxShape(np.asarray(size, dtype=float)))
+    sn.createVisualAspect().setColor([0.2, 0.2, 0.2])
+    sn.createCollisionAspect()
+    sn.createDynamicsAspect()
+    bn.setCollidable(False)
+    return skel, bn

@@ -40,7 +40,7 @@ import numpy as np
 
 from tooluse.sim.bodies import remove_shape_nodes
 
-__all__ = ["Clearance", "MARGIN", "RESERVE", "reach_from_axis"]
+__all__ = ["Clearance", "MARGIN", "RESERVE", "inflated", "reach_from_axis"]
 
 log = logging.getLogger(__name__)
 
@@ -58,7 +58,7 @@ def _box(shape) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def
     return np.asarray(box.getMin(), dtype=float), np.asarray(box.getMax(), dtype=float)
 
 
-def _inflated(shape, m: float):  # type: ignore[no-untyped-def]
+def inflated(shape, m: float):  # type: ignore[no-untyped-def]
     """``(shape, offset)``: a shape that contains ``shape`` grown by ``m``, and the offset
     of its centre in the original shape's frame (None: no offset)."""
     if isinstance(shape, dart.dynamics.SphereShape):
@@ -133,6 +133,16 @@ class Clearance:
         self.skips = 0  # steps whose check was skipped
 
     # ------------------------------------------------------------ robot side
+    @property
+    def reach(self) -> np.ndarray | None:
+        """Per joint, how far (m) a point of the robot side moves at most per radian of it."""
+        return self._reach
+
+    @property
+    def budget(self) -> float:
+        """The displacement (m) still certified free of contact."""
+        return self._budget
+
     def add_bodies(self, bodies) -> None:  # type: ignore[no-untyped-def]
         """:meth:`add_body` for each of ``bodies``, in one pass."""
         joints = self._joint_origins()
@@ -157,7 +167,7 @@ class Clearance:
         if ghost is None:
             return
         for shape, T_body_shape, _ in shapes:
-            grown, offset = _inflated(shape, self.margin)
+            grown, offset = inflated(shape, self.margin)
             node = ghost.createShapeNode(grown)
             T = T_body_shape.copy()
             if offset is not None:

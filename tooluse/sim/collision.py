@@ -34,7 +34,7 @@ import dartpy as dart
 
 from tooluse.sim.clearance import Clearance
 
-__all__ = ["Contact", "CollisionMonitor"]
+__all__ = ["Contact", "CollisionMonitor", "contacts_in"]
 
 #: The most contacts one check reports (the deepest is the one a CollisionError names).
 MAX_CONTACTS = 16
@@ -47,7 +47,7 @@ class Contact:
     depth: float
 
 
-def _contacts(result, robot_group) -> list[Contact]:  # type: ignore[no-untyped-def]
+def contacts_in(result, robot_group) -> list[Contact]:  # type: ignore[no-untyped-def]
     """Contacts with the robot-side body first (FCL does not keep the groups' order)."""
     # Keep no ShapeFrame handle beyond this function: a ShapeFrame referenced at
     # interpreter exit segfaults dartpy 6.20 (checked).
@@ -93,6 +93,29 @@ class CollisionMonitor:
         # unfiltered: world body name -> (its own group, robot group without the excluded bodies, excluded names)
         self._separate: dict[str, tuple[object, object, set[str]]] = {}
         self.always_allowed: set[frozenset[str]] = set()
+
+    @property
+    def detector(self):  # type: ignore[no-untyped-def]
+        """The FCL collision detector of both groups."""
+        return self._detector
+
+    @property
+    def robot_group(self):  # type: ignore[no-untyped-def]
+        return self._robot
+
+    @property
+    def world_group(self):  # type: ignore[no-untyped-def]
+        return self._world
+
+    @property
+    def robot_bodies(self) -> tuple:  # type: ignore[type-arg]
+        """The BodyNodes on the robot side (the arm's, and carriers or held objects)."""
+        return tuple(self._robot_bodies)
+
+    @property
+    def world_bodies(self) -> tuple:  # type: ignore[type-arg]
+        """The BodyNodes on the world side."""
+        return tuple(self._world_bodies)
 
     def enable_clearance(self, arm, margin: float | None = None) -> Clearance:  # type: ignore[no-untyped-def]
         """Skip the checks of :meth:`check_step` that a certified clearance rules out
@@ -244,18 +267,18 @@ class CollisionMonitor:
             result.clear()
             if not self._robot.collide(self._world, self._option, result):
                 return []
-            found = _contacts(result, self._robot)
+            found = contacts_in(result, self._robot)
             result.clear()  # it outlives the check: keep nothing of the contacts in it
             allowed = self._allowed  # (the pairs as a set, also if a generator was passed)
         else:
             found = []
             result = dart.collision.CollisionResult()
             if self._robot.collide(self._world, self._option, result):
-                found = _contacts(result, self._robot)
+                found = contacts_in(result, self._robot)
             for alone, others, _ in self._separate.values():
                 result = dart.collision.CollisionResult()
                 if others.collide(alone, self._option, result):  # type: ignore[attr-defined]
-                    found += _contacts(result, others)
+                    found += contacts_in(result, others)
             if not found:
                 return []
         ok = self.always_allowed.union(allowed)

@@ -7,6 +7,10 @@ hole axis are coupled by the screw's pitch, and the joint's range stops the tip
 at the hole's bottom and at the entry. Kinematic mode turns it by a held tool's
 turn about the screw axis (:meth:`ScrewJoints.turn`); physics mode gives it
 Coulomb friction, so it does not back-drive.
+
+The simulator's seating rule (:func:`catching_hole`): a screw let go standing
+in a hole (axis, radial offset and depth within the ``SEAT_*`` tolerances) is
+caught by the thread and seated.
 """
 
 from __future__ import annotations
@@ -17,12 +21,31 @@ from typing import NamedTuple
 import dartpy as dart
 import numpy as np
 
+from tooluse.scene import Scene
 from tooluse.sim.bodies import add_screw_shapes, iso
 from tooluse.sim.clearance import reach_from_axis
+from tooluse.snapshot import Snapshot, stands_in
 
-__all__ = ["SCREW_FRICTION", "SeatedScrew", "ScrewJoints"]
+__all__ = ["SCREW_FRICTION", "SeatedScrew", "ScrewJoints", "catching_hole"]
 
 SCREW_FRICTION = 0.05  # N·m of Coulomb friction on a seated screw's joint (physics: no back-driving)
+# The seating rule: a released screw is caught by a hole when it stands in it this well
+SEAT_ANGLE_TOL = math.radians(1.0)  # rad: screw axis vs hole axis
+SEAT_RADIAL_TOL = 0.5e-3  # m: screw tip from the hole axis
+SEAT_MIN_DEPTH = 0.5e-3  # m: the tip at least this far inside the entry
+SEAT_DEPTH_MARGIN = 0.5e-3  # m: and at most this far past the bottom
+
+
+def catching_hole(snap: Snapshot, scene: Scene, screw: str) -> str | None:
+    """The first hole of the scene that catches ``screw`` let go as in ``snap``, or ``None``
+    (for an object that is not a screw, too)."""
+    if not any(s.name == screw for s in scene.screws):
+        return None
+    spec = scene.screw(screw)
+    for hole in scene.holes:
+        if stands_in(snap, spec, hole, SEAT_ANGLE_TOL, SEAT_RADIAL_TOL, SEAT_MIN_DEPTH, SEAT_DEPTH_MARGIN):
+            return hole.name
+    return None
 
 
 class SeatedScrew(NamedTuple):

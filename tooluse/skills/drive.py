@@ -15,7 +15,7 @@ from tooluse.errors import MotionError
 from tooluse.perception import screw_depth
 from tooluse.skills.base import SkillContext
 from tooluse.skills.engage import head_target
-from tooluse.skills.motions import move_line, move_screw, offset_along_z
+from tooluse.skills.moves import move_line, move_screw, offset_along_z
 from tooluse.skills.wrist import unwind, wrist_range
 
 BACKOFF = 0.003  # m: how far the tip leaves the head between strokes
@@ -51,9 +51,9 @@ def run(ctx: SkillContext, tool: str, screw: str, hole: str) -> None:
         if not result.stopped_early:
             break
         # ratchet: back off, turn back, re-engage
-        ctx.world.unweld_tool(tool, screw)
+        ctx.world.uncouple(tool, screw)
         move_line(ctx, offset_along_z(ctx.arm.forward(ctx.q()), -BACKOFF), allowed, speed_scale=0.3)
         unwind(ctx, wrist, axis, allowed)
         move_line(ctx, head_target(ctx, screw), allowed, speed_scale=0.3)
-        ctx.world.weld_tool_to_screw(tool, screw)
+        ctx.world.couple(tool, screw)
     ctx.stats.ratchet_strokes += strokes

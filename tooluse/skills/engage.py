@@ -9,7 +9,7 @@ screw (the screw is a ScrewJoint body of the block by now).
 import numpy as np
 
 from tooluse.skills.base import SkillContext
-from tooluse.skills.motions import best_about_z, move_line, offset_along_z, transit_to
+from tooluse.skills.moves import best_about_z, move_line, offset_along_z, transit_to
 from tooluse.skills.wrist import unwind, wrist_range
 
 FLIP = np.diag([1.0, -1.0, -1.0, 1.0])  # turns a frame's +z around (about its x axis)
@@ -29,4 +29,4 @@ def run(ctx: SkillContext, tool: str, screw: str, hole: str) -> None:
     axis = target[:3, 2]
     unwind(ctx, wrist_range(ctx, axis), axis)
     move_line(ctx, head_target(ctx, screw), allowed=[(tool, screw)], speed_scale=0.3)
-    ctx.world.weld_tool_to_screw(tool, screw)
+    ctx.world.couple(tool, screw)

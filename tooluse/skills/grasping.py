@@ -1,7 +1,7 @@
 """Taking and putting down objects: shared by pick, grasp-tool, place, return-tool.
 
 Grasp: come down onto the object's grip frame along the approach axis, weld
-it to the hand, make its tip the controlled frame, lift. Put down: carry the
+it to the hand (the simulator makes its tip the controlled frame), lift. Put down: carry the
 held object over the place, lower it upright until its tip is just above the
 table, unweld, retreat along the approach axis.
 """
@@ -13,14 +13,7 @@ import numpy as np
 from tooluse.scene import Scene
 from tooluse.sim import HAND
 from tooluse.skills.base import SkillContext
-from tooluse.skills.motions import (
-    best_about_z,
-    free_frame,
-    hold_frame,
-    move_line,
-    offset_along_z,
-    transit_to,
-)
+from tooluse.skills.moves import best_about_z, move_line, offset_along_z, transit_to
 
 __all__ = ["grasp_object", "put_down", "object_frames", "CLEARANCE"]
 
@@ -39,14 +32,12 @@ def object_frames(scene: Scene, name: str) -> tuple[np.ndarray, np.ndarray]:
 def grasp_object(ctx: SkillContext, name: str, support: str = "table") -> None:
     """Move the TCP onto ``name``'s grip frame, weld it, lift it clear."""
     ex = ctx.scene.execution
-    free_frame(ctx)
-    T_object_grip, T_object_tip = object_frames(ctx.scene, name)
+    T_object_grip, _ = object_frames(ctx.scene, name)
     T_tcp = ctx.arm.forward(ctx.q())
     T_grip = best_about_z(T_tcp, ctx.world.T_world(name) @ T_object_grip)
     transit_to(ctx, offset_along_z(T_grip, -ex.approach_distance))
     move_line(ctx, T_grip, allowed=[(HAND, name), (name, support)], speed_scale=0.5)
-    T_tcp_object = ctx.world.grasp(name)
-    hold_frame(ctx, name, T_object_tip, T_tcp_object)
+    ctx.world.grasp(name)  # the arm now controls the object's tip
     # what the object rests on or touches as it is taken (table, block, a screw head)
     touching = [(c.body_a, c.body_b) for c in ctx.world.collisions_now() if c.body_a == name]
     T_tip = ctx.arm.forward(ctx.q())
@@ -66,7 +57,6 @@ def put_down(ctx: SkillContext, name: str, place: str) -> None:
     T_goal = best_about_z(T_tip_now, T_world_object @ T_object_tip)
     transit_to(ctx, offset_along_z(T_goal, -ex.approach_distance))
     move_line(ctx, T_goal, speed_scale=0.5)
-    ctx.world.release()
-    free_frame(ctx)
+    ctx.world.release()  # the arm now controls the TCP
     T_tcp = ctx.arm.forward(ctx.q())
     move_line(ctx, offset_along_z(T_tcp, -ex.approach_distance), allowed=[(HAND, name)], speed_scale=0.5)

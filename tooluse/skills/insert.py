@@ -6,7 +6,7 @@ the axis to ``insert_depth`` inside it, slowly.
 """
 
 from tooluse.skills.base import SkillContext
-from tooluse.skills.motions import best_about_z, move_line, offset_along_z, transit_to
+from tooluse.skills.moves import best_about_z, move_line, offset_along_z, transit_to
 
 
 def run(ctx: SkillContext, screw: str, hole: str) -> None:

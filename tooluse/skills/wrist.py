@@ -44,7 +44,7 @@ def unwind(ctx: SkillContext, wrist: WristRange, axis: np.ndarray, allowed=()) -
     ``UNWIND_OVERSHOOT`` times the roll joint's travel and the motion stops
     as soon as the joint reaches the start.
     """
-    from tooluse.skills.motions import move_screw
+    from tooluse.skills.moves import move_screw
 
     angle = wrist.unwind_angle(ctx.q())
     if abs(angle) < 1e-3:

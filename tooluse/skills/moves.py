@@ -1,4 +1,4 @@
-"""Motion building blocks shared by the skills: lines, screw turns, safe transits.
+"""The arm moves the skills are made of: straight lines, screw turns, safe transits.
 
 Every motion runs the resolved-rate loop of :mod:`tooluse.motion` on the DART
 arm, stepping the DART world each control step (``SimWorld.step``), checking
@@ -41,8 +41,6 @@ __all__ = [
     "transit_to",
     "best_about_z",
     "offset_along_z",
-    "hold_frame",
-    "free_frame",
 ]
 
 Pairs = Iterable[tuple[str, str]]
@@ -141,7 +139,7 @@ def dry_run_line(ctx: SkillContext, path: LinePath) -> PlannedPath | None:
     """
     p = ctx.params
     dry = replace(p, dt=p.dt * DRY_RUN_STRIDE, max_settle_steps=max(1, p.max_settle_steps // DRY_RUN_STRIDE))
-    model = ctx.world.kinematic_model()
+    model = ctx.world.kinematic_copy()
     q0 = model.positions()
     dry = replace(dry, position_tolerance=max(p.position_tolerance, 1e-3),
                   orientation_tolerance=max(p.orientation_tolerance, 1e-2))
@@ -154,7 +152,7 @@ def dry_run_line(ctx: SkillContext, path: LinePath) -> PlannedPath | None:
             return None
         why = f"it strays {result.max_path_deviation_m * 1000:.1f} mm from the line"
     try:
-        planned = plan_path(ctx.world.kinematic_model(), q0, path)
+        planned = plan_path(ctx.world.kinematic_copy(), q0, path)
     except UnreachablePose:
         _log.info("the plain line fails (%s) and no joint chain follows it", why)
         raise
@@ -165,7 +163,7 @@ def dry_run_line(ctx: SkillContext, path: LinePath) -> PlannedPath | None:
 def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> bool:
     """Go to ``T_world_goal`` in joint space if a collision-free joint path is found (else False)."""
     world = ctx.world
-    model = world.kinematic_model()
+    model = world.kinematic_copy()
     q0 = ctx.q()
     ik = solve_ik(model, T_world_goal, q0, TRANSIT_IK)
     if not ik.success:
@@ -179,7 +177,7 @@ def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = 
     # the executing arm is asked only at the measured joints (its pose is already known
     # there after each step); the reference configurations go to the kinematic copy
     result = move_joints(ctx.arm, q0, ik.q, ctx.params, on_step=_runner(ctx, allowed),
-                         reference=world.kinematic_model())
+                         reference=world.kinematic_copy())
     ctx.stats.add(result)
     # finish on the exact pose (the joint move ends within its joint tolerance)
     move_line(ctx, T_world_goal, allowed)
@@ -209,13 +207,3 @@ def transit_to(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ())
     over[2, 3] = safe_z
     move_line(ctx, over, allowed)
     move_line(ctx, T_world_goal, allowed)
-
-
-def hold_frame(ctx: SkillContext, name: str, T_object_frame: np.ndarray, T_tcp_object: np.ndarray) -> None:
-    """Make a frame of the held object (its tip) the arm's controlled frame."""
-    ctx.arm.set_controlled_frame(f"{name} tip", T_tcp_object @ T_object_frame)
-
-
-def free_frame(ctx: SkillContext) -> None:
-    """Back to controlling the hand's TCP."""
-    ctx.arm.reset_controlled_frame()

@@ -1,4 +1,4 @@
-"""Shared motions on both arms: dry-run lines, joint-space transits, the kinematic copy."""
+"""Shared moves on both arms: dry-run lines, joint-space transits, the kinematic copy."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import pytest
 
 from tooluse.errors import UnreachablePose
 from tooluse.geometry import orientation_error, position_error
-from tooluse.skills.motions import dry_run_line, joint_transit, move_line
+from tooluse.skills.moves import dry_run_line, joint_transit, move_line
 from tooluse.motion import LinePath
 
 
@@ -35,15 +35,15 @@ def test_a_line_the_plain_method_strays_from_is_planned_and_followed(prepare, mo
                                                                      caplog) -> None:
     import logging
 
-    from tooluse.skills import motions
+    from tooluse.skills import moves
 
-    monkeypatch.setattr(motions, "LINE_DEVIATION_LIMIT", -1.0)  # every plain line "strays"
+    monkeypatch.setattr(moves, "LINE_DEVIATION_LIMIT", -1.0)  # every plain line "strays"
     ctx = prepare("pick")
     q0 = ctx.q().copy()
     T0 = ctx.arm.forward(q0).copy()
     T = T0.copy()
     T[:3, 3] += [0.04, -0.03, 0.05]
-    with caplog.at_level(logging.INFO, logger="tooluse.skills.motions"):
+    with caplog.at_level(logging.INFO, logger="tooluse.skills.moves"):
         result = move_line(ctx, T)
     assert "following a planned joint chain" in caplog.text
     T_now = ctx.arm.forward(ctx.q())
@@ -81,7 +81,7 @@ def test_transit_into_the_table_is_refused_by_the_collision_check(prepare) -> No
 def test_the_kinematic_copy_never_moves_the_executing_arm(prepare) -> None:
     ctx = prepare("pick")
     q0 = ctx.q().copy()
-    model = ctx.world.kinematic_model()
+    model = ctx.world.kinematic_copy()
     model.forward(q0 + 0.2)
     ctx.world.path_collision([q0 + 0.1, q0 - 0.1])
     np.testing.assert_array_equal(ctx.q(), q0)

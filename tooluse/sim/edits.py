@@ -1,17 +1,17 @@
 """World edits that fault injection makes: things a real robot cell does to a plan.
 
-Each function changes the DART world directly, between control steps, and
-returns a one-line description of what it did. ``tooluse.execution.faults``
-decides when they happen; perception then sees their result.
+Each function changes the world between control steps through the
+:class:`~tooluse.sim.world.SimWorld` facade's events (set an object's pose,
+move a block, release, grasp, seat, add an obstacle) and returns a one-line
+description of what it did. ``tooluse.execution.faults`` decides when they
+happen; perception then sees their result.
 """
 
 from __future__ import annotations
 
-import dartpy as dart
 import numpy as np
 
 from tooluse.errors import ToolUseError
-from tooluse.sim.bodies import iso
 from tooluse.sim.world import SimWorld
 
 __all__ = [
@@ -26,16 +26,6 @@ __all__ = [
 
 FLOOR_Z = -0.75  # m: where an object that falls off the table comes to rest
 OBSTACLE_HEIGHT = 0.04  # m: the box that blocks a place
-
-
-def _free_joint(world: SimWorld, name: str):  # type: ignore[no-untyped-def]
-    if name in world.seated_in:
-        raise ToolUseError(f"cannot move '{name}': it is screwed into {world.seated_in[name]}")
-    bn = world.body(name)
-    joint = bn.getParentJoint()
-    if joint.getNumDofs() != 6:
-        raise ToolUseError(f"cannot move '{name}': it is not a loose object")
-    return bn, joint
 
 
 def _support_z(world: SimWorld, x: float, y: float) -> float:
@@ -67,21 +57,6 @@ def _on_support(world: SimWorld, T_world_object: np.ndarray) -> np.ndarray:
     return out
 
 
-def _free_tool(world: SimWorld, name: str) -> None:
-    """Undo every tool-screw weld that involves ``name`` (the tip leaves the head)."""
-    for tool, screw in world.snapshot().tool_welds:
-        if name in (tool, screw):
-            world.unweld_tool(tool, screw)
-
-
-def _set_pose(world: SimWorld, name: str, T_world_object: np.ndarray) -> None:
-    bn, joint = _free_joint(world, name)
-    joint.setTransform(iso(T_world_object))
-    skel = bn.getSkeleton()
-    skel.setVelocities(np.zeros(skel.getNumDofs()))
-    world.forget_object_poses()
-
-
 def displace_object(world: SimWorld, name: str, offset: np.ndarray) -> str:
     """Push a loose object by ``offset`` (world frame); it lands on what is below it."""
     if world.held == name:
@@ -89,7 +64,7 @@ def displace_object(world: SimWorld, name: str, offset: np.ndarray) -> str:
     T = world.T_world(name).copy()
     T[:3, 3] += np.asarray(offset, dtype=float)
     T = _on_support(world, T)
-    _set_pose(world, name, T)
+    world.set_object_pose(name, T)
     return f"{name} displaced by {np.round(offset, 4).tolist()} m to {np.round(T[:3, 3], 4).tolist()}"
 
 
@@ -97,46 +72,22 @@ def drop_held(world: SimWorld) -> str:
     """Open the hand: the held object falls and stands where it lands (or on the floor)."""
     if world.held is None:
         return "drop: the hand held nothing"
-    _free_tool(world, world.held)
+    world.uncouple_all(world.held)
     name = world.release()
-    world.arm.reset_controlled_frame()
     if name in world.seated_in:
         return f"{name} released (it is screwed in and stays)"
-    hole = _aligned_hole(world, name)
+    hole = world.catching_hole(name)
     if hole is not None:
         world.seat_screw(name, hole)
         return f"{name} released standing in {hole}"
     T = _on_support(world, world.T_world(name))
-    _set_pose(world, name, T)
+    world.set_object_pose(name, T)
     return f"{name} dropped, now at {np.round(T[:3, 3], 4).tolist()}"
-
-
-def _aligned_hole(world: SimWorld, name: str) -> str | None:
-    from tooluse.perception import is_aligned
-
-    if not any(s.name == name for s in world.scene.screws):
-        return None
-    snap = world.snapshot()
-    for hole in world.scene.holes:
-        if is_aligned(snap, world.scene.screw(name), hole):
-            return hole.name
-    return None
 
 
 def move_block(world: SimWorld, name: str, offset: np.ndarray) -> str:
     """Move a block (and any screw seated in it) by ``offset``."""
-    if not any(b.name == name for b in world.scene.blocks):
-        from tooluse.errors import UnknownName
-
-        raise UnknownName("block", name, [b.name for b in world.scene.blocks])
-    for screw, hole in world.seated_in.items():
-        if world.scene.hole(hole).block == name:
-            _free_tool(world, screw)
-    bn = world.body(name)
-    T = bn.getWorldTransform().matrix()
-    T[:3, 3] += np.asarray(offset, dtype=float)
-    bn.getParentJoint().setTransformFromParentBodyNode(iso(T))
-    world.forget_block_poses()
+    world.move_block(name, offset)
     return f"{name} moved by {np.round(offset, 4).tolist()} m"
 
 
@@ -145,11 +96,11 @@ def slip_grasp(world: SimWorld, distance: float) -> str:
     if world.held is None:
         return "slip: the hand held nothing"
     name = world.held
-    _free_tool(world, name)
+    world.uncouple_all(name)
     world.release()
     T = world.T_world(name).copy()
     T[:3, 3] += distance * world.arm.T_world_tip()[:3, 2]
-    _set_pose(world, name, T)
+    world.set_object_pose(name, T)
     world.grasp(name)
     return f"{name} slipped {distance * 1000:.1f} mm along the approach axis"
 
@@ -164,17 +115,8 @@ def block_place(world: SimWorld, place: str) -> str:
     name = f"obstacle_{place}"
     if name in world.obstacles:
         return f"{place} is already blocked"
-    skel = dart.dynamics.Skeleton(name)
-    joint, bn = skel.createWeldJointAndBodyNodePair(None)
-    bn.setName(name)
     size = np.array([region.size[0] * 0.6, region.size[1] * 0.6, OBSTACLE_HEIGHT])
     T = np.eye(4)
     T[:3, 3] = [region.center[0], region.center[1], world.scene.table.top_z + OBSTACLE_HEIGHT / 2 + 1e-3]
-    joint.setTransformFromParentBodyNode(iso(T))
-    sn = bn.createShapeNode(dart.dynamics.BoxShape(size))
-    sn.createVisualAspect().setColor([0.2, 0.2, 0.2])
-    sn.createCollisionAspect()
-    sn.createDynamicsAspect()
-    bn.setCollidable(False)
-    world.add_obstacle(name, skel, bn, T[:3, 3].copy())
+    world.add_obstacle(name, size, T)
     return f"{place} blocked by a {size.round(3).tolist()} m box"
