@@ -5,7 +5,7 @@ Conventions (DEVELOPERS.md): transforms ``T_<to>_<from>`` are 4x4 arrays; RPY is
 errors are linear first, in world coordinates.
 """
 
-from tooluse.geometry.errors import (
+from tooluse.geometry.pose_error import (
     axis_angle_between,
     orientation_error,
     pose_error,

@@ -15,10 +15,12 @@ from __future__ import annotations
 
 import logging
 import math
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from tooluse.geometry._kernels import exp_entries, log_entries
 from tooluse.geometry.exceptions import GeometryError, describe_array, finite_array
 
 __all__ = [
@@ -35,12 +37,6 @@ __all__ = [
 ]
 
 logger = logging.getLogger(__name__)
-
-#: Below this angle (rad) exp/log use Taylor expansions.
-_SMALL_ANGLE = 1e-6
-#: Below this cosine the log uses the symmetric part (rotation angle near pi).
-_NEAR_PI_COS = -0.999
-
 
 def check_rotation(R: ArrayLike, name: str = "R", tolerance: float = 1e-6) -> NDArray[np.float64]:
     """Coerce ``R`` to a float (3, 3) array and check it is a proper rotation.
@@ -73,36 +69,21 @@ def skew(v: ArrayLike) -> NDArray[np.float64]:
 
 def cross3(a: ArrayLike, b: ArrayLike) -> NDArray[np.float64]:
     """``a x b`` for 3-vectors, written out (about 20x faster than ``np.cross``)."""
-    a0, a1, a2 = a.tolist() if isinstance(a, np.ndarray) else a  # type: ignore[misc]
-    b0, b1, b2 = b.tolist() if isinstance(b, np.ndarray) else b  # type: ignore[misc]
-    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], dtype=float)
-
-
-def _exp_entries(x: float, y: float, z: float) -> tuple[float, ...]:
-    """The nine entries (row-major) of ``so3_exp([x, y, z])`` as Python floats."""
-    theta2 = x * x + y * y + z * z
-    if theta2 < _SMALL_ANGLE * _SMALL_ANGLE:
-        a = 1.0 - theta2 / 6.0  # sin(t)/t
-        b = 0.5 - theta2 / 24.0  # (1-cos t)/t^2
-    else:
-        theta = math.sqrt(theta2)
-        a = math.sin(theta) / theta
-        b = (1.0 - math.cos(theta)) / theta2
-    bxy, bxz, byz = b * x * y, b * x * z, b * y * z
-    return (
-        1.0 - b * (y * y + z * z), bxy - a * z, bxz + a * y,
-        bxy + a * z, 1.0 - b * (x * x + z * z), byz - a * x,
-        bxz - a * y, byz + a * x, 1.0 - b * (x * x + y * y),
-    )
+    va: Any = a.tolist() if isinstance(a, np.ndarray) else a  # three numbers either way
+    vb: Any = b.tolist() if isinstance(b, np.ndarray) else b
+    a0, a1, a2 = va
+    b0, b1, b2 = vb
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], dtype=np.float64)
 
 
 def _exp_floats(x: float, y: float, z: float) -> NDArray[np.float64]:
-    return np.array(_exp_entries(x, y, z)).reshape(3, 3)
+    return np.array(exp_entries(x, y, z)).reshape(3, 3)
 
 
 def so3_exp(w: ArrayLike) -> NDArray[np.float64]:
     """Rodrigues' formula: the rotation by ``|w|`` rad about ``w / |w|``."""
-    x, y, z = w.tolist() if isinstance(w, np.ndarray) else w  # type: ignore[misc]
+    vw: Any = w.tolist() if isinstance(w, np.ndarray) else w  # three numbers either way
+    x, y, z = vw
     return _exp_floats(float(x), float(y), float(z))
 
 
@@ -114,42 +95,7 @@ def so3_log(R: ArrayLike) -> NDArray[np.float64]:
     read from the symmetric part ``(R + Rᵀ)/2 - cos(t) I = (1 - cos t) a aᵀ``.
     """
     (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = np.asarray(R, dtype=float).tolist()
-    return np.array(_log_floats(r00, r01, r02, r10, r11, r12, r20, r21, r22))
-
-
-def _log_floats(
-    r00: float, r01: float, r02: float,
-    r10: float, r11: float, r12: float,
-    r20: float, r21: float, r22: float,
-) -> tuple[float, float, float]:
-    """:func:`so3_log` on the nine entries of ``R`` (row-major), as Python floats."""
-    vx, vy, vz = r21 - r12, r02 - r20, r10 - r01  # 2 sin(t) a
-    c = 0.5 * (r00 + r11 + r22 - 1.0)
-    s = 0.5 * math.sqrt(vx * vx + vy * vy + vz * vz)
-    theta = math.atan2(s, c)
-    if c > _NEAR_PI_COS:
-        if theta < _SMALL_ANGLE:
-            k = 0.5 * (1.0 + theta * theta / 6.0)  # t / (2 sin t)
-        else:
-            k = 0.5 * theta / s
-        return (k * vx, k * vy, k * vz)
-    # Near pi: a a^T (1 - c) = (R + R^T)/2 - c I; take the largest diagonal's column.
-    one_c = 1.0 - c
-    d = (r00 - c, r11 - c, r22 - c)
-    i = max(range(3), key=d.__getitem__)
-    if i == 0:
-        col = (d[0], 0.5 * (r01 + r10), 0.5 * (r02 + r20))
-    elif i == 1:
-        col = (0.5 * (r01 + r10), d[1], 0.5 * (r12 + r21))
-    else:
-        col = (0.5 * (r02 + r20), 0.5 * (r12 + r21), d[2])
-    scale = 1.0 / math.sqrt(max(d[i], 1e-300) * one_c)
-    ax, ay, az = col[0] * scale, col[1] * scale, col[2] * scale
-    norm = math.sqrt(ax * ax + ay * ay + az * az)
-    ax, ay, az = ax / norm, ay / norm, az / norm
-    if ax * vx + ay * vy + az * vz < 0.0:  # the sign of sin(t) a
-        ax, ay, az = -ax, -ay, -az
-    return (theta * ax, theta * ay, theta * az)
+    return np.array(log_entries(r00, r01, r02, r10, r11, r12, r20, r21, r22))
 
 
 def rotation_about_axis(axis: ArrayLike, angle: float) -> NDArray[np.float64]:

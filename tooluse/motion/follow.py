@@ -48,7 +48,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from tooluse.errors import UnreachablePose
 from tooluse.geometry import pose_error
-from tooluse.geometry.errors import _pose_error_to
+from tooluse.geometry._kernels import pose_error_to_entries
 from tooluse.motion.controller import ResolvedRateParams, _qdot, step_constants, tracking_qdot
 from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.joint_reference import JointReference
@@ -210,7 +210,7 @@ def follow_path(
         remaining = duration - tau
         on_path = remaining > 1e-9 * dt
         T_cur = forward(q)
-        ex, ey, ez, wx, wy, wz = _pose_error_to(T_cur, entries(tau) if on_path else end_entries)
+        ex, ey, ez, wx, wy, wz = pose_error_to_entries(T_cur, entries(tau) if on_path else end_entries)
         V_fb = np.array((gain * ex, gain * ey, gain * ez, gain * wx, gain * wy, gain * wz))
         perr = math.sqrt(ex * ex + ey * ey + ez * ez)
         if perr > max_dev:

@@ -34,7 +34,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tooluse.geometry.errors import _pose_error_floats
+from tooluse.geometry._kernels import pose_error_floats
 from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.model import KinematicModel
 from tooluse.motion.pseudo_inverse import fast_solve
@@ -144,7 +144,7 @@ def _attempt(
     at_limit = bool(np.count_nonzero(q <= lower) or np.count_nonzero(q >= upper))
     it = 0
     for it in range(1, p.max_iterations + 1):
-        ex, ey, ez, wx, wy, wz = _pose_error_floats(forward(q), T_goal)
+        ex, ey, ez, wx, wy, wz = pose_error_floats(forward(q), T_goal)
         perr2 = ex * ex + ey * ey + ez * ez
         oerr2 = wx * wx + wy * wy + wz * wz
         if perr2 <= ptol2 and oerr2 <= otol2:

@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tooluse.geometry import check_transform, check_vector3, so3_log
-from tooluse.geometry.rotations import _exp_entries
+from tooluse.geometry._kernels import exp_entries
 from tooluse.motion.exceptions import MotionInputError
 
 __all__ = ["CartesianPath", "LinePath", "RetimedPath", "ScrewPath", "MIN_DURATION", "pose_entries"]
@@ -141,7 +141,7 @@ class LinePath:
         s = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)
         r, (px, py, pz), (dx, dy, dz), (wx, wy, wz) = self._floats
         return _rotated_entries(
-            _exp_entries(s * wx, s * wy, s * wz), r, px + s * dx, py + s * dy, pz + s * dz
+            exp_entries(s * wx, s * wy, s * wz), r, px + s * dx, py + s * dy, pz + s * dz
         )
 
     def twist(self, t: float) -> NDArray[np.float64]:
@@ -210,7 +210,7 @@ class ScrewPath:
         s = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)
         theta = s * self.angle
         _, (rx, ry, rz), (cx, cy, cz), (ax, ay, az) = self._floats
-        e = _exp_entries(theta * ax, theta * ay, theta * az)
+        e = exp_entries(theta * ax, theta * ay, theta * az)
         d = self.pitch * theta / (2.0 * math.pi)
         out = (
             e,

@@ -26,7 +26,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from tooluse.geometry.errors import _pose_error_floats
+from tooluse.geometry._kernels import pose_error_floats
 from tooluse.motion.model import KinematicModel
 from tooluse.motion.pseudo_inverse import fast_solve
 
@@ -75,7 +75,7 @@ def project_to_pose(
     ptol2, otol2 = position_tolerance**2, orientation_tolerance**2
     forward, jacobian = model.forward, model.jacobian
     for _ in range(max_iterations + 1):
-        ex, ey, ez, wx, wy, wz = _pose_error_floats(forward(q), T_world_goal)
+        ex, ey, ez, wx, wy, wz = pose_error_floats(forward(q), T_world_goal)
         if ex * ex + ey * ey + ez * ez <= ptol2 and wx * wx + wy * wy + wz * wz <= otol2:
             return q
         J = jacobian(q)

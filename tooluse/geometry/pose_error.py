@@ -19,8 +19,9 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from tooluse.geometry._kernels import pose_error_floats
 from tooluse.geometry.exceptions import GeometryError, describe_array
-from tooluse.geometry.rotations import _log_floats, so3_log
+from tooluse.geometry.rotations import so3_log
 
 __all__ = [
     "GeometryError",
@@ -35,38 +36,7 @@ logger = logging.getLogger(__name__)
 
 def pose_error(T_world_cur: ArrayLike, T_world_goal: ArrayLike) -> NDArray[np.float64]:
     """``[p_goal - p_cur, so3_log(R_goal @ R_curᵀ)]`` (shape (6,), world frame, linear first)."""
-    return np.array(_pose_error_floats(T_world_cur, T_world_goal))
-
-
-def _pose_error_floats(T_world_cur: ArrayLike, T_world_goal: ArrayLike) -> tuple[float, ...]:
-    """:func:`pose_error` as a tuple of six Python floats (for control loops)."""
-    b0, b1, b2, _ = np.asarray(T_world_goal, dtype=float).tolist()
-    return _pose_error_to(T_world_cur, (*b0, *b1, *b2))
-
-
-def _pose_error_to(T_world_cur: ArrayLike, goal: tuple[float, ...]) -> tuple[float, ...]:
-    """:func:`pose_error` to a goal given as the 12 entries of its top three rows (row-major).
-
-    The form :meth:`tooluse.motion.paths.LinePath.pose_entries` returns: a control
-    loop then builds no 4x4 array for the reference.
-    """
-    (a00, a01, a02, ax), (a10, a11, a12, ay), (a20, a21, a22, az), _ = np.asarray(
-        T_world_cur, dtype=float
-    ).tolist()
-    b00, b01, b02, bx, b10, b11, b12, by, b20, b21, b22, bz = goal
-    # R = R_goal @ R_cur^T, entry (i, j) = row i of R_goal . row j of R_cur
-    wx, wy, wz = _log_floats(
-        b00 * a00 + b01 * a01 + b02 * a02,
-        b00 * a10 + b01 * a11 + b02 * a12,
-        b00 * a20 + b01 * a21 + b02 * a22,
-        b10 * a00 + b11 * a01 + b12 * a02,
-        b10 * a10 + b11 * a11 + b12 * a12,
-        b10 * a20 + b11 * a21 + b12 * a22,
-        b20 * a00 + b21 * a01 + b22 * a02,
-        b20 * a10 + b21 * a11 + b22 * a12,
-        b20 * a20 + b21 * a21 + b22 * a22,
-    )
-    return (bx - ax, by - ay, bz - az, wx, wy, wz)
+    return np.array(pose_error_floats(T_world_cur, T_world_goal))
 
 
 def position_error(T1: ArrayLike, T2: ArrayLike) -> float:

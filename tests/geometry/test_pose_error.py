@@ -17,8 +17,7 @@ from tooluse.geometry import (
     rotation_about_axis,
     so3_exp,
 )
-from tooluse.geometry.errors import GeometryError as ReExported
-from tooluse.geometry.errors import _pose_error_to
+from tooluse.geometry.pose_error import GeometryError as ReExported
 
 
 def random_pairs(n: int, seed: int = 17) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -80,15 +79,5 @@ def test_axis_angle_between() -> None:
         axis_angle_between([1, 0], [1, 0, 0])
 
 
-def test_geometry_error_reexported_from_errors_module() -> None:
+def test_geometry_error_reexported_from_pose_error_module() -> None:
     assert ReExported is GeometryError
-
-
-def test_pose_error_to_entries_is_pose_error() -> None:
-    rng = np.random.default_rng(7)
-    for _ in range(20):
-        T_cur = make_transform(so3_exp(rng.normal(size=3)), rng.normal(size=3))
-        T_goal = make_transform(so3_exp(rng.normal(size=3)), rng.normal(size=3))
-        entries = tuple(T_goal[:3].ravel().tolist())
-        assert _pose_error_to(T_cur, entries) == tuple(pose_error(T_cur, T_goal).tolist())
-    assert _pose_error_to(T_cur, tuple(T_cur[:3].ravel().tolist())) == pytest.approx((0.0,) * 6, abs=1e-12)
