@@ -7,7 +7,7 @@ fixed configuration (mid-range; the LWA-4D's home pose); a target counts as
 reached when the final pose is within 1 mm and 0.01 rad and every joint is
 inside its range. A straight-line method succeeds only if it also stayed on the
 line at every control step: within 1 mm of the segment and 0.01 rad of the
-geodesic orientation at the same point (:func:`tooluse.motion.line_deviation`,
+geodesic orientation at the same point (:func:`tools.line_deviation.line_deviation`,
 the tolerances of the skills' dry runs); the table gives each line method's
 worst deviation per run (median and maximum over the runs that reached).
 
@@ -32,7 +32,7 @@ must also be continuous and start at the fixed start). Rows:
   null-space weights grow near the limits);
 - ``our line + goal posture``: the same with the null space pulled toward the
   goal configuration from goal selection (its IK time included);
-- ``our planned line``: :func:`tooluse.motion.redundancy.plan_path` (global
+- ``our planned line``: :func:`tooluse.motion.line_planning.chain_planner.plan_path` (global
   redundancy resolution: a joint chain along the line inside the ranges, with a
   start self-motion if needed), then ``follow_path`` tracking that chain in the
   null space (planning time included);
@@ -71,8 +71,8 @@ sys.path.insert(0, str(ROOT))
 from tooluse.geometry import orientation_error, pose_error, position_error  # noqa: E402
 from tooluse.motion import LinePath, ResolvedRateParams, follow_path  # noqa: E402
 from tooluse.motion.ik import IKParams, solve_ik  # noqa: E402
-from tooluse.motion.line_deviation import line_deviation  # noqa: E402
-from tooluse.motion.redundancy import RedundancyParams, plan_path  # noqa: E402
+from tools.line_deviation import line_deviation  # noqa: E402
+from tooluse.motion.line_planning.chain_planner import RedundancyParams, plan_path  # noqa: E402
 from tooluse.scene.packages import find_package_dir  # noqa: E402
 from tooluse.sim.robot import DartArm, load_arm  # noqa: E402
 from tooluse import machine  # noqa: E402

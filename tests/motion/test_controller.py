@@ -27,7 +27,7 @@ def test_defaults_and_frozen() -> None:
         ({"position_tolerance": -1.0}, "position_tolerance"),
         ({"feedback_gain": -1.0}, "feedback_gain: expected a non-negative number"),
         ({"feedback_gain": 250.0}, r"feedback_gain \* dt = 1.25 must be < 1"),
-        ({"max_settle_steps": 0}, "max_settle_steps: expected a positive int, got 0"),
+        ({"max_settle_steps": 0}, "max_settle_steps: expected an int >= 1, got 0"),
         ({"max_settle_steps": 2.5}, "max_settle_steps"),
         ({"max_time_factor": 0.5}, "max_time_factor: expected a number >= 1"),
         ({"max_time_factor": float("inf")}, "max_time_factor"),

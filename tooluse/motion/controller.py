@@ -23,6 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.limits import max_feasible_fraction, range_normalized_weights
 from tooluse.motion.model import KinematicModel
+from tooluse.motion.param_checks import check_fields, check_number
 from tooluse.motion.pseudo_inverse import damped_svd
 
 __all__ = ["ResolvedRateParams", "StepConstants", "rate_step", "step_constants", "tracking_qdot"]
@@ -77,40 +78,20 @@ class ResolvedRateParams:
     down (the plain method, which stalls at the first joint limit)."""
 
     def __post_init__(self) -> None:
-        positive = (
-            "dt", "linear_speed", "angular_speed", "position_tolerance",
-            "orientation_tolerance", "damping_sigma_min", "joint_tolerance",
+        check_fields(
+            self,
+            positive=(
+                "dt", "linear_speed", "angular_speed", "position_tolerance",
+                "orientation_tolerance", "damping_sigma_min", "joint_tolerance",
+            ),
+            non_negative=("feedback_gain", "nullspace_gain", "max_damping"),
+            ints={"max_settle_steps": 1},
         )
-        for name in positive:
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise MotionInputError(
-                    f"ResolvedRateParams.{name}: expected a positive number, got {value!r}"
-                )
-        if not (
-            isinstance(self.max_time_factor, (int, float))
-            and math.isfinite(self.max_time_factor)
-            and self.max_time_factor >= 1.0
-        ):
-            raise MotionInputError(
-                f"ResolvedRateParams.max_time_factor: expected a number >= 1, "
-                f"got {self.max_time_factor!r}"
-            )
-        for name in ("feedback_gain", "nullspace_gain", "max_damping"):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
-                raise MotionInputError(
-                    f"ResolvedRateParams.{name}: expected a non-negative number, got {value!r}"
-                )
+        check_number(type(self).__name__, "max_time_factor", self.max_time_factor, 1.0, strict=False)
         if self.feedback_gain * self.dt >= 1.0:
             raise MotionInputError(
                 f"ResolvedRateParams: feedback_gain * dt = {self.feedback_gain * self.dt:g} "
                 "must be < 1 (the discrete loop would overshoot)"
-            )
-        steps = self.max_settle_steps
-        if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
-            raise MotionInputError(
-                f"ResolvedRateParams.max_settle_steps: expected a positive int, got {steps!r}"
             )
         if self.weights is not None:
             w = tuple(float(x) for x in self.weights)

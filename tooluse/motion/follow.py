@@ -42,6 +42,7 @@ import logging
 import math
 from collections.abc import Callable
 from functools import partial
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -51,13 +52,16 @@ from tooluse.geometry import pose_error
 from tooluse.geometry._kernels import pose_error_to_entries
 from tooluse.motion.controller import ResolvedRateParams, _qdot, step_constants, tracking_qdot
 from tooluse.motion.exceptions import MotionInputError
-from tooluse.motion.joint_reference import JointReference
-from tooluse.motion.limits import _range_scale, check_joint_positions, step_within_range
+from tooluse.motion._kernels import range_scale, step_within_range
+from tooluse.motion.limits import check_joint_positions
 from tooluse.motion.model import KinematicModel
 from tooluse.motion.paths import CartesianPath, pose_entries
 from tooluse.motion.result import MotionResult
 from tooluse.motion.saturation import fast_qdot, limited_qdot
 from tooluse.motion.sigma_bound import SigmaBound
+
+if TYPE_CHECKING:  # a runtime import would make line_planning (which imports this) circular
+    from tooluse.motion.line_planning.joint_reference import JointReference
 
 __all__ = ["OnStep", "StopWhen", "follow_path"]
 
@@ -134,9 +138,9 @@ def follow_path(
     is spent on arriving in a configuration known to be good.
 
     ``posture`` (optional, e.g. the chain of
-    :func:`tooluse.motion.redundancy.plan_path`) replaces the null-space pull by
+    :func:`tooluse.motion.line_planning.chain_planner.plan_path`) replaces the null-space pull by
     tracking that joint reference: ``h = q̇_ref(τ) + gain (q_ref(τ) − q)`` (see
-    :mod:`tooluse.motion.joint_reference`); it needs ``params.saturate_limits``
+    :mod:`tooluse.motion.line_planning.joint_reference`); it needs ``params.saturate_limits``
     and excludes ``q_goal``.
 
     ``on_step`` (optional) applies each joint velocity for ``dt`` and returns the
@@ -271,7 +275,7 @@ def follow_path(
         if inside or step_within_range(q, qdot, lower, upper, dt):
             new = None
         else:
-            scale, i = _range_scale(q, qdot * dt, lower, upper)
+            scale, i = range_scale(q, qdot * dt, lower, upper)
             if i is not None:
                 blocked = names[i]
                 qdot = qdot * scale

@@ -37,7 +37,8 @@ from numpy.typing import ArrayLike, NDArray
 from tooluse.geometry._kernels import pose_error_floats
 from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.model import KinematicModel
-from tooluse.motion.pseudo_inverse import fast_solve
+from tooluse.motion.param_checks import check_fields
+from tooluse.motion._kernels import fast_solve
 
 __all__ = ["IKParams", "IKResult", "configuration_cost", "limit_clearance", "solve_ik"]
 
@@ -78,21 +79,13 @@ class IKParams:
     """Weight of the distance to the seed in :func:`configuration_cost`."""
 
     def __post_init__(self) -> None:
-        for name in ("position_tolerance", "orientation_tolerance", "seed_spread", "max_step"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise MotionInputError(f"IKParams.{name}: expected a positive number, got {v!r}")
-        for name in ("damping", "error_damping", "clear_margin", "seed_weight"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
-                raise MotionInputError(f"IKParams.{name}: expected a non-negative number, got {v!r}")
-        for name in ("max_iterations", "max_attempts", "stall_iterations", "min_solutions"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-                raise MotionInputError(f"IKParams.{name}: expected a positive int, got {v!r}")
-        v = self.near_attempts
-        if isinstance(v, bool) or not isinstance(v, int) or v < 0:
-            raise MotionInputError(f"IKParams.near_attempts: expected an int >= 0, got {v!r}")
+        check_fields(
+            self,
+            positive=("position_tolerance", "orientation_tolerance", "seed_spread", "max_step"),
+            non_negative=("damping", "error_damping", "clear_margin", "seed_weight"),
+            ints={"max_iterations": 1, "max_attempts": 1, "stall_iterations": 1,
+                  "min_solutions": 1, "near_attempts": 0},
+        )
 
 
 class IKResult(NamedTuple):

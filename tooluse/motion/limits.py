@@ -28,6 +28,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tooluse.errors import JointLimitViolation
+from tooluse.motion._kernels import bounded_fraction, range_scale, step_within_range
 from tooluse.motion.exceptions import MotionInputError
 
 __all__ = [
@@ -150,24 +151,6 @@ def scale_to_velocity_limits(qdot: ArrayLike, vmax: ArrayLike) -> NDArray[np.flo
     return v
 
 
-def bounded_fraction(
-    base: NDArray[np.float64], extra: NDArray[np.float64], lo: NDArray[np.float64], hi: NDArray[np.float64]
-) -> float:
-    """The largest ``β`` in [0, 1] with ``lo <= base + β extra <= hi`` (``base`` inside)."""
-    beta = 1.0
-    for x, y, a, b in zip(base.tolist(), extra.tolist(), lo.tolist(), hi.tolist()):
-        t = x + y
-        if t > b and y > 0.0:
-            f = (b - x) / y
-        elif t < a and y < 0.0:
-            f = (a - x) / y
-        else:
-            continue
-        if f < beta:
-            beta = f
-    return beta if beta > 0.0 else 0.0
-
-
 def max_feasible_fraction(
     base: NDArray[np.float64], extra: NDArray[np.float64], vmax: NDArray[np.float64]
 ) -> float:
@@ -178,45 +161,6 @@ def max_feasible_fraction(
     higher-priority one, instead of slowing everything down.
     """
     return bounded_fraction(base, extra, -vmax, vmax)
-
-
-def step_within_range(
-    q: NDArray[np.float64],
-    qdot: NDArray[np.float64],
-    lower: NDArray[np.float64],
-    upper: NDArray[np.float64],
-    dt: float,
-) -> bool:
-    """``lower <= q + qdot·dt <= upper`` for every joint.
-
-    The same test as ``not (np.any(q + qdot*dt > upper) or np.any(q + qdot*dt < lower))``
-    (the same float arithmetic), on Python floats: for a 7-joint arm about a third of
-    the cost of the numpy expression, which matters once per control step.
-    """
-    for qi, vi, lo, up in zip(q.tolist(), qdot.tolist(), lower.tolist(), upper.tolist()):
-        new = qi + vi * dt
-        if new > up or new < lo:
-            return False
-    return True
-
-
-def _range_scale(
-    q: NDArray[np.float64], d: NDArray[np.float64], lower: NDArray[np.float64], upper: NDArray[np.float64]
-) -> tuple[float, int | None]:
-    """The factor ``s`` of :func:`limit_step_to_range` and the joint that set it."""
-    new = q + d
-    if not (np.count_nonzero(new > upper) or np.count_nonzero(new < lower)):
-        return 1.0, None
-    scale = np.ones_like(d)
-    over = (new > upper) & (d > 0.0)
-    under = (new < lower) & (d < 0.0)
-    scale[over] = (upper[over] - q[over]) / d[over]
-    scale[under] = (lower[under] - q[under]) / d[under]
-    i = int(np.argmin(scale))
-    s = min(1.0, max(0.0, float(scale[i])))
-    if s >= 1.0:  # only joints moving inward were outside
-        return 1.0, None
-    return s, i
 
 
 def limit_step_to_range(
@@ -230,7 +174,7 @@ def limit_step_to_range(
     its range may move back inward; moving further out gives ``s = 0``.
     """
     d = np.asarray(dq, dtype=float)
-    s, i = _range_scale(
+    s, i = range_scale(
         np.asarray(q, dtype=float), d, np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
     )
     return (d, None) if i is None else (d * s, i)

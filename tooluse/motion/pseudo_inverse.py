@@ -36,6 +36,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from tooluse.motion._kernels import eigvalsh, fast_solve, thin_svd
 from tooluse.motion.exceptions import MotionInputError
 
 __all__ = [
@@ -50,76 +51,6 @@ __all__ = [
 logger = logging.getLogger(__name__)
 
 _EPS = float(np.finfo(float).eps)
-
-
-def _select_svd():  # type: ignore[no-untyped-def]
-    """numpy's raw SVD gufunc (about 7 µs cheaper per call than ``np.linalg.svd``).
-
-    It is a private numpy module, so it is used only if it exists and agrees with
-    ``np.linalg.svd`` on a test matrix; otherwise the public function is used.
-    """
-    try:
-        from numpy.linalg import _umath_linalg  # type: ignore[attr-defined]
-
-        raw = _umath_linalg.svd_s
-        probe = np.arange(1.0, 43.0).reshape(6, 7) ** 0.5
-        U, s, Vt = raw(probe)
-        if U.shape == (6, 6) and Vt.shape == (6, 7) and np.allclose((U * s) @ Vt, probe):
-            return raw
-    except Exception:  # pragma: no cover - depends on the numpy build
-        pass
-    return None  # pragma: no cover
-
-
-_RAW_SVD = _select_svd()
-
-
-def _select_solve():  # type: ignore[no-untyped-def]
-    """numpy's raw ``solve1`` gufunc (about 6 µs cheaper than ``np.linalg.solve``), if it works."""
-    try:
-        from numpy.linalg import _umath_linalg  # type: ignore[attr-defined]
-
-        raw = _umath_linalg.solve1
-        A = np.array([[4.0, 1.0], [1.0, 3.0]])
-        if np.allclose(raw(A, np.array([1.0, 2.0])), np.linalg.solve(A, [1.0, 2.0])):
-            return raw
-    except Exception:  # pragma: no cover - depends on the numpy build
-        pass
-    return np.linalg.solve  # pragma: no cover
-
-
-#: ``solve(A, b)`` for a square, well-conditioned ``A`` (the control-loop fast path).
-fast_solve = _select_solve()
-
-
-def thin_svd(
-    J: NDArray[np.float64],
-) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """``U, σ, Vᵀ`` of ``J`` (``full_matrices=False``); raises ``LinAlgError`` on failure."""
-    if _RAW_SVD is not None:
-        U, s, Vt = _RAW_SVD(J)
-        if s[0] == s[0]:  # not NaN: the gufunc signals failure with NaNs
-            return U, s, Vt
-    U, s, Vt = np.linalg.svd(J, full_matrices=False)
-    return U, s, Vt
-
-
-def _select_eigvalsh():  # type: ignore[no-untyped-def]
-    """numpy's raw ``eigvalsh_lo`` gufunc (ascending eigenvalues of a symmetric matrix), if it works."""
-    try:
-        from numpy.linalg import _umath_linalg  # type: ignore[attr-defined]
-
-        raw = _umath_linalg.eigvalsh_lo
-        A = np.array([[2.0, 1.0], [1.0, 2.0]])
-        if np.allclose(raw(A), [1.0, 3.0]):
-            return raw
-    except Exception:  # pragma: no cover - depends on the numpy build
-        pass
-    return np.linalg.eigvalsh  # pragma: no cover
-
-
-#: ``eigvalsh(A)``: the ascending eigenvalues of a symmetric matrix (the control loop's check).
-eigvalsh = _select_eigvalsh()
 
 
 def undamped_pinv_solve(

@@ -25,13 +25,12 @@ feed-forward fraction σ and the null-space fraction β are reduced instead, as 
 
 from __future__ import annotations
 
-from collections.abc import Iterable
 
 import numpy as np
 from numpy.typing import NDArray
 
-from tooluse.motion.pseudo_inverse import damped_svd, damping_lambda2, thin_svd, undamped_pinv_solve
-from tooluse.motion.limits import bounded_fraction
+from tooluse.motion._kernels import bounded_fraction, joints_inside, thin_svd
+from tooluse.motion.pseudo_inverse import damped_svd, damping_lambda2, undamped_pinv_solve
 from tooluse.motion.sigma_bound import SigmaBound
 
 __all__ = ["fast_qdot", "limited_qdot", "saturated_qdot", "velocity_bounds"]
@@ -128,28 +127,6 @@ def saturated_qdot(
         return qdot, sigma, last
 
 
-def _inside(
-    x: NDArray[np.float64],
-    q: NDArray[np.float64],
-    bounds: Iterable[tuple[float, float, float]],
-    dt: float,
-) -> bool:
-    """``|x| <= vmax`` and ``lower <= q + x·dt <= upper`` for every joint, with ``bounds``
-    the ``(lower, upper, vmax)`` of each joint as floats (no numpy calls)."""
-    for xi, qi, (lo, up, v) in zip(x.tolist(), q.tolist(), bounds):
-        if xi > v or -xi > v:
-            return False
-        new = qi + xi * dt
-        if new > up or new < lo:
-            return False
-    return True
-
-
-def _bounds(lower: NDArray[np.float64], upper: NDArray[np.float64],
-            vmax: NDArray[np.float64]) -> Iterable[tuple[float, float, float]]:
-    return zip(lower.tolist(), upper.tolist(), vmax.tolist())
-
-
 def fast_qdot(
     J: NDArray[np.float64],
     q: NDArray[np.float64],
@@ -175,7 +152,7 @@ def fast_qdot(
     if y is None:
         return None
     x = h + y
-    return x if _inside(x, q, bounds, dt) else None
+    return x if joints_inside(x, q, bounds, dt) else None
 
 
 def limited_qdot(
@@ -201,7 +178,7 @@ def limited_qdot(
     y = undamped_pinv_solve(J, V_feedback + V_feedforward - J.dot(h), sigma_min)
     if y is not None:
         x = h + y
-        if _inside(x, q, _bounds(lower, upper, vmax), dt):
+        if joints_inside(x, q, zip(lower.tolist(), upper.tolist(), vmax.tolist()), dt):
             return x, 1.0, None
         svd = damped_svd(J, sigma_min, max_damping)
     else:  # near a singularity: damped, maybe rank-deficient
@@ -209,7 +186,7 @@ def limited_qdot(
         U, g, Vt, rank = svd
         if rank == Vt.shape[0]:
             x = h + Vt.T @ (g * ((V_feedback + V_feedforward) @ U) - Vt @ h)
-            if _inside(x, q, _bounds(lower, upper, vmax), dt):
+            if joints_inside(x, q, zip(lower.tolist(), upper.tolist(), vmax.tolist()), dt):
                 return x, 1.0, None
     lo, hi = velocity_bounds(q, lower, upper, vmax, dt)
     return saturated_qdot(J, V_feedback, V_feedforward, h, lo, hi, vmax, sigma_min, max_damping, svd=svd)

@@ -23,7 +23,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from tooluse.motion.pseudo_inverse import eigvalsh, fast_solve
+from tooluse.motion._kernels import eigvalsh, fast_solve
 
 __all__ = ["SigmaBound"]
 

@@ -32,7 +32,7 @@ import numpy as np
 from tooluse.motion import LinePath, ScrewPath, follow_path, move_joints
 from tooluse.errors import UnreachablePose
 from tooluse.motion.ik import IKParams, solve_ik
-from tooluse.motion.redundancy import PlannedPath, plan_path
+from tooluse.motion.line_planning import PlannedPath, plan_path
 from tooluse.skills.base import SkillContext
 
 __all__ = [

@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tooluse.geometry import check_transform, so3_log
-from tooluse.motion.exceptions import MotionInputError
+from tooluse.motion import MotionInputError
 
 __all__ = ["LineDeviation", "line_deviation"]
 

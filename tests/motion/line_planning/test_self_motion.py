@@ -7,7 +7,7 @@ import pytest
 
 from tests.motion.toy_arm import Q_READY, ToyArm
 from tooluse.geometry import make_transform, orientation_error, position_error, rotation_about_axis
-from tooluse.motion.self_motion import null_direction, null_step, project_to_pose, trace_self_motion
+from tooluse.motion.line_planning.self_motion import null_direction, null_step, project_to_pose, trace_self_motion
 
 
 def on_pose(arm: ToyArm, q: np.ndarray, T: np.ndarray) -> bool:

@@ -28,7 +28,7 @@ from numpy.typing import NDArray
 
 from tooluse.geometry._kernels import pose_error_floats
 from tooluse.motion.model import KinematicModel
-from tooluse.motion.pseudo_inverse import fast_solve
+from tooluse.motion._kernels import fast_solve, full_svd
 
 __all__ = ["null_direction", "null_step", "project_to_pose", "trace_self_motion"]
 
@@ -39,24 +39,6 @@ ORIENTATION_TOLERANCE = 5e-4
 #: Regulariser of ``J Jᵀ`` (keeps the solve finite; far below any singular value used).
 _REGULARISER = 1e-10
 _EYE6 = np.eye(6)
-
-
-def _select_full_svd():  # type: ignore[no-untyped-def]
-    """numpy's raw full-SVD gufunc (about 15 µs cheaper per call), if it exists and agrees."""
-    try:
-        from numpy.linalg import _umath_linalg  # type: ignore[attr-defined]
-
-        raw = _umath_linalg.svd_f
-        probe = np.arange(1.0, 43.0).reshape(6, 7) ** 0.5
-        U, s, Vt = raw(probe)
-        if Vt.shape == (7, 7) and np.allclose((U * s) @ Vt[:6], probe) and abs(probe @ Vt[-1]).max() < 1e-9:
-            return raw
-    except Exception:  # pragma: no cover - depends on the numpy build
-        pass
-    return lambda J: np.linalg.svd(J, full_matrices=True)  # pragma: no cover
-
-
-_FULL_SVD = _select_full_svd()
 
 
 def project_to_pose(
@@ -92,7 +74,7 @@ def project_to_pose(
 def null_direction(model: KinematicModel, q: NDArray[np.float64]) -> tuple[NDArray[np.float64], float]:
     """``(n, σ_min)``: the unit joint vector along which the controlled frame does not
     move (sign arbitrary), and the Jacobian's smallest singular value at ``q``."""
-    _, s, Vt = _FULL_SVD(model.jacobian(q))
+    _, s, Vt = full_svd(model.jacobian(q))
     return Vt[-1], float(s[-1])
 
 

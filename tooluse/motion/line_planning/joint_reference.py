@@ -3,7 +3,7 @@
 A 7-joint arm following a 6-D path has one joint-space direction left at every
 instant. :func:`tooluse.motion.follow.follow_path` normally spends it on pulling
 the joints toward mid-range; given a :class:`JointReference` (e.g. the chain
-planned by :func:`tooluse.motion.redundancy.plan_path`), it spends it on
+planned by :func:`tooluse.motion.line_planning.chain_planner.plan_path`), it spends it on
 tracking ``q_ref(τ)`` instead::
 
     h = q̇_ref(τ) + gain · (q_ref(τ) − q)        # projected into the null space of J

@@ -10,8 +10,8 @@ from tests.motion.toy_arm import Q_READY, ToyArm
 from tooluse.errors import UnreachablePose
 from tooluse.geometry import orientation_error, position_error
 from tooluse.motion import LinePath, MotionInputError, ResolvedRateParams, follow_path
-from tooluse.motion.line_deviation import line_deviation
-from tooluse.motion.redundancy import RedundancyParams, follow_planned, plan_path
+from tools.line_deviation import line_deviation
+from tooluse.motion.line_planning.chain_planner import RedundancyParams, follow_planned, plan_path
 
 PARAMS = ResolvedRateParams(dt=0.01, linear_speed=0.25, angular_speed=1.0, max_time_factor=20.0)
 #: The demo's home pose (the reach benchmark's LWA-4D start).

@@ -7,7 +7,7 @@ have avoided. :func:`plan_path` chooses the posture for the whole path first:
 
 1. the path is cut into waypoints (``position_step`` m / ``rotation_step`` rad);
 2. at the start pose, the self-motion through ``q0`` is traced both ways inside
-   the joint ranges (:mod:`tooluse.motion.self_motion`); its samples are the
+   the joint ranges (:mod:`tooluse.motion.line_planning.self_motion`); its samples are the
    first layer (moving along it keeps the frame still: a *start self-motion*);
 3. layer by layer, every kept configuration is carried to the next waypoint by
    the minimum-norm Newton projection and *branched* by ``±null_step`` along
@@ -25,7 +25,7 @@ have avoided. :func:`plan_path` chooses the posture for the whole path first:
 The result, a :class:`PlannedPath`, is the same geometry on a new timing (a
 pause for the start self-motion, slower segments where the planned joints would
 exceed ``speed_fraction`` of their speed limits) and the joint chain as a
-:class:`~tooluse.motion.joint_reference.JointReference` for the null space of
+:class:`~tooluse.motion.line_planning.joint_reference.JointReference` for the null space of
 :func:`~tooluse.motion.follow.follow_path`. When no chain exists within the
 ranges, :class:`~tooluse.errors.UnreachablePose` says how far along the path
 the search got. :func:`follow_planned` plans and follows in one call.
@@ -45,13 +45,14 @@ from tooluse.geometry import pose_error
 from tooluse.motion.controller import ResolvedRateParams
 from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.follow import OnStep, StopWhen, follow_path
-from tooluse.motion.joint_reference import JointReference
+from tooluse.motion.line_planning.joint_reference import JointReference
 from tooluse.motion.limits import check_joint_positions
 from tooluse.motion.model import KinematicModel
+from tooluse.motion.param_checks import check_fields, check_number
 from tooluse.motion.paths import CartesianPath, RetimedPath
 from tooluse.motion.result import MotionResult
-from tooluse.motion.chain_search import Via, expand, path_waypoints, penalties, spread_subset
-from tooluse.motion.self_motion import project_to_pose, trace_self_motion
+from tooluse.motion.line_planning.chain_search import Via, expand, path_waypoints, penalties, spread_subset
+from tooluse.motion.line_planning.self_motion import project_to_pose, trace_self_motion
 
 __all__ = ["PlannedPath", "RedundancyParams", "follow_planned", "plan_path"]
 
@@ -100,26 +101,16 @@ class RedundancyParams:
     (the controller damps below ``damping_sigma_min`` = 0.05, and damping costs tracking)."""
 
     def __post_init__(self) -> None:
-        for name in (
-            "position_step", "rotation_step", "null_step", "merge_distance", "max_joint_step",
-            "trace_step", "max_trace_length", "speed_fraction", "limit_soft_zone",
-            "singular_soft_zone",
-        ):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise MotionInputError(f"RedundancyParams.{name}: expected a positive number, got {v!r}")
-        for name in ("limit_margin", "posture_gain", "limit_weight", "singularity_weight"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
-                raise MotionInputError(f"RedundancyParams.{name}: expected a non-negative number, got {v!r}")
-        for name, least in (("branches", 0), ("beam_width", 1)):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < least:
-                raise MotionInputError(f"RedundancyParams.{name}: expected an int >= {least}, got {v!r}")
-        if self.speed_fraction > 1.0:
-            raise MotionInputError(
-                f"RedundancyParams.speed_fraction: expected a number in (0, 1], got {self.speed_fraction!r}"
-            )
+        check_fields(
+            self,
+            positive=(
+                "position_step", "rotation_step", "null_step", "merge_distance", "max_joint_step",
+                "trace_step", "max_trace_length", "limit_soft_zone", "singular_soft_zone",
+            ),
+            non_negative=("limit_margin", "posture_gain", "limit_weight", "singularity_weight"),
+            ints={"branches": 0, "beam_width": 1},
+        )
+        check_number(type(self).__name__, "speed_fraction", self.speed_fraction, maximum=1.0)
 
 
 @dataclass(frozen=True, eq=False)

@@ -7,7 +7,7 @@ import pytest
 
 from tooluse.geometry import make_transform, rotation_about_axis
 from tooluse.motion import LinePath, MotionInputError
-from tooluse.motion.line_deviation import line_deviation
+from tools.line_deviation import line_deviation
 
 T0 = make_transform(p=[0.4, 0.0, 0.3])
 T1 = make_transform(rotation_about_axis([0, 0, 1], 1.2), [0.6, 0.3, 0.1])

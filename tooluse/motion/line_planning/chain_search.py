@@ -1,4 +1,4 @@
-"""The steps of the chain search of :func:`tooluse.motion.redundancy.plan_path`.
+"""The steps of the chain search of :func:`tooluse.motion.line_planning.chain_planner.plan_path`.
 
 - :func:`path_waypoints`: path times evenly spaced so no step exceeds a
   translation or a rotation;
@@ -23,7 +23,7 @@ from numpy.typing import NDArray
 from tooluse.geometry import so3_log
 from tooluse.motion.model import KinematicModel
 from tooluse.motion.paths import CartesianPath
-from tooluse.motion.self_motion import null_direction, project_to_pose
+from tooluse.motion.line_planning.self_motion import null_direction, project_to_pose
 
 __all__ = ["Candidates", "carry", "expand", "path_waypoints", "penalties", "spread_subset"]
 

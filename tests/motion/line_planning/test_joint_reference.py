@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tooluse.motion import MotionInputError
-from tooluse.motion.joint_reference import JointReference
+from tooluse.motion.line_planning.joint_reference import JointReference
 
 QS = np.array([[0.0, 1.0], [1.0, 1.0], [1.0, -1.0]])
 
