@@ -34,10 +34,11 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tooluse.geometry.errors import _pose_error_floats
+from tooluse.geometry._kernels import pose_error_floats
 from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.model import KinematicModel
-from tooluse.motion.pseudo_inverse import fast_solve
+from tooluse.motion.param_checks import check_fields
+from tooluse.motion._kernels import fast_solve
 
 __all__ = ["IKParams", "IKResult", "configuration_cost", "limit_clearance", "solve_ik"]
 
@@ -78,21 +79,13 @@ class IKParams:
     """Weight of the distance to the seed in :func:`configuration_cost`."""
 
     def __post_init__(self) -> None:
-        for name in ("position_tolerance", "orientation_tolerance", "seed_spread", "max_step"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise MotionInputError(f"IKParams.{name}: expected a positive number, got {v!r}")
-        for name in ("damping", "error_damping", "clear_margin", "seed_weight"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
-                raise MotionInputError(f"IKParams.{name}: expected a non-negative number, got {v!r}")
-        for name in ("max_iterations", "max_attempts", "stall_iterations", "min_solutions"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-                raise MotionInputError(f"IKParams.{name}: expected a positive int, got {v!r}")
-        v = self.near_attempts
-        if isinstance(v, bool) or not isinstance(v, int) or v < 0:
-            raise MotionInputError(f"IKParams.near_attempts: expected an int >= 0, got {v!r}")
+        check_fields(
+            self,
+            positive=("position_tolerance", "orientation_tolerance", "seed_spread", "max_step"),
+            non_negative=("damping", "error_damping", "clear_margin", "seed_weight"),
+            ints={"max_iterations": 1, "max_attempts": 1, "stall_iterations": 1,
+                  "min_solutions": 1, "near_attempts": 0},
+        )
 
 
 class IKResult(NamedTuple):
@@ -144,7 +137,7 @@ def _attempt(
     at_limit = bool(np.count_nonzero(q <= lower) or np.count_nonzero(q >= upper))
     it = 0
     for it in range(1, p.max_iterations + 1):
-        ex, ey, ez, wx, wy, wz = _pose_error_floats(forward(q), T_goal)
+        ex, ey, ez, wx, wy, wz = pose_error_floats(forward(q), T_goal)
         perr2 = ex * ex + ey * ey + ez * ez
         oerr2 = wx * wx + wy * wy + wz * wz
         if perr2 <= ptol2 and oerr2 <= otol2:
