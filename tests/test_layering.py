@@ -18,6 +18,7 @@ FORBIDDEN = {
     "tooluse.planning": ["numpy", "scipy", "dartpy", "networkx", "tooluse.sim", "tooluse.motion"],
     "tooluse.geometry": ["dartpy", "tooluse.sim", "tooluse.motion", "tooluse.planning", "matplotlib"],
     "tooluse.motion": ["dartpy", "tooluse.sim", "tooluse.planning", "tooluse.skills", "matplotlib"],
+    "tooluse.transit": ["dartpy", "tooluse.sim", "tooluse.planning", "tooluse.skills", "matplotlib", "ompl"],
     "tooluse.scene": ["dartpy", "tooluse.sim", "tooluse.planning", "matplotlib"],
     "tooluse.perception": ["dartpy", "tooluse.sim", "tooluse.planning", "matplotlib"],
 }

@@ -39,6 +39,7 @@ __all__ = [
     "JointLimitViolation",
     "CollisionError",
     "ExecutionError",
+    "NoTransitPath",
     "format_choices",
 ]
 
@@ -159,3 +160,11 @@ class ExecutionError(ToolUseError):
     def __init__(self, action: str, message: str) -> None:
         self.action = action
         super().__init__(f"action {action} failed: {message}")
+
+
+class NoTransitPath(MotionError):
+    """A sampling-based planner found no collision-free joint path to any goal configuration."""
+
+    def __init__(self, planner: str, reason: str, time_limit: float) -> None:
+        self.planner, self.reason, self.time_limit = planner, reason, time_limit
+        super().__init__(f"no transit path ({planner}, {time_limit:.3g} s budget): {reason}")
