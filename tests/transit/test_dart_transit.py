@@ -2,35 +2,25 @@
 
 from __future__ import annotations
 
-import dartpy as dart
 import numpy as np
 import pytest
 
 from tests.helpers import DEMO_SCENE
 from tooluse.scene import load_scene
 from tooluse.sim import SimWorld
-from tooluse.sim.bodies import iso
 from tooluse.transit import plan_transit, time_parametrize
 
 
 def add_box(world: SimWorld, name: str, centre: np.ndarray, size: float) -> None:
-    skel = dart.dynamics.Skeleton(name)
-    joint, bn = skel.createWeldJointAndBodyNodePair(None)
-    bn.setName(name)
     T = np.eye(4)
     T[:3, 3] = centre
-    joint.setTransformFromParentBodyNode(iso(T))
-    sn = bn.createShapeNode(dart.dynamics.BoxShape(np.full(3, size)))
-    sn.createVisualAspect()
-    sn.createCollisionAspect()
-    sn.createDynamicsAspect()
-    world.add_obstacle(name, skel, bn, centre)
+    world.add_obstacle(name, np.full(3, size), T)
 
 
 @pytest.fixture(scope="module")
 def world_and_ends() -> tuple[SimWorld, np.ndarray, np.ndarray]:
     world = SimWorld(load_scene(DEMO_SCENE))
-    model = world.kinematic_model()
+    model = world.kinematic_copy()
     q_a = model.positions().copy()
     q_b = q_a.copy()
     q_b[0] += 1.6  # swing the base joint: the TCP sweeps an arc above the table
@@ -55,7 +45,7 @@ def test_the_straight_joint_path_hits_the_box(world_and_ends) -> None:
 
 def test_rrtconnect_goes_around_the_box_and_the_timing_keeps_the_limits(world_and_ends) -> None:
     world, q_a, q_b = world_and_ends
-    model = world.kinematic_model()
+    model = world.kinematic_copy()
     plan = plan_transit(q_a, [q_b], model.lower, model.upper, free(world), time_limit=10.0, resolution=0.02)
     assert plan.planner == "OMPL RRTConnect" and len(plan.waypoints) >= 3
     # every state 0.01 rad apart on the result is free (twice as fine as the planner checked)
