@@ -9,7 +9,7 @@ import pytest
 
 from tests.motion.toy_arm import Q_READY, ToyArm
 from tooluse.motion import MotionInputError, ResolvedRateParams, rate_step
-from tooluse.motion.controller import step_constants, tracking_qdot
+from tooluse.motion.controller import centering, step_constants, tracking_qdot
 
 
 def test_defaults_and_frozen() -> None:
@@ -84,11 +84,11 @@ def test_tracking_priorities_feedback_then_feedforward_then_centering() -> None:
     J = arm.jacobian(Q_READY)
     V_fb = np.array([0.005, 0.0, 0.0, 0.0, 0.0, 0.0])
     V_ff = np.array([0.0, 0.0, 0.5, 0.0, 0.0, 0.0])  # too fast for the joints
-    qdot, sigma = tracking_qdot(J, Q_READY, V_fb, V_ff, c, params)
+    qdot, sigma = tracking_qdot(J, V_fb, V_ff, centering(Q_READY, c), c)
     assert 0.0 < sigma < 1.0
     assert np.all(np.abs(qdot) <= c.vmax * (1 + 1e-12))
     np.testing.assert_allclose(J @ qdot, V_fb + sigma * V_ff, atol=1e-12)
-    qdot, sigma = tracking_qdot(J, Q_READY, V_fb, 0.01 * V_ff, c, params)
+    qdot, sigma = tracking_qdot(J, V_fb, 0.01 * V_ff, centering(Q_READY, c), c)
     assert sigma == 1.0
     np.testing.assert_allclose(J @ qdot, V_fb + 0.01 * V_ff, atol=1e-12)
 

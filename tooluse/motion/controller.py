@@ -15,7 +15,6 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass
-from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -26,7 +25,15 @@ from tooluse.motion.model import KinematicModel
 from tooluse.motion.param_checks import check_fields, check_number
 from tooluse.motion.pseudo_inverse import damped_svd
 
-__all__ = ["ResolvedRateParams", "StepConstants", "rate_step", "step_constants", "tracking_qdot"]
+__all__ = [
+    "ResolvedRateParams",
+    "StepConstants",
+    "centering",
+    "rate_qdot",
+    "rate_step",
+    "step_constants",
+    "tracking_qdot",
+]
 
 logger = logging.getLogger(__name__)
 
@@ -102,8 +109,14 @@ class ResolvedRateParams:
             object.__setattr__(self, "weights", w)
 
 
-class StepConstants(NamedTuple):
-    """Per-model arrays a control loop computes once (see :func:`step_constants`)."""
+@dataclass(frozen=True, eq=False, slots=True)
+class StepConstants:
+    """What every control step of one motion needs from the model and the parameters.
+
+    Made once per motion by :func:`step_constants`; the step functions
+    (:func:`rate_qdot`, :func:`tracking_qdot`, :func:`tooluse.motion.saturation.limited_qdot`)
+    take it instead of the limits, period and damping as separate arguments.
+    """
 
     lower: NDArray[np.float64]
     upper: NDArray[np.float64]
@@ -111,10 +124,16 @@ class StepConstants(NamedTuple):
     gain_weights: NDArray[np.float64]
     """``nullspace_gain * W`` (diagonal)."""
     vmax: NDArray[np.float64]
+    dt: float
+    sigma_min: float
+    """Smallest singular value of ``J`` below which damping starts."""
+    max_damping: float
+    bounds: tuple[tuple[float, float, float], ...]
+    """``(lower, upper, vmax)`` of each joint as floats (for the per-joint float checks)."""
 
 
 def step_constants(model: KinematicModel, params: ResolvedRateParams) -> StepConstants:
-    """Limits, mid-range and weighted null-space gain of ``model`` as float arrays."""
+    """Limits, mid-range and weighted null-space gain of ``model``, and ``params``' period and damping."""
     n = int(model.n_dofs)
     lower = np.asarray(model.lower, dtype=float).reshape(-1)
     upper = np.asarray(model.upper, dtype=float).reshape(-1)
@@ -133,36 +152,39 @@ def step_constants(model: KinematicModel, params: ResolvedRateParams) -> StepCon
                 f"{model.frame_name!r}), got {len(params.weights)}"
             )
         w = np.array(params.weights, dtype=float)
-    return StepConstants(lower, upper, 0.5 * (lower + upper), params.nullspace_gain * w, vmax)
+    return StepConstants(
+        lower, upper, 0.5 * (lower + upper), params.nullspace_gain * w, vmax,
+        params.dt, params.damping_sigma_min, params.max_damping,
+        tuple(zip(lower.tolist(), upper.tolist(), vmax.tolist())),
+    )
 
 
-def _qdot(
-    J: NDArray[np.float64],
-    q: NDArray[np.float64],
-    V: NDArray[np.float64],
-    c: StepConstants,
-    params: ResolvedRateParams,
+def centering(q: NDArray[np.float64], c: StepConstants) -> NDArray[np.float64]:
+    """The null-space input ``h = nullspace_gain · W (q̄ − q)`` toward mid-range."""
+    return c.gain_weights * (c.mid - q)
+
+
+def rate_qdot(
+    J: NDArray[np.float64], V: NDArray[np.float64], h: NDArray[np.float64], c: StepConstants
 ) -> NDArray[np.float64]:
     """``J⁺V + β N h`` within the speed limits (see :func:`rate_step`)."""
-    U, g, Vt, rank = damped_svd(J, params.damping_sigma_min, params.max_damping)
+    U, g, Vt, rank = damped_svd(J, c.sigma_min, c.max_damping)
     VtT = Vt.T
     a = VtT @ (g * (V @ U))
     vmax = c.vmax
     ratio = float((np.abs(a) / vmax).max())
     if ratio > 1.0:
         return a / ratio
-    h = c.gain_weights * (c.mid - q)
     nh = h - VtT @ (Vt @ h) if rank == Vt.shape[0] else h - Vt[:rank].T @ (Vt[:rank] @ h)
     return a + max_feasible_fraction(a, nh, vmax) * nh
 
 
 def tracking_qdot(
     J: NDArray[np.float64],
-    q: NDArray[np.float64],
     V_feedback: NDArray[np.float64],
     V_feedforward: NDArray[np.float64],
+    h: NDArray[np.float64],
     c: StepConstants,
-    params: ResolvedRateParams,
 ) -> tuple[NDArray[np.float64], float]:
     """``(qdot, σ)`` with ``qdot = J⁺V_fb + σ J⁺V_ff + β N h`` within the speed limits.
 
@@ -170,17 +192,16 @@ def tracking_qdot(
     Otherwise the priorities are: the feedback term first (scaled as a whole if it
     alone exceeds a limit, then σ = β = 0), then the largest fraction σ in [0, 1]
     of the path's feed-forward that fits, then the largest fraction β of the
-    centering term. The path follower advances its reference time by ``σ·dt``, so
+    null-space term. The path follower advances its reference time by ``σ·dt``, so
     a path too fast for the joints is slowed down instead of being left behind.
     """
-    U, g, Vt, rank = damped_svd(J, params.damping_sigma_min, params.max_damping)
+    U, g, Vt, rank = damped_svd(J, c.sigma_min, c.max_damping)
     if rank < Vt.shape[0]:
         Vt = Vt[:rank]
         U = U[:, :rank]
         g = g[:rank]
     VtT = Vt.T
     vmax = c.vmax
-    h = c.gain_weights * (c.mid - q)
     y = Vt @ h
     qdot = h + VtT @ (g * ((V_feedback + V_feedforward) @ U) - y)  # J⁺(V_fb+V_ff) + N h
     if not np.count_nonzero(np.abs(qdot) > vmax):
@@ -218,4 +239,5 @@ def rate_step(
             f"got {qa.shape} and {Va.shape}"
         )
     J = np.asarray(model.jacobian(qa), dtype=float)
-    return _qdot(J, qa, Va, step_constants(model, params), params)
+    c = step_constants(model, params)
+    return rate_qdot(J, Va, centering(qa, c), c)

@@ -26,6 +26,12 @@ Two refinements of the plain loop ``t += dt; V = twist(t) + K e``:
   (τ advances by ``σ·dt``): the frame stays on the line instead of falling
   behind it. With σ = 1, τ = t and this is the plain loop.
 
+The parts (mink's split of task and solver): a *tracker*
+(:mod:`tooluse.motion.trackers`, one per null-space mode) gives ``e``, ``V_ff``
+and ``h``; a *rate solver* (:class:`SaturatingSolver` or :class:`ScalingSolver`)
+turns them into ``qdot`` and σ; the loop (:func:`track`) owns the gain on
+``e``, the range scaling, the integration and the termination.
+
 Termination: after the path's end the loop converges on the end pose with
 feedback only until both residuals are within tolerance. It raises
 :class:`~tooluse.errors.UnreachablePose` (naming the frame, the residual to the
@@ -41,7 +47,7 @@ from __future__ import annotations
 import logging
 import math
 from collections.abc import Callable
-from functools import partial
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -49,39 +55,48 @@ from numpy.typing import ArrayLike, NDArray
 
 from tooluse.errors import UnreachablePose
 from tooluse.geometry import pose_error
-from tooluse.geometry._kernels import pose_error_to_entries
-from tooluse.motion.controller import ResolvedRateParams, _qdot, step_constants, tracking_qdot
-from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion._kernels import range_scale, step_within_range
+from tooluse.motion.controller import (
+    ResolvedRateParams,
+    StepConstants,
+    rate_qdot,
+    step_constants,
+    tracking_qdot,
+)
+from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.limits import check_joint_positions
 from tooluse.motion.model import KinematicModel
-from tooluse.motion.paths import CartesianPath, pose_entries
+from tooluse.motion.paths import CartesianPath
 from tooluse.motion.result import MotionResult
 from tooluse.motion.saturation import fast_qdot, limited_qdot
 from tooluse.motion.sigma_bound import SigmaBound
+from tooluse.motion.trackers import CenteringTracker, GoalTracker, PathTracker, PostureTracker
 
 if TYPE_CHECKING:  # a runtime import would make line_planning (which imports this) circular
     from tooluse.motion.line_planning.joint_reference import JointReference
 
-__all__ = ["OnStep", "StopWhen", "follow_path"]
+__all__ = ["OnStep", "SaturatingSolver", "ScalingSolver", "StopWhen", "follow_path", "track"]
 
 logger = logging.getLogger(__name__)
 
 #: With a planned posture reference, damping starts below this smallest singular value
-#: (instead of ``params.damping_sigma_min``): the plan's timing already bounds the speeds.
-#: Damping trades line accuracy for speed: starting the LWA-4D's lines at its singular
-#: mid-range pose (tools/bench_reach.py --mid-start), 0.01 left 401 of 403 planned lines
-#: that reached their goal 1-10 mm off the line, 1e-4 left 82, 1e-6 leaves almost none
-#: (81.2 % succeed, of a ceiling of 82.4 %). From the benchmark's other starts the same
-#: lines succeed as with 0.01 (the LWA-4D's worst deviation fell from 0.72 to 0.28 mm).
+#: (instead of ``params.damping_sigma_min``). The chain was planned and timed through
+#: this region, so its joint speeds already bound what the pseudo-inverse asks; damping
+#: only trades line accuracy for speed. A larger threshold leaves planned lines that
+#: start near a singular configuration reaching their goal millimetres off the line
+#: (``tools/bench_reach.py --mid-start`` measures it).
 POSTURE_DAMPING_SIGMA = 1e-6
 #: A path step whose reference advances by less than this fraction of ``dt`` counts as stalled.
 _STALL_FRACTION = 0.01
+_ZERO6 = np.zeros(6)
+_ZERO6.setflags(write=False)
 
 #: ``on_step(qdot, dt) -> q_measured``: apply a joint velocity for ``dt``, return the new ``q``.
 OnStep = Callable[[NDArray[np.float64], float], ArrayLike]
 #: ``stop_when(q) -> bool``: end the motion early (e.g. a contact was detected).
 StopWhen = Callable[[NDArray[np.float64]], bool]
+
+Array = NDArray[np.float64]
 
 
 def measured_q(value: ArrayLike, n: int) -> NDArray[np.float64]:
@@ -120,6 +135,47 @@ def unreachable(
     return UnreachablePose(frame, residual, tolerance, detail=detail)
 
 
+class SaturatingSolver:
+    """``qdot`` by saturation in the null space (:mod:`tooluse.motion.saturation`), fast path first."""
+
+    def __init__(self, jacobian: Callable[[Array], Array], c: StepConstants) -> None:
+        self._jacobian, self._c = jacobian, c
+        self._guard = SigmaBound(c.sigma_min)  # skips most of the fast path's singular-value checks
+
+    def path_step(
+        self, q: Array, V_fb: Array, V_ff: Array, h: Array
+    ) -> tuple[Array, float, bool, int | None]:
+        """``(qdot, σ, inside, joint)``: ``inside`` when the step is known to stay in range,
+        ``joint`` the index of a joint that blocked the task (or ``None``)."""
+        J = self._jacobian(q)
+        x = fast_qdot(J, q, V_fb + V_ff, h, self._c, self._guard)
+        if x is not None:  # limited_qdot's common case, with the range check done
+            return x, 1.0, True, None
+        qdot, sigma, j = limited_qdot(J, q, V_fb, V_ff, h, self._c)
+        return qdot, sigma, False, j
+
+    def settle_step(self, q: Array, V_fb: Array, h: Array) -> tuple[Array, int | None]:
+        """``(qdot, joint)`` with feedback only."""
+        qdot, _, j = limited_qdot(self._jacobian(q), q, V_fb, _ZERO6, h, self._c)
+        return qdot, j
+
+
+class ScalingSolver:
+    """``qdot = J⁺V + N h`` scaled as a whole to the speed limits (the plain method)."""
+
+    def __init__(self, jacobian: Callable[[Array], Array], c: StepConstants) -> None:
+        self._jacobian, self._c = jacobian, c
+
+    def path_step(
+        self, q: Array, V_fb: Array, V_ff: Array, h: Array
+    ) -> tuple[Array, float, bool, int | None]:
+        qdot, sigma = tracking_qdot(self._jacobian(q), V_fb, V_ff, h, self._c)
+        return qdot, sigma, False, None
+
+    def settle_step(self, q: Array, V_fb: Array, h: Array) -> tuple[Array, int | None]:
+        return rate_qdot(self._jacobian(q), V_fb, h, self._c), None
+
+
 def follow_path(
     model: KinematicModel,
     q0: ArrayLike,
@@ -143,6 +199,10 @@ def follow_path(
     :mod:`tooluse.motion.line_planning.joint_reference`); it needs ``params.saturate_limits``
     and excludes ``q_goal``.
 
+    With ``params.saturate_limits=False`` (the plain method) the null space always
+    pulls toward mid-range without the limit barrier; ``q_goal`` and
+    ``params.limit_barrier`` apply to the saturating method only.
+
     ``on_step`` (optional) applies each joint velocity for ``dt`` and returns the
     measured joints; exceptions it raises (e.g. :class:`~tooluse.errors.MotionError`
     subclasses) propagate. ``stop_when(q)`` returning true ends the motion with
@@ -152,104 +212,72 @@ def follow_path(
     (``max_settle_steps`` after the end, a stall, or ``max_time_factor`` x duration).
     """
     c = step_constants(model, params)
-    names = tuple(model.joint_names)
-    n = c.lower.size
-    q = check_joint_positions(q0, c.lower, c.upper, names)
+    q = check_joint_positions(q0, c.lower, c.upper, tuple(model.joint_names))
     duration = float(path.duration)
     if not (math.isfinite(duration) and duration > 0.0):
         raise MotionInputError(f"path.duration: expected a positive finite time, got {duration!r}")
-    dt = params.dt
-    gain = params.feedback_gain
-    ptol, otol = params.position_tolerance, params.orientation_tolerance
-    max_settle = params.max_settle_steps
-    lower, upper = c.lower, c.upper
-    forward, jacobian = model.forward, model.jacobian
-    twist = path.twist
-    # the reference's top rows as floats: no 4x4 array per step (any path: pose_entries)
-    entries = getattr(path, "pose_entries", None) or partial(pose_entries, path)
-    path_budget = math.ceil(params.max_time_factor * duration / dt)
-    T_end = np.asarray(path.pose(duration), dtype=float)
-    end_entries = pose_entries(path, duration)
-    saturate = params.saturate_limits
-    vmax, gw = c.vmax, c.gain_weights
-    bounds = tuple(zip(lower.tolist(), upper.tolist(), vmax.tolist()))  # for fast_qdot
-    smin, mdamp = params.damping_sigma_min, params.max_damping
+    tracker: PathTracker
     if posture is not None:
+        n, saturate = c.lower.size, params.saturate_limits
         if q_goal is not None or not saturate or posture.n_dofs != n:
             raise MotionInputError(
                 f"follow_path: a posture reference needs saturate_limits=True, no q_goal and "
                 f"{n} joints; got saturate_limits={saturate}, q_goal given: {q_goal is not None}, "
                 f"{posture.n_dofs} joints"
             )
-        # the chain was planned (and timed) through this region: damp only very close to
-        # a singularity, where the planned joint speeds bound what the pseudo-inverse asks
-        smin = min(smin, POSTURE_DAMPING_SIGMA)
-    if q_goal is not None:
-        q_start = q.copy()
-        q_delta = check_joint_positions(q_goal, lower, upper, names) - q_start
+        c = replace(c, sigma_min=min(c.sigma_min, POSTURE_DAMPING_SIGMA))
+        tracker = PostureTracker(path, c.dt, posture)
+    elif not params.saturate_limits:
+        tracker = CenteringTracker(path, c, barrier=False)
+    elif q_goal is not None:
+        goal = check_joint_positions(q_goal, c.lower, c.upper, tuple(model.joint_names))
+        tracker = GoalTracker(path, c, params.limit_barrier, q, goal)
     else:
-        q_start, q_delta = c.mid, None
-    zero6 = np.zeros(6)
-    guard = SigmaBound(smin)  # skips most of the fast path's singular-value checks
-    if params.limit_barrier:
-        half2 = (0.5 * (upper - lower)) ** 2
+        tracker = CenteringTracker(path, c, params.limit_barrier)
+    solver = (SaturatingSolver if params.saturate_limits else ScalingSolver)(model.jacobian, c)
+    return track(model, q, tracker, solver, c, params, on_step, stop_when)
 
-        def pull(ref: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.float64]:
-            # W grows as 1/((q − l)(u − q)) near a limit (1 at mid-range): limit_proximity_weights
-            return gw * (ref - q) * (half2 / np.maximum((q - lower) * (upper - q), 1e-12))
-    else:
 
-        def pull(ref: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.float64]:
-            return gw * (ref - q)
+def track(
+    model: KinematicModel,
+    q: Array,
+    tracker: PathTracker,
+    solver: SaturatingSolver | ScalingSolver,
+    c: StepConstants,
+    params: ResolvedRateParams,
+    on_step: OnStep | None = None,
+    stop_when: StopWhen | None = None,
+) -> MotionResult:
+    """The stepping loop of :func:`follow_path` (see the module docstring), from checked joints ``q``.
 
-    tau = 0.0  # reference (path) time; advances by sigma * dt
-    max_dev = 0.0
+    A documented hot loop: it runs once per control step, so the per-step state stays
+    in locals and the trackers' and solvers' methods are bound once.
+    """
+    dt, gain, duration, names = c.dt, params.feedback_gain, tracker.duration, tuple(model.joint_names)
+    ptol, otol, max_settle = params.position_tolerance, params.orientation_tolerance, params.max_settle_steps
+    lower, upper, n = c.lower, c.upper, c.lower.size
+    forward, error, end_error = model.forward, tracker.error, tracker.end_error
+    feedforward, nullspace = tracker.feedforward, tracker.nullspace
+    path_step, settle_step = solver.path_step, solver.settle_step
+    path_budget = math.ceil(params.max_time_factor * duration / dt)
+    tau = max_dev = 0.0  # tau: the reference (path) time; advances by sigma * dt
     blocked: str | None = None
-    settle_start = -1
-    stalled = 0  # consecutive path steps in which the reference hardly advanced
-    step = 0
+    settle_start, stalled, step = -1, 0, 0  # stalled: consecutive path steps hardly advancing
     logger.debug("follow_path: frame %s, %.3f s nominal", model.frame_name, duration)
     while True:
-        inside = False  # the step is known to keep every joint in its range
         remaining = duration - tau
         on_path = remaining > 1e-9 * dt
         T_cur = forward(q)
-        ex, ey, ez, wx, wy, wz = pose_error_to_entries(T_cur, entries(tau) if on_path else end_entries)
+        ex, ey, ez, wx, wy, wz = error(T_cur, tau) if on_path else end_error(T_cur)
         V_fb = np.array((gain * ex, gain * ey, gain * ez, gain * wx, gain * wy, gain * wz))
         perr = math.sqrt(ex * ex + ey * ey + ez * ez)
         if perr > max_dev:
             max_dev = perr
         if on_path:
             if step >= path_budget or stalled >= max_settle:
-                done = f"{tau / duration:.1%} of the path"
-                reason = (
-                    f"the reference stalled at {done} for {stalled} steps"
-                    if stalled >= max_settle
-                    else f"the reference covered only {done} in {step} steps "
-                    f"({params.max_time_factor:g}x its nominal {duration:.4g} s): joint speed "
-                    "limits or a singularity slowed it down"
-                )
-                raise unreachable(model.frame_name, T_cur, T_end, params, reason, blocked)
-            V_ff = twist(tau)
-            if remaining < dt:  # last, partial interval: do not overshoot the end
-                V_ff = V_ff * (remaining / dt)
-            if saturate:
-                if posture is not None:
-                    h = posture.posture(tau, q)
-                else:
-                    h = pull(q_start if q_delta is None else q_start + (tau / duration) * q_delta, q)
-                J = jacobian(q)
-                x = fast_qdot(J, q, V_fb + V_ff, h, bounds, dt, smin, guard)
-                if x is not None:  # limited_qdot's common case, with the range check done
-                    qdot, sigma, inside = x, 1.0, True
-                else:
-                    qdot, sigma, j = limited_qdot(
-                        J, q, V_fb, V_ff, h, lower, upper, vmax, dt, smin, mdamp
-                    )
-                    if j is not None:
-                        blocked = names[j]
-            else:
-                qdot, sigma = tracking_qdot(jacobian(q), q, V_fb, V_ff, c, params)
+                reason = _path_failure(tau / duration, stalled, max_settle, step, params, duration)
+                raise unreachable(model.frame_name, T_cur, tracker.T_end, params, reason, blocked)
+            qdot, sigma, inside, j = path_step(q, V_fb, feedforward(tau, remaining), nullspace(tau, q))
         else:
             oerr = math.sqrt(wx * wx + wy * wy + wz * wz)
             if perr <= ptol and oerr <= otol:
@@ -258,23 +286,13 @@ def follow_path(
                 settle_start = step
             elif step - settle_start >= max_settle:
                 reason = f"not within tolerance {max_settle} steps after the path's end"
-                raise unreachable(model.frame_name, T_cur, T_end, params, reason, blocked)
-            if saturate:
-                if posture is not None:
-                    h = posture.posture(duration, q)
-                else:
-                    h = pull(q_start if q_delta is None else q_start + q_delta, q)
-                qdot, _, j = limited_qdot(
-                    jacobian(q), q, V_fb, zero6, h, lower, upper, vmax, dt, smin, mdamp
-                )
-                if j is not None:
-                    blocked = names[j]
-            else:
-                qdot = _qdot(jacobian(q), q, V_fb, c, params)
-            sigma = 0.0
-        if inside or step_within_range(q, qdot, lower, upper, dt):
-            new = None
-        else:
+                raise unreachable(model.frame_name, T_cur, tracker.T_end, params, reason, blocked)
+            qdot, j = settle_step(q, V_fb, nullspace(duration, q))
+            sigma, inside = 0.0, False
+        if j is not None:
+            blocked = names[j]
+        new = None  # the range-scaled, clamped next joints, when the step needed scaling
+        if not (inside or step_within_range(q, qdot, lower, upper, dt)):
             scale, i = range_scale(q, qdot * dt, lower, upper)
             if i is not None:
                 blocked = names[i]
@@ -290,13 +308,25 @@ def follow_path(
             stalled = stalled + 1 if sigma < _STALL_FRACTION else 0
         step += 1
         if stop_when is not None and stop_when(q):
-            e = pose_error(forward(q), T_end)
-            perr = math.sqrt(float(e[:3] @ e[:3]))
-            oerr = math.sqrt(float(e[3:] @ e[3:]))
+            e = pose_error(forward(q), tracker.T_end)
             logger.debug("follow_path: stopped early after %d steps", step)
-            return MotionResult(q, step, step * dt, perr, oerr, max_dev, True, blocked)
+            return MotionResult(q, step, step * dt, math.sqrt(float(e[:3] @ e[:3])),
+                                math.sqrt(float(e[3:] @ e[3:])), max_dev, True, blocked)
     logger.debug(
         "follow_path: done in %d steps, residual %.3g m / %.3g rad, max deviation %.3g m",
         step, perr, oerr, max_dev,
     )
     return MotionResult(q, step, step * dt, perr, oerr, max_dev, False, blocked)
+
+
+def _path_failure(
+    done: float, stalled: int, max_settle: int, step: int, params: ResolvedRateParams, duration: float
+) -> str:
+    """Why the path phase ended without reaching the path's end."""
+    if stalled >= max_settle:
+        return f"the reference stalled at {done:.1%} of the path for {stalled} steps"
+    return (
+        f"the reference covered only {done:.1%} of the path in {step} steps "
+        f"({params.max_time_factor:g}x its nominal {duration:.4g} s): joint speed "
+        "limits or a singularity slowed it down"
+    )

@@ -30,6 +30,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tooluse.motion._kernels import bounded_fraction, joints_inside, thin_svd
+from tooluse.motion.controller import StepConstants
 from tooluse.motion.pseudo_inverse import damped_svd, damping_lambda2, undamped_pinv_solve
 from tooluse.motion.sigma_bound import SigmaBound
 
@@ -64,17 +65,16 @@ def saturated_qdot(
     h: NDArray[np.float64],
     lo: NDArray[np.float64],
     hi: NDArray[np.float64],
-    vmax: NDArray[np.float64],
-    sigma_min: float,
-    max_damping: float,
+    c: StepConstants,
     task_rank: int = 6,
     svd: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], int] | None = None,
 ) -> tuple[NDArray[np.float64], float, int | None]:
     """``(q̇, σ, joint)``: the joint velocity within ``[lo, hi]`` (see the module docstring).
 
     ``joint`` is the index of the last joint saturated at its range (``None`` if none was).
-    ``svd`` is ``damped_svd(J, ...)`` when the caller has it already.
+    ``svd`` is ``damped_svd(J, c.sigma_min, c.max_damping)`` when the caller has it already.
     """
+    vmax, sigma_min, max_damping = c.vmax, c.sigma_min, c.max_damping
     n = J.shape[1]
     free = np.ones(n, dtype=bool)
     qdot = np.zeros(n)
@@ -132,27 +132,24 @@ def fast_qdot(
     q: NDArray[np.float64],
     V: NDArray[np.float64],
     h: NDArray[np.float64],
-    bounds: tuple[tuple[float, float, float], ...],
-    dt: float,
-    sigma_min: float,
+    c: StepConstants,
     guard: SigmaBound | None = None,
 ) -> NDArray[np.float64] | None:
     """The fast path of :func:`limited_qdot` alone: ``h + J⁺(V − J h)``, or ``None``.
 
-    ``V = V_feedback + V_feedforward``; ``bounds`` holds ``(lower, upper, vmax)`` of
-    each joint as floats (made once per motion). ``None`` unless ``J`` is away from
-    singularities and the result is inside the speed limits with the step inside
-    the ranges: then :func:`limited_qdot` returns ``(x, 1.0, None)`` with this ``x``,
-    and ``q + x·dt`` needs no range check. ``guard`` (a motion's
-    :class:`~tooluse.motion.sigma_bound.SigmaBound` for ``sigma_min``) skips most
-    singular-value checks; the result is the same.
+    ``V = V_feedback + V_feedforward``. ``None`` unless ``J`` is away from
+    singularities (``σ_m > c.sigma_min``) and the result is inside the speed limits
+    with the step inside the ranges: then :func:`limited_qdot` returns
+    ``(x, 1.0, None)`` with this ``x``, and ``q + x·dt`` needs no range check.
+    ``guard`` (a motion's :class:`~tooluse.motion.sigma_bound.SigmaBound` for
+    ``c.sigma_min``) skips most singular-value checks; the result is the same.
     """
     r = V - J.dot(h)
-    y = undamped_pinv_solve(J, r, sigma_min) if guard is None else guard.solve(J, r)
+    y = undamped_pinv_solve(J, r, c.sigma_min) if guard is None else guard.solve(J, r)
     if y is None:
         return None
     x = h + y
-    return x if joints_inside(x, q, bounds, dt) else None
+    return x if joints_inside(x, q, c.bounds, c.dt) else None
 
 
 def limited_qdot(
@@ -161,12 +158,7 @@ def limited_qdot(
     V_feedback: NDArray[np.float64],
     V_feedforward: NDArray[np.float64],
     h: NDArray[np.float64],
-    lower: NDArray[np.float64],
-    upper: NDArray[np.float64],
-    vmax: NDArray[np.float64],
-    dt: float,
-    sigma_min: float,
-    max_damping: float,
+    c: StepConstants,
 ) -> tuple[NDArray[np.float64], float, int | None]:
     """:func:`saturated_qdot` with the bounds of :func:`velocity_bounds`, and a fast path.
 
@@ -175,10 +167,11 @@ def limited_qdot(
     (:func:`~tooluse.motion.pseudo_inverse.undamped_pinv_solve`) and a comparison;
     only otherwise is the SVD taken and are the bounds built.
     """
+    sigma_min, max_damping, bounds, dt = c.sigma_min, c.max_damping, c.bounds, c.dt
     y = undamped_pinv_solve(J, V_feedback + V_feedforward - J.dot(h), sigma_min)
     if y is not None:
         x = h + y
-        if joints_inside(x, q, zip(lower.tolist(), upper.tolist(), vmax.tolist()), dt):
+        if joints_inside(x, q, bounds, dt):
             return x, 1.0, None
         svd = damped_svd(J, sigma_min, max_damping)
     else:  # near a singularity: damped, maybe rank-deficient
@@ -186,7 +179,7 @@ def limited_qdot(
         U, g, Vt, rank = svd
         if rank == Vt.shape[0]:
             x = h + Vt.T @ (g * ((V_feedback + V_feedforward) @ U) - Vt @ h)
-            if joints_inside(x, q, zip(lower.tolist(), upper.tolist(), vmax.tolist()), dt):
+            if joints_inside(x, q, bounds, dt):
                 return x, 1.0, None
-    lo, hi = velocity_bounds(q, lower, upper, vmax, dt)
-    return saturated_qdot(J, V_feedback, V_feedforward, h, lo, hi, vmax, sigma_min, max_damping, svd=svd)
+    lo, hi = velocity_bounds(q, c.lower, c.upper, c.vmax, dt)
+    return saturated_qdot(J, V_feedback, V_feedforward, h, lo, hi, c, svd=svd)
