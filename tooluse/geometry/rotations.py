@@ -6,8 +6,8 @@ x-y-z, scipy ``Rotation.from_euler("xyz", [roll, pitch, yaw])``), extracted as
 Quaternions are ``[w, x, y, z]``.
 
 The hot-path functions (:func:`so3_exp`, :func:`so3_log`, :func:`cross3`) do
-their scalar work on Python floats: for 3-vectors this is several times faster
-than numpy's vectorised routines (``np.cross`` costs ~25 µs). They do not
+their scalar work on Python floats (:mod:`tooluse.geometry._kernels`): for
+3-vectors numpy's per-call overhead dominates its vectorised routines. They do not
 validate their inputs; :func:`check_rotation` does, at the boundaries.
 """
 
@@ -68,7 +68,7 @@ def skew(v: ArrayLike) -> NDArray[np.float64]:
 
 
 def cross3(a: ArrayLike, b: ArrayLike) -> NDArray[np.float64]:
-    """``a x b`` for 3-vectors, written out (about 20x faster than ``np.cross``)."""
+    """``a x b`` for 3-vectors, written out on floats (``np.cross``'s overhead dominates at this size)."""
     va: Any = a.tolist() if isinstance(a, np.ndarray) else a  # three numbers either way
     vb: Any = b.tolist() if isinstance(b, np.ndarray) else b
     a0, a1, a2 = va

@@ -6,13 +6,15 @@ asymptotics. Two kinds:
 
 - **numpy's raw gufuncs** (``numpy.linalg._umath_linalg``: ``svd_s``, ``svd_f``,
   ``solve1``, ``eigvalsh_lo``). ``np.linalg.svd``/``solve``/``eigvalsh`` wrap them
-  with checks and conversions that cost several µs per call for 6x7 matrices.
+  with checks and conversions whose cost, for 6x7 matrices, is comparable to the
+  factorisation itself.
   The module is private to numpy, so each gufunc is used only if it exists and
   agrees with the public function on a probe matrix; otherwise the public
   function is used (same results, slower).
 - **per-joint loops on Python floats** (range and bound checks, the largest
-  feasible fraction of a step): for 7 joints a loop over ``tolist()`` costs
-  about a third of the equivalent numpy expression.
+  feasible fraction of a step): for a handful of joints a loop over ``tolist()``
+  is cheaper than the equivalent numpy expression, whose per-call overhead
+  dominates at these sizes.
 
 No input is validated here; the callers (:mod:`tooluse.motion.pseudo_inverse`,
 :mod:`tooluse.motion.limits`, :mod:`tooluse.motion.saturation`, ...) do.
@@ -80,13 +82,13 @@ def _eigvalsh_agrees(raw: Any) -> bool:
 
 _RAW_SVD = _raw("svd_s", _thin_svd_agrees, None)
 
-#: ``solve(A, b)`` for a square, well-conditioned ``A`` (about 6 µs cheaper than ``np.linalg.solve``).
+#: ``solve(A, b)`` for a square, well-conditioned ``A`` (``np.linalg.solve`` without its wrapper).
 fast_solve: Callable[[Array, Array], Array] = _raw("solve1", _solve_agrees, np.linalg.solve)
 
 #: ``eigvalsh(A)``: the ascending eigenvalues of a symmetric matrix.
 eigvalsh: Callable[[Array], Array] = _raw("eigvalsh_lo", _eigvalsh_agrees, np.linalg.eigvalsh)
 
-#: ``full_svd(J) -> (U, σ, Vᵀ)`` with the full square ``Vᵀ`` (about 15 µs cheaper per call).
+#: ``full_svd(J) -> (U, σ, Vᵀ)`` with the full square ``Vᵀ`` (``np.linalg.svd`` without its wrapper).
 full_svd: Callable[[Array], tuple[Array, Array, Array]] = _raw(
     "svd_f", _full_svd_agrees, lambda J: np.linalg.svd(J, full_matrices=True)
 )
@@ -95,8 +97,8 @@ full_svd: Callable[[Array], tuple[Array, Array, Array]] = _raw(
 def thin_svd(J: Array) -> tuple[Array, Array, Array]:
     """``U, σ, Vᵀ`` of ``J`` (``full_matrices=False``); raises ``LinAlgError`` on failure.
 
-    The raw gufunc (about 7 µs cheaper than ``np.linalg.svd``) signals failure
-    with NaNs; then the public function is called, which raises.
+    The raw gufunc signals failure with NaNs; then the public function is
+    called, which raises.
     """
     if _RAW_SVD is not None:
         U, s, Vt = _RAW_SVD(J)

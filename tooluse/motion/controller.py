@@ -76,8 +76,8 @@ class ResolvedRateParams:
     limit_barrier: bool = False
     """Cartesian paths: the null-space pull's weights grow near a joint's limits,
     ``W_ii · half_i² / ((q_i − lower_i)(upper_i − q_i))`` (1 at mid-range), so joints
-    are pushed back before they saturate (measured: +8 to +10 points of straight-line
-    success on random targets, tools/bench_reach.py). Off by default: it also resists
+    are pushed back before they saturate, so more straight lines to far targets stay
+    inside the ranges (``tools/bench_reach.py`` compares). Off by default: it also resists
     motions meant to go near a limit (the wrist's unwind before driving)."""
     saturate_limits: bool = True
     """Cartesian paths: a joint reaching its range is saturated and the others carry

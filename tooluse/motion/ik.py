@@ -18,10 +18,11 @@ cost (:func:`configuration_cost`: distance to the joint limits and to the seed);
 the search stops at the first solution that is clear of the limits by
 ``clear_margin`` once ``min_solutions`` are found, and returns the cheapest one.
 
-Why not the projector from the damped inverse, or full steps: measured on the
-Panda, a null-space projector built from a damped inverse leaks task motion (1 %
-success); uncapped Newton steps jump across the joint ranges and get clipped
-into poor basins. Both are avoided here.
+Two choices are deliberate: joints at a limit that push outward are removed
+from ``J`` and the step is solved again, rather than handled by a null-space
+projector (one built from the damped inverse leaks task motion, see
+:mod:`tooluse.motion.pseudo_inverse`); and steps are capped, because full Newton
+steps jump across the joint ranges, get clipped and land in poor basins.
 """
 
 from __future__ import annotations

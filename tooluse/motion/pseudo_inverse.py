@@ -23,7 +23,7 @@ where damping is active): ``J N = 0`` to rounding.
 The control loop's fast path, :func:`undamped_pinv_solve`, needs no SVD: when
 ``σ_m > sigma_min`` there is no damping and ``J⁺ = Jᵀ(JJᵀ)⁻¹`` exactly, and
 ``σ_m² = λ_min(JJᵀ)``: one symmetric eigenvalue solve of the m x m ``JJᵀ`` tells
-(about a third of the SVD's cost for 6x7). Then ``J⁺r = Jᵀy`` with ``JJᵀy = r``
+(cheaper than the SVD: eigenvalues only, of the smaller m x m matrix). Then ``J⁺r = Jᵀy`` with ``JJᵀy = r``
 (``cond(JJᵀ) = cond(J)² < (σ_1/sigma_min)²``: a few thousand for an arm's
 Jacobian). Otherwise it answers ``None`` and the caller takes the SVD path.
 """
