@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import logging
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -36,10 +37,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tooluse.geometry._kernels import pose_error_floats
+from tooluse.motion._kernels import fast_solve
 from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.model import KinematicModel
 from tooluse.motion.param_checks import check_fields
-from tooluse.motion._kernels import fast_solve
 
 __all__ = ["IKParams", "IKResult", "configuration_cost", "limit_clearance", "solve_ik"]
 
@@ -124,7 +125,9 @@ def configuration_cost(
 
 
 def _attempt(
-    forward, jacobian, q: NDArray[np.float64], T_goal: NDArray[np.float64],  # type: ignore[no-untyped-def]
+    forward: Callable[[NDArray[np.float64]], NDArray[np.float64]],
+    jacobian: Callable[[NDArray[np.float64]], NDArray[np.float64]],
+    q: NDArray[np.float64], T_goal: NDArray[np.float64],
     lower: NDArray[np.float64], upper: NDArray[np.float64], p: IKParams,
 ) -> tuple[NDArray[np.float64], bool, float, float, int]:
     ptol2, otol2 = p.position_tolerance**2, p.orientation_tolerance**2

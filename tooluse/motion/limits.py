@@ -30,6 +30,7 @@ from numpy.typing import ArrayLike, NDArray
 from tooluse.errors import JointLimitViolation
 from tooluse.motion._kernels import bounded_fraction, range_scale, step_within_range
 from tooluse.motion.exceptions import MotionInputError
+from tooluse.motion.model import KinematicModel
 
 __all__ = [
     "JointLimits",
@@ -95,9 +96,9 @@ class JointLimits:
         object.__setattr__(self, "velocity", velocity)
 
     @classmethod
-    def from_model(cls, model: object) -> JointLimits:
+    def from_model(cls, model: KinematicModel) -> JointLimits:
         """The limits of a :class:`~tooluse.motion.model.KinematicModel` (validated)."""
-        return cls(model.lower, model.upper, model.velocity_limits)  # type: ignore[attr-defined]
+        return cls(model.lower, model.upper, model.velocity_limits)
 
     @property
     def n_dofs(self) -> int:

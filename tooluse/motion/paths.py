@@ -21,7 +21,7 @@ import bisect
 import logging
 import math
 from dataclasses import dataclass, field
-from typing import Protocol, runtime_checkable
+from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import NDArray
@@ -87,7 +87,8 @@ def pose_entries(path: CartesianPath, t: float) -> tuple[float, ...]:
     """``path.pose(t)``'s top three rows as 12 floats (row-major), by ``path.pose_entries`` if it has one."""
     entries = getattr(path, "pose_entries", None)
     if entries is not None:
-        return entries(t)  # type: ignore[no-any-return]
+        values: tuple[float, ...] = entries(t)
+        return values
     r0, r1, r2, _ = np.asarray(path.pose(t), dtype=float).tolist()
     return (*r0, *r1, *r2)
 
@@ -168,7 +169,8 @@ class ScrewPath:
     angular_speed: float
     duration: float = field(init=False)
     _omega: float = field(init=False, repr=False)
-    _last: list[object] = field(init=False, repr=False, default_factory=list)
+    _last: list[Any] = field(init=False, repr=False, default_factory=list)
+    """``[t, _at(t)]`` of the last call (empty before the first)."""
     _floats: tuple[tuple[float, ...], ...] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -205,7 +207,8 @@ class ScrewPath:
         """Rotation entries ``Rot(θ(t))`` and the frame origin ``p(t)`` as floats."""
         last = self._last
         if last and last[0] == t:  # pose(t) and twist(t) are asked for the same t
-            return last[1]  # type: ignore[return-value]
+            cached: tuple[tuple[float, ...], float, float, float] = last[1]
+            return cached
         s = t / self.duration
         s = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)
         theta = s * self.angle
