@@ -212,3 +212,31 @@ def test_starting_off_the_path_converges_to_it() -> None:
     result = follow_path(arm, Q_READY, path, PARAMS)
     assert result.position_error_m <= PARAMS.position_tolerance
     assert 0.0095 < result.max_path_deviation_m < 0.0105
+
+
+def test_track_runs_a_custom_tracker_as_docs_control_loop_shows() -> None:
+    from tooluse.motion.controller import step_constants
+    from tooluse.motion.follow import SaturatingSolver, track
+    from tooluse.motion.limits import check_joint_positions
+    from tooluse.motion.trackers import PathTracker
+
+    class HoldJoint(PathTracker):
+        def __init__(self, path, c, q0):  # type: ignore[no-untyped-def]
+            super().__init__(path, c.dt)
+            self._q0 = q0.copy()
+
+        def nullspace(self, tau, q):  # type: ignore[no-untyped-def]
+            h = 0.0 * q
+            h[0] = 2.0 * (self._q0[0] - q[0])
+            return h
+
+    arm = ToyArm()
+    T0 = arm.forward(Q_READY)
+    path = LinePath(T0, goal_from(T0, [0.05, -0.08, 0.06], [0, 1, 0], 0.3), 0.1, 0.6)
+    c = step_constants(arm, PARAMS)
+    q = check_joint_positions(Q_READY, c.lower, c.upper, arm.joint_names)
+    held = track(arm, q, HoldJoint(path, c, q), SaturatingSolver(arm.jacobian, c), c, PARAMS)
+    free = follow_path(arm, Q_READY, path, PARAMS)
+    assert held.position_error_m <= PARAMS.position_tolerance
+    # the null space kept joint 0 nearer its start than the default centering did
+    assert abs(held.q[0] - Q_READY[0]) < abs(free.q[0] - Q_READY[0])

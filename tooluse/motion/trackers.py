@@ -83,19 +83,22 @@ class CenteringTracker(PathTracker):
 
     def __init__(self, path: CartesianPath, c: StepConstants, barrier: bool) -> None:
         super().__init__(path, c.dt)
-        self._c = c
+        self._gw, self._mid, self._lower, self._upper = c.gain_weights, c.mid, c.lower, c.upper
         self._half2 = (0.5 * (c.upper - c.lower)) ** 2 if barrier else None
 
     def pull(self, ref: Array, q: Array) -> Array:
         """``K_n W (ref − q)``, with the limit barrier's weights if enabled."""
-        c = self._c
         if self._half2 is None:
-            return c.gain_weights * (ref - q)
-        gap = np.maximum((q - c.lower) * (c.upper - q), 1e-12)
-        return c.gain_weights * (ref - q) * (self._half2 / gap)
+            return self._gw * (ref - q)
+        gap = np.maximum((q - self._lower) * (self._upper - q), 1e-12)
+        return self._gw * (ref - q) * (self._half2 / gap)
 
     def nullspace(self, tau: float, q: Array) -> Array:
-        return self.pull(self._c.mid, q)
+        # pull(self._mid, q) written out: this runs every control step
+        if self._half2 is None:
+            return self._gw * (self._mid - q)
+        gap = np.maximum((q - self._lower) * (self._upper - q), 1e-12)
+        return self._gw * (self._mid - q) * (self._half2 / gap)
 
 
 class GoalTracker(CenteringTracker):
