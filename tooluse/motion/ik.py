@@ -18,16 +18,18 @@ cost (:func:`configuration_cost`: distance to the joint limits and to the seed);
 the search stops at the first solution that is clear of the limits by
 ``clear_margin`` once ``min_solutions`` are found, and returns the cheapest one.
 
-Why not the projector from the damped inverse, or full steps: measured on the
-Panda, a null-space projector built from a damped inverse leaks task motion (1 %
-success); uncapped Newton steps jump across the joint ranges and get clipped
-into poor basins. Both are avoided here.
+Two choices are deliberate: joints at a limit that push outward are removed
+from ``J`` and the step is solved again, rather than handled by a null-space
+projector (one built from the damped inverse leaks task motion, see
+:mod:`tooluse.motion.pseudo_inverse`); and steps are capped, because full Newton
+steps jump across the joint ranges, get clipped and land in poor basins.
 """
 
 from __future__ import annotations
 
 import logging
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -35,10 +37,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tooluse.geometry._kernels import pose_error_floats
+from tooluse.motion._kernels import fast_solve
 from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.model import KinematicModel
 from tooluse.motion.param_checks import check_fields
-from tooluse.motion._kernels import fast_solve
 
 __all__ = ["IKParams", "IKResult", "configuration_cost", "limit_clearance", "solve_ik"]
 
@@ -123,7 +125,9 @@ def configuration_cost(
 
 
 def _attempt(
-    forward, jacobian, q: NDArray[np.float64], T_goal: NDArray[np.float64],  # type: ignore[no-untyped-def]
+    forward: Callable[[NDArray[np.float64]], NDArray[np.float64]],
+    jacobian: Callable[[NDArray[np.float64]], NDArray[np.float64]],
+    q: NDArray[np.float64], T_goal: NDArray[np.float64],
     lower: NDArray[np.float64], upper: NDArray[np.float64], p: IKParams,
 ) -> tuple[NDArray[np.float64], bool, float, float, int]:
     ptol2, otol2 = p.position_tolerance**2, p.orientation_tolerance**2
