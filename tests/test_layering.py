@@ -20,6 +20,9 @@ FORBIDDEN = {
     "tooluse.motion": ["dartpy", "tooluse.sim", "tooluse.planning", "tooluse.skills", "matplotlib"],
     "tooluse.scene": ["dartpy", "tooluse.sim", "tooluse.planning", "matplotlib"],
     "tooluse.perception": ["dartpy", "tooluse.sim", "tooluse.planning", "matplotlib"],
+    "tooluse.snapshot": ["dartpy", "tooluse.sim", "tooluse.perception", "tooluse.planning", "matplotlib"],
+    # the simulator and perception meet only in tooluse.snapshot
+    "tooluse.sim": ["tooluse.perception", "tooluse.planning", "tooluse.skills", "tooluse.execution"],
 }
 
 
@@ -52,6 +55,28 @@ def test_only_sim_imports_dartpy() -> None:
         if "dartpy" in _imports(p) and p.relative_to(PACKAGE).parts[0] != "sim"
     ]
     assert offenders == []
+
+
+def test_sim_never_imports_perception() -> None:
+    """Also the imports inside functions: the simulator's own rules (seating) are its own."""
+    offenders = [
+        str(p.relative_to(PACKAGE))
+        for p in (PACKAGE / "sim").rglob("*.py")
+        if any(n == "tooluse.perception" or n.startswith("tooluse.perception.") for n in _full_imports(p))
+    ]
+    assert offenders == []
+
+
+def _full_imports(path: Path) -> set[str]:
+    """The full dotted names a module imports, at any depth of its code."""
+    names: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            names.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            names.add(node.module)
+            names.update(f"{node.module}.{a.name}" for a in node.names)
+    return names
 
 
 def test_planning_is_standard_library_only() -> None:

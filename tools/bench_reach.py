@@ -74,7 +74,7 @@ from tooluse.motion.ik import IKParams, solve_ik  # noqa: E402
 from tooluse.motion.line_deviation import line_deviation  # noqa: E402
 from tooluse.motion.redundancy import RedundancyParams, plan_path  # noqa: E402
 from tooluse.scene.packages import find_package_dir  # noqa: E402
-from tooluse.sim.robot import DartArm, load_arm  # noqa: E402
+from tooluse.sim import DartArm, load_arm  # noqa: E402
 from tooluse import machine  # noqa: E402
 
 POS_TOL, ROT_TOL = 1e-3, 0.01

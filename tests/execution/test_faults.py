@@ -182,7 +182,7 @@ def test_recorded_object_poses_are_the_dart_poses_through_faults(scene, spec, mo
 
     def checking_depths(self, names):  # type: ignore[no-untyped-def]
         depths = real_depths(self, names)
-        fresh = [self.screw_depth(n) if n in self.seated_in else np.nan for n in names]
+        fresh = [self.screws.depth(n) if n in self.seated_in else np.nan for n in names]
         np.testing.assert_array_equal(depths, fresh)
         depths_checked[0] += 1
         return depths

@@ -9,7 +9,7 @@ import pytest
 from tests.helpers import DEMO_SCENE, ROOT
 from tooluse.scene import load_scene
 from tooluse.sim.arm_parts import base_body_names, hand_body_names
-from tooluse.sim.robot import load_scene_arm
+from tooluse.sim.arm_loading import load_scene_arm
 
 SCENES = {"lwa4d": DEMO_SCENE, "panda": ROOT / "worlds" / "screwdriver_panda.toml"}
 EXPECTED = {

@@ -292,7 +292,7 @@ def test_a_turning_screw_moves_no_farther_than_its_turn_distance() -> None:
 def test_a_chain_with_a_prismatic_joint_is_checked_every_step() -> None:
     """The bound holds for revolute joints only: with a finger's slide in the chain the
     clearance stays off, and every step is checked."""
-    from tooluse.sim.robot import load_scene_arm
+    from tooluse.sim.arm_loading import load_scene_arm
 
     spec = load_scene(SCENES["panda"]).robot
     finger = dataclasses.replace(spec, tip_link="panda_leftfinger", locked_joints=("panda_finger_joint2",))

@@ -331,11 +331,11 @@ def test_screw_depth_from_the_joint_equals_the_geometric_depth(seated) -> None: 
     world, _ = seated
     hole = world.scene.hole("hole1")
     T_hole = world.T_world("block1") @ hole.T_block_hole()
-    assert world.screw_depth("driver1") is None  # not a seated screw
+    assert world.screws.depth("driver1") is None  # not a seated screw
     for turns in (0.0, 1.0, 3.7, 10.0, -0.5):
         world.screw_joints["screw1"].setPosition(0, turns * 2 * math.pi)
         geometric = float((world.T_world("screw1")[:3, 3] - T_hole[:3, 3]) @ T_hole[:3, 2])
-        assert world.screw_depth("screw1") == pytest.approx(geometric, abs=1e-12)
+        assert world.screws.depth("screw1") == pytest.approx(geometric, abs=1e-12)
 
 
 def test_screw_joint_limits_span_entry_to_bottom(seated) -> None:  # type: ignore[no-untyped-def]

@@ -1,7 +1,7 @@
 """Scene files: the TOML format read into frozen values (numpy only, no dartpy)."""
 
 from tooluse.scene.loader import PLACE_KINDS, load_scene
-from tooluse.scene.model import (
+from tooluse.scene.specs import (
     TABLE_PLACE,
     TABLE_REGION_HEIGHT,
     BlockSpec,

@@ -1,4 +1,4 @@
-"""Read a scene TOML file into a :class:`~tooluse.scene.model.Scene`.
+"""Read a scene TOML file into a :class:`~tooluse.scene.specs.Scene`.
 
 Strict: unknown keys, missing keys, wrong types, non-finite numbers, zero
 axes, non-positive sizes and pitches, duplicate names and dangling references
@@ -12,7 +12,7 @@ import tomllib
 from pathlib import Path
 
 from tooluse.errors import SceneError, format_choices
-from tooluse.scene.model import (
+from tooluse.scene.specs import (
     TABLE_PLACE,
     BlockSpec,
     ExecutionSpec,

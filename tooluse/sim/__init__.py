@@ -10,13 +10,14 @@
 - :mod:`tooluse.sim.pose_cache` kinematic mode's object poses and screw depths
 - :mod:`tooluse.sim.kinematic_copy` the arm's copy for goal selection and dry runs
 - :mod:`tooluse.sim.edits`      the world edits fault injection makes (through the facade)
-- :mod:`tooluse.sim.robot`      the arm: the DartArm kinematic model; :mod:`tooluse.sim.arm_loading` URDF loading
+- :mod:`tooluse.sim.robot`      the arm: the DartArm kinematic model (:mod:`.arm_chain`, :mod:`.arm_loading` from URDF)
 - :mod:`tooluse.sim.bodies`     table, blocks, screws, tools and obstacles as DART skeletons
 - :mod:`tooluse.sim.collision`  robot-side vs world-side contact checks (:mod:`tooluse.sim.clearance`)
 """
 
 from tooluse.sim.collision import CollisionMonitor, Contact
-from tooluse.sim.robot import DartArm, RobotModelError, load_arm
+from tooluse.sim.arm_loading import load_arm
+from tooluse.sim.robot import DartArm, RobotModelError
 from tooluse.sim.world import HAND, SimWorld
 
 __all__ = [

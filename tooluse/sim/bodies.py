@@ -8,6 +8,8 @@ the identity moment of inertia, see ../shared/notes/dartpy.md).
 
 from __future__ import annotations
 
+from typing import Any
+
 import dartpy as dart
 import numpy as np
 
@@ -21,6 +23,9 @@ __all__ = [
     "build_screw",
     "add_screw_shapes",
     "build_tool",
+    "build_obstacle",
+    "stop_skeleton",
+    "translate_fixed",
     "COLORS",
 ]
 
@@ -179,7 +184,7 @@ def build_tool(spec: ToolSpec):  # type: ignore[no-untyped-def]
     return skel, bn
 
 
-def build_obstacle(name: str, size: np.ndarray, T_world_body: np.ndarray):  # type: ignore[no-untyped-def]
+def build_obstacle(name: str, size: np.ndarray, T_world_body: np.ndarray) -> tuple[Any, Any]:
     """A fixed dark box of ``size`` (m) at ``T_world_body``, not collidable in the solver
     (the collision checks see it; it appears during a run, tooluse.sim.edits)."""
     skel, bn = _fixed_skeleton(name, T_world_body)
@@ -189,3 +194,16 @@ def build_obstacle(name: str, size: np.ndarray, T_world_body: np.ndarray):  # ty
     sn.createDynamicsAspect()
     bn.setCollidable(False)
     return skel, bn
+
+
+def stop_skeleton(bn: Any) -> None:
+    """Zero the velocities of the skeleton that carries ``bn``."""
+    skel = bn.getSkeleton()
+    skel.setVelocities(np.zeros(skel.getNumDofs()))
+
+
+def translate_fixed(bn: Any, offset: np.ndarray) -> None:
+    """Move a body fixed to the world (a block) by ``offset`` (world frame)."""
+    T = bn.getWorldTransform().matrix()
+    T[:3, 3] += np.asarray(offset, dtype=float)
+    bn.getParentJoint().setTransformFromParentBodyNode(iso(T))

@@ -10,16 +10,21 @@ checked, not resolved).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import dartpy as dart
 import numpy as np
 
 from tooluse.errors import ToolUseError
 from tooluse.scene import Scene
+from tooluse.sim.arm_parts import base_body_names
 from tooluse.sim.bodies import build_block, build_screw, build_table, build_tool
-from tooluse.sim.robot import DartArm, load_scene_arm
+from tooluse.sim.collision import CollisionMonitor
+from tooluse.sim.kinematic_copy import KinematicCopy
+from tooluse.sim.arm_loading import load_scene_arm
+from tooluse.sim.robot import DartArm
 
-__all__ = ["GRAVITY", "PHYSICS_SUBSTEPS", "WorldParts", "build_world", "home_positions"]
+__all__ = ["GRAVITY", "PHYSICS_SUBSTEPS", "WorldParts", "build_world", "build_checks", "home_positions"]
 
 GRAVITY = 9.81  # m/s², physics mode
 PHYSICS_SUBSTEPS = 2  # DART steps per control step in physics mode (contacts want dt ≤ 2.5 ms)
@@ -31,10 +36,10 @@ class WorldParts:
 
     world: dart.simulation.World
     arm: DartArm
-    bodies: dict[str, object] = field(default_factory=dict)
+    bodies: dict[str, Any] = field(default_factory=dict)  # name -> BodyNode
     keep: list[object] = field(default_factory=list)  # every skeleton/constraint stays alive (dartpy lifetimes)
 
-    def add(self, skel, name: str, bn) -> None:  # type: ignore[no-untyped-def]
+    def add(self, skel: Any, name: str, bn: Any) -> None:
         """Add a skeleton to the World, its body under ``name``."""
         self.world.addSkeleton(skel)
         self.keep.append(skel)
@@ -66,7 +71,22 @@ def build_world(scene: Scene, physics: bool) -> WorldParts:
     return parts
 
 
-def _pair(pair, name: str):  # type: ignore[no-untyped-def]
+def build_checks(parts: WorldParts, physics: bool) -> tuple[CollisionMonitor, KinematicCopy]:
+    """The collision check of the arm and the kinematic copy with its own, against the
+    scene's bodies; the arm's base may always touch the table."""
+    filtered = not physics  # kinematic: no solver sees the shapes, the checks may filter
+    arm, bodies = parts.arm, parts.bodies
+    collisions = CollisionMonitor(arm.bodies(), bodies.values(), filtered)
+    copy = KinematicCopy(arm, bodies.values(), filtered)
+    if filtered:  # most steps then need no check (tooluse.sim.clearance)
+        collisions.enable_clearance(arm)
+    for name in base_body_names(arm):
+        collisions.allow_always(arm.skeleton.getBodyNode(name), bodies["table"])
+        copy.monitor.allow_always(copy.arm.skeleton.getBodyNode(name), bodies["table"])
+    return collisions, copy
+
+
+def _pair(pair: tuple[Any, Any], name: str) -> tuple[Any, str, Any]:
     skel, bn = pair
     return skel, name, bn
 

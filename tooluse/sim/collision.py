@@ -29,15 +29,25 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import Any
 
 import dartpy as dart
 
 from tooluse.sim.clearance import Clearance
 
-__all__ = ["Contact", "CollisionMonitor", "contacts_in"]
+__all__ = ["Contact", "CollisionMonitor", "contacts_in", "HAND", "expand_hand"]
+
+HAND = "<hand>"  # in allowed contact pairs: any body rigidly attached to the arm's tip
 
 #: The most contacts one check reports (the deepest is the one a CollisionError names).
 MAX_CONTACTS = 16
+
+
+def expand_hand(pairs, hand_bodies) -> frozenset[frozenset[str]]:  # type: ignore[no-untyped-def]
+    """Allowed pairs with HAND expanded into ``hand_bodies`` (a frozenset: the checks
+    recognise the same object again without comparing it)."""
+    return frozenset(frozenset((x, y)) for a, b in pairs
+                     for x in (hand_bodies if a == HAND else (a,)) for y in (hand_bodies if b == HAND else (b,)))
 
 
 @dataclass(frozen=True)
@@ -209,7 +219,7 @@ class CollisionMonitor:
         f.removeAllBodyNodePairsFromBlackList()  # type: ignore[union-attr]
         pairs = self.always_allowed | allowed
         if pairs:
-            world = {}
+            world: dict[str, list[Any]] = {}
             for bn in self._world_bodies:
                 world.setdefault(bn.getName(), []).append(bn)
             ghosts = [] if self.clearance is None else self.clearance.ghost_bodies
@@ -269,7 +279,7 @@ class CollisionMonitor:
                 return []
             found = contacts_in(result, self._robot)
             result.clear()  # it outlives the check: keep nothing of the contacts in it
-            allowed = self._allowed  # (the pairs as a set, also if a generator was passed)
+            allowed = self._allowed or frozenset()  # (the pairs as a set, also if a generator was passed)
         else:
             found = []
             result = dart.collision.CollisionResult()

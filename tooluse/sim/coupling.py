@@ -11,6 +11,7 @@ tool left in a screw's head follows the screw.
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import dartpy as dart
 import numpy as np
@@ -27,12 +28,17 @@ class Couplings:
     """The tool-screw welds of one world."""
 
     def __init__(self, screws: ScrewJoints, cache: PoseCache, T_world: Callable[[str], np.ndarray],
-                 bodies: dict, solver, keep: list, physics: bool) -> None:  # type: ignore[no-untyped-def,type-arg]
+                 bodies: dict[str, Any], solver: Any, keep: list[object], physics: bool) -> None:
         self._screws, self._cache, self._T_world, self._bodies = screws, cache, T_world, bodies
         self._solver, self._keep, self._physics = solver, keep, physics
         self._welds: dict[tuple[str, str], object] = {}
         self._T_tool_screw: dict[tuple[str, str], np.ndarray] = {}  # kinematic welds
         self.clearance: Clearance | None = None  # told how far a turned screw moved
+
+    @property
+    def seated_in(self) -> dict[str, str]:
+        """Seated screw -> its hole."""
+        return self._screws.seated_in
 
     @property
     def pairs(self) -> frozenset[tuple[str, str]]:

@@ -14,6 +14,9 @@ One owner for everything a grasp changes:
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 import dartpy as dart
 import numpy as np
 
@@ -21,6 +24,8 @@ from tooluse.errors import ToolUseError
 from tooluse.scene import Scene
 from tooluse.sim.bodies import iso
 from tooluse.sim.carrier import Carriers
+from tooluse.sim.collision import CollisionMonitor
+from tooluse.sim.kinematic_copy import KinematicCopy
 from tooluse.sim.robot import DartArm
 
 __all__ = ["Grasp", "T_object_tip"]
@@ -36,20 +41,23 @@ def T_object_tip(scene: Scene, name: str) -> np.ndarray:
 class Grasp:
     """What the hand holds, and how (see the module doc)."""
 
-    def __init__(self, scene: Scene, arm: DartArm, copy: DartArm, solver, keep: list, physics: bool) -> None:  # type: ignore[no-untyped-def,type-arg]
-        self._scene, self._arm, self._copy = scene, arm, copy
+    def __init__(self, scene: Scene, arm: DartArm, copy: KinematicCopy, collisions: CollisionMonitor,
+                 solver: Any, keep: list[object], physics: bool) -> None:
+        self._scene, self._arm, self._copy = scene, arm, copy.arm
+        self._monitors = (collisions, copy.monitor)
         self._solver, self._keep, self._physics = solver, keep, physics  # solver: physics welds
         self._carriers = Carriers(arm)
         self.held: str | None = None
-        self.carrier = None  # kinematic: the body of the arm that carries the held object's shapes
-        self.joint = None  # the held object's FreeJoint
+        self.carrier: Any = None  # kinematic: the body of the arm that carries the held object's shapes
+        self.joint: Any = None  # the held object's FreeJoint
         self.T_tip_held: np.ndarray | None = None
         self._weld: object = None
         # kinematic: (held, T_world_tip, T_tip_held, T_world_held) of the last step
-        self._pose: tuple | None = None  # type: ignore[type-arg]
+        self._pose: tuple[str, np.ndarray, np.ndarray, np.ndarray] | None = None
 
-    def take(self, name: str, bn, T_world_object: np.ndarray) -> np.ndarray:  # type: ignore[no-untyped-def]
-        """Weld ``bn`` (object ``name`` at ``T_world_object``) to the hand; return T_tip_object."""
+    def take(self, name: str, bn: Any, T_world_object: np.ndarray) -> np.ndarray:
+        """Weld ``bn`` (object ``name`` at ``T_world_object``) to the hand, put it on the robot
+        side of the collision checks, control its tip; return T_tip_object."""
         if self.held is not None:
             raise ToolUseError(f"cannot grasp '{name}': the hand already holds '{self.held}'")
         T_tip_object = np.linalg.inv(self._arm.T_world_tip()) @ T_world_object
@@ -61,24 +69,32 @@ class Grasp:
         self._weld, self.held, self._pose = weld, name, None
         self.T_tip_held, self.joint = T_tip_object, bn.getParentJoint()
         self.carrier = None if self._physics else self._carriers.attach(name, bn, T_tip_object)
+        collisions, dry = self._monitors
+        collisions.move_to_robot_side(bn, self.carrier)
+        dry.move_to_robot_side(bn)  # the dry runs move the object itself
+        self.control_tip(T_tip_object)
         return T_tip_object
 
-    def let_go(self, T_world_object: np.ndarray) -> tuple[str, object]:
-        """Remove the hand's weld; the object's body is put at ``T_world_object`` if it was
-        carried. Returns (name, the carrier or None); detach the carrier with :meth:`detach`."""
+    def let_go(self, T_world: Callable[[str], np.ndarray], bodies: dict[str, Any]) -> str:
+        """Remove the hand's weld; a carried object's body (in ``bodies``) is put where the hand
+        left it (``T_world``), back on the world side of the checks; control the TCP. Returns
+        the object's name."""
         if self.held is None or self._weld is None:
             raise ToolUseError("cannot release: the hand holds nothing")
-        name, carrier = self.held, self.carrier
+        name, carrier, bn = self.held, self.carrier, bodies[self.held]
         if self._physics:
             self._solver.removeConstraint(self._weld)
         if carrier is not None:  # the object's own body goes where the hand left it
-            self.joint.setTransform(iso(T_world_object))  # type: ignore[attr-defined]
+            self.joint.setTransform(iso(T_world(name)))
         self._weld, self.held, self.T_tip_held, self.joint, self.carrier = None, None, None, None, None
         self._pose = None
-        return name, carrier
-
-    def detach(self, name: str) -> None:
-        self._carriers.detach(name)
+        collisions, dry = self._monitors
+        collisions.move_to_world_side(bn, carrier)
+        dry.move_to_world_side(bn)
+        if carrier is not None:
+            self._carriers.detach(name)
+        self.control_tcp()
+        return name
 
     def forget_pose(self) -> None:
         self._pose = None
@@ -109,7 +125,7 @@ class Grasp:
         T_tip = self._arm.T_world_tip(copy=False)
         T_world_held = T_tip.dot(T_tip_held)
         if self.carrier is None:  # (a carried object moves with the arm by itself)
-            self.joint.setTransform(dart.math.Isometry3(T_world_held))  # type: ignore[attr-defined]
+            self.joint.setTransform(dart.math.Isometry3(T_world_held))
         T_world_held.flags.writeable = False
         self._pose = (self.held, T_tip, T_tip_held, T_world_held)
         return T_world_held
@@ -121,5 +137,5 @@ class Grasp:
             return None
         name, T_tip, T_tip_held, T_pose = cached
         if name == self.held and T_tip_held is self.T_tip_held and T_tip is self._arm.T_world_tip(copy=False):
-            return T_pose  # type: ignore[no-any-return]
+            return T_pose
         return None

@@ -9,6 +9,7 @@ frame with the arm's (tooluse.sim.grasp).
 from __future__ import annotations
 
 from collections.abc import Iterable
+from typing import Any
 
 import numpy as np
 
@@ -22,7 +23,8 @@ __all__ = ["KinematicCopy"]
 class KinematicCopy:
     """The arm's kinematic copy and its collision check (``monitor``)."""
 
-    def __init__(self, arm: DartArm, world_bodies: Iterable, filtered: bool) -> None:  # type: ignore[type-arg]
+    def __init__(self, arm: DartArm, world_bodies: Iterable[Any], filtered: bool) -> None:
+        self._source = arm
         self.arm: DartArm = arm.kinematic_copy()
         self.monitor = CollisionMonitor(self.arm.bodies(), world_bodies, filtered)
 
@@ -31,21 +33,25 @@ class KinematicCopy:
         self.arm.set_positions(q)
         return self.arm
 
-    def path_collision(self, qs, allowed, held_joint=None, T_world_held=None, T_tip_held=None) -> Contact | None:  # type: ignore[no-untyped-def]
+    def path_collision(self, qs: Iterable[np.ndarray], allowed: Iterable[frozenset[str]],
+                       held: tuple[Any, np.ndarray] | None = None) -> Contact | None:
         """The deepest contact (not in ``allowed``) of the copy at any of the configurations
-        ``qs``, carrying the object whose FreeJoint is ``held_joint`` (``None``: nothing) at
-        ``T_tip_held`` from the tip; the object is put at ``T_world_held`` afterwards."""
+        ``qs``; ``held``: (FreeJoint, T_world) of the object the arm holds, carried along as
+        the arm holds it and put back at that pose afterwards."""
+        if held is not None:
+            joint, T_world_held = held
+            T_tip_held = np.linalg.inv(self._source.T_world_tip()) @ T_world_held
         worst: Contact | None = None
         try:
             for q in qs:
                 self.arm.set_positions(q)
-                if held_joint is not None:
-                    held_joint.setTransform(iso(self.arm.T_world_tip() @ T_tip_held))
+                if held is not None:
+                    joint.setTransform(iso(self.arm.T_world_tip() @ T_tip_held))
                 hits = self.monitor.check(allowed)
                 if hits:
                     worst = max(hits, key=lambda h: h.depth)
                     break
         finally:
-            if held_joint is not None:
-                held_joint.setTransform(iso(T_world_held))
+            if held is not None:
+                joint.setTransform(iso(T_world_held))
         return worst

@@ -9,6 +9,7 @@ it is seated in a hole.
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import dartpy as dart
 import numpy as np
@@ -21,9 +22,11 @@ __all__ = ["PlaceHolds"]
 class PlaceHolds:
     """The place welds of one physics world."""
 
-    def __init__(self, scene: Scene, T_world: Callable[[str], np.ndarray], bodies: dict, solver, keep: list) -> None:  # type: ignore[no-untyped-def,type-arg]
-        self._scene, self._T_world, self._bodies = scene, T_world, bodies
+    def __init__(self, scene: Scene, T_world: Callable[[str], np.ndarray], bodies: dict[str, Any],
+                 seated_in: dict[str, str], solver: Any, keep: list[object], enabled: bool) -> None:
+        self._scene, self._T_world, self._bodies, self._seated_in = scene, T_world, bodies, seated_in
         self._solver, self._keep = solver, keep
+        self.enabled = bool(enabled)  # False (kinematic mode): nothing is ever held in place
         self._welds: dict[str, object] = {}
 
     def in_place(self, name: str) -> bool:
@@ -36,8 +39,8 @@ class PlaceHolds:
         return False
 
     def hold(self, name: str) -> None:
-        """Weld ``name`` to the world if it stands in a place region (and is not held there yet)."""
-        if name in self._welds or not self.in_place(name):
+        """Weld ``name`` to the world if it stands in a place region (not seated, not held there yet)."""
+        if not self.enabled or name in self._welds or name in self._seated_in or not self.in_place(name):
             return
         weld = dart.constraint.WeldJointConstraint(self._bodies[name])
         self._solver.addConstraint(weld)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import cast
 
 import numpy as np
 
@@ -60,7 +61,8 @@ class PoseCache:
         cached = self._depths
         if cached is not None and cached[0] is names:
             return cached[1]
-        out = tuple([depth(n) if n in seated else math.nan for n in names])  # type: ignore[misc]
+        # (``depth`` is a float for every seated screw)
+        out = cast("tuple[float, ...]", tuple([depth(n) if n in seated else math.nan for n in names]))
         if self.enabled:
             self._depths = (names, out)
         return out

@@ -17,7 +17,8 @@ import numpy as np
 
 from tooluse.scene import Scene
 from tooluse.sim.bodies import build_block, build_screw, build_table, build_tool, iso
-from tooluse.sim.robot import DartArm, load_scene_arm
+from tooluse.sim.arm_loading import load_scene_arm
+from tooluse.sim.robot import DartArm
 
 __all__ = ["ShapeView", "ReplayWorld"]
 

@@ -1,55 +1,40 @@
-"""The robot arm in DART: load a URDF, drive its chain, read poses and Jacobians.
+"""The robot arm in DART: drive its chain, read poses and Jacobians (:class:`DartArm`).
 
-:func:`load_arm` reads a URDF into a fixed-base DART skeleton and wraps it in a
-:class:`DartArm`, the kinematic model the motion layer drives. Conventions
-(DEVELOPERS.md): 4x4 transforms ``T_<to>_<from>``; Jacobians and twists are
-**linear rows first**, in world coordinates, at the controlled frame's origin.
-DART's own Jacobians are angular first; this module is the one place that swaps.
+:class:`DartArm` is the kinematic model the motion layer drives (loading a URDF into
+one: tooluse.sim.arm_loading). Conventions (DEVELOPERS.md): 4x4 transforms
+``T_<to>_<from>``; Jacobians and twists are **linear rows first**, in world
+coordinates, at the controlled frame's origin. DART's own Jacobians are angular
+first; this module is the one place that swaps.
 
 The controlled frame is the tip body (``tcp``) unless :meth:`DartArm.set_controlled_frame`
-attaches an offset frame to it (the tip of a grasped tool or screw).
+attaches an offset frame to it (the tip of a grasped tool or screw: tooluse.sim.grasp).
 
-DART traps handled here (see the dartpy notes): DartLoader returns ``None`` on a
-missing or broken file instead of raising; URDF joint limits are not enforced by
-default; a wrong-size ``setPositions`` is silently ignored; ``getWorldTransform``
+DART traps handled here (see the dartpy notes): URDF joint limits are not enforced
+by default; a wrong-size ``setPositions`` is silently ignored; ``getWorldTransform``
 is twice as slow from Python as ``getTransform()`` (same result, world frame).
 """
 
 from __future__ import annotations
 
-import contextlib
-import logging
 import math
-import os
-import re
-import sys
-import tempfile
-from collections.abc import Iterator, Mapping, Sequence
-from pathlib import Path
+from collections.abc import Sequence
 
 import dartpy as dart
 import numpy as np
 
-from tooluse.errors import InputError, UnknownName
-from tooluse.sim.urdf_visuals import without_visuals
+from tooluse.sim.arm_chain import RobotModelError, arm_chain
+from tooluse.sim.dart_stderr import captured_stderr
 
-__all__ = ["RobotModelError", "DartArm", "load_arm", "load_scene_arm"]
-
-_LOG = logging.getLogger(__name__)
+__all__ = ["RobotModelError", "DartArm", "rigid_transform"]
 
 _I4 = np.eye(4)
 _I4.flags.writeable = False
 _F64 = np.dtype(float)
 # DART rows [wx wy wz vx vy vz] -> ours [vx vy vz wx wy wz]
 _LINEAR_FIRST = np.array([3, 4, 5, 0, 1, 2], dtype=np.intp)
-_ANSI = re.compile(r"\x1b\[[0-9;]*m")
 
 
-class RobotModelError(InputError):
-    """A robot model file is missing, unreadable, or not a usable arm."""
-
-
-def _rigid_transform(T: np.ndarray, what: str) -> np.ndarray:
+def rigid_transform(T: np.ndarray, what: str) -> np.ndarray:
     """Return a float copy of ``T`` after checking it is a finite rigid 4x4 transform."""
     M = np.array(T, dtype=float)
     if M.shape != (4, 4) or not np.isfinite(M).all():
@@ -65,39 +50,6 @@ def _rigid_transform(T: np.ndarray, what: str) -> np.ndarray:
             f"bottom row [0 0 0 1])"
         )
     return M
-
-
-@contextlib.contextmanager
-def _captured_stderr() -> Iterator[list[str]]:
-    """Collect what C++ code writes to file descriptor 2 (DART's warnings) into a list.
-
-    Not thread-safe (it swaps the process-wide fd 2); used only around model loading.
-    """
-    lines: list[str] = []
-    try:
-        saved = os.dup(2)
-    except OSError:  # no usable fd 2: nothing to capture
-        yield lines
-        return
-    with tempfile.TemporaryFile() as tmp:
-        sys.stderr.flush()
-        os.dup2(tmp.fileno(), 2)
-        try:
-            yield lines
-        finally:
-            os.dup2(saved, 2)
-            os.close(saved)
-            tmp.seek(0)
-            text = _ANSI.sub("", tmp.read().decode("utf-8", errors="replace"))
-            lines.extend(line.strip() for line in text.splitlines() if line.strip())
-
-
-def _failure_reason(messages: Sequence[str]) -> str:
-    """The most informative of DART's messages about a failed load, as one line."""
-    for line in messages:
-        if line.startswith("Error") or "Error=" in line:
-            return " ".join(line.removeprefix("Error:").split())
-    return " ".join(messages[-1].split()) if messages else "no reason given"
 
 
 class DartArm:
@@ -127,56 +79,7 @@ class DartArm:
     ) -> None:
         self.skeleton = skeleton
         self.source = source or skeleton.getName()
-        links = self.body_names()
-        tip = skeleton.getBodyNode(tip_link)
-        if tip is None:
-            raise UnknownName("link", tip_link, links, where=self.source)
-        if base_link is None:
-            base = skeleton.getRootBodyNode()
-        else:
-            base = skeleton.getBodyNode(base_link)
-            if base is None:
-                raise UnknownName("link", base_link, links, where=self.source)
-        base_name = base.getName()
-
-        all_joints = [skeleton.getJoint(i) for i in range(skeleton.getNumJoints())]
-        joint_names = [j.getName() for j in all_joints]
-        locked = {locked_joints} if isinstance(locked_joints, str) else set(locked_joints)
-        for name in locked:
-            if name not in joint_names:
-                raise UnknownName("joint", name, joint_names, where=self.source)
-
-        chain = []
-        body = tip
-        while body is not None and body.getName() != base_name:
-            chain.append(body.getParentJoint())
-            body = body.getParentBodyNode()
-        if body is None:
-            raise RobotModelError(
-                f"{self.source}: tip link '{tip_link}' is not below base link '{base_name}'"
-            )
-        chain.reverse()
-        for joint in chain:
-            if joint.getNumDofs() > 1:
-                raise RobotModelError(
-                    f"{self.source}: joint '{joint.getName()}' has {joint.getNumDofs()} dofs; "
-                    f"an arm chain may only hold 1-dof and fixed joints"
-                )
-        movable = [j for j in chain if j.getNumDofs() == 1 and j.getName() not in locked]
-        if not movable:
-            raise RobotModelError(
-                f"{self.source}: no movable joint between '{base_name}' and '{tip_link}'"
-            )
-        movable_names = {j.getName() for j in movable}
-        for joint in all_joints:
-            joint.setLimitEnforcement(True)
-            if joint.getNumDofs() > 0:
-                joint.setActuatorType(
-                    dart.dynamics.ActuatorType.VELOCITY
-                    if joint.getName() in movable_names
-                    else dart.dynamics.ActuatorType.LOCKED
-                )
-
+        tip, movable, locked = arm_chain(skeleton, base_link, tip_link, locked_joints, self.source)
         self.tip_body = tip
         self.n_dofs = len(movable)
         self.joint_names = tuple(j.getName() for j in movable)
@@ -213,17 +116,13 @@ class DartArm:
         # the tip body's world pose at the configuration _T_key (read-only; see _tip_matrix)
         self._T_key: bytes | None = None
         self._T_tip = _I4
-        self._frame_name = tip_link
+        #: Name of the controlled frame (the tip link, or the one given to set_controlled_frame).
+        self.frame_name: str = tip_link
         self._T_tip_frame: np.ndarray | None = None
         self._offset = np.zeros(3)
         self.set_velocity_commands(np.zeros(self.n_dofs))
 
     # -- the kinematic model protocol ------------------------------------------------
-
-    @property
-    def frame_name(self) -> str:
-        """Name of the controlled frame (the tip link, or the one given to set_controlled_frame)."""
-        return self._frame_name
 
     @property
     def T_tip_frame(self) -> np.ndarray:
@@ -311,15 +210,15 @@ class DartArm:
         """Control a frame rigidly attached to the tip body, at ``T_tip_frame`` in its frame."""
         if not isinstance(name, str) or not name:
             raise ValueError(f"controlled frame name must be a non-empty string, got {name!r}")
-        T = _rigid_transform(T_tip_frame, f"T_tip_frame of controlled frame '{name}'")
+        T = rigid_transform(T_tip_frame, f"T_tip_frame of controlled frame '{name}'")
         T.flags.writeable = False
-        self._frame_name = name
+        self.frame_name = name
         self._T_tip_frame = T
         self._offset = T[:3, 3].copy()
 
     def reset_controlled_frame(self) -> None:
         """Control the tip body itself again."""
-        self._frame_name = self.tip_body.getName()
+        self.frame_name = self.tip_body.getName()
         self._T_tip_frame = None
         self._offset = np.zeros(3)
 
@@ -340,7 +239,7 @@ class DartArm:
 
     def clone_skeleton(self):  # type: ignore[no-untyped-def]
         """A clone of the arm's skeleton (DART's load warnings, which clone() repeats, are dropped)."""
-        with _captured_stderr():
+        with captured_stderr():
             return self.skeleton.clone()
 
     def copy_frame_from(self, other: DartArm) -> None:
@@ -371,7 +270,7 @@ class DartArm:
     def __repr__(self) -> str:
         return (
             f"DartArm({self.source!r}, n_dofs={self.n_dofs}, tip={self.tip_body.getName()!r}, "
-            f"frame={self._frame_name!r})"
+            f"frame={self.frame_name!r})"
         )
 
     # -- internals -------------------------------------------------------------------
@@ -425,64 +324,3 @@ class DartArm:
             self.skeleton.setPositions(p)
             self._all = p
         self._q_key = key
-
-
-def load_arm(
-    urdf_path: str | Path,
-    T_world_base: np.ndarray = _I4,
-    base_link: str | None = None,
-    tip_link: str = "tcp",
-    package_dirs: Mapping[str, str] | None = None,
-    locked_joints: Sequence[str] = (),
-    visuals: bool = True,
-) -> DartArm:
-    """Load a URDF as a fixed-base DART arm.
-
-    ``T_world_base`` places the skeleton's root body (the URDF's root link) in the world.
-    ``base_link`` (default: the root) and ``tip_link`` bound the controlled chain;
-    ``locked_joints`` are held still. ``package_dirs`` maps ``package://`` names to
-    directories. ``visuals=False`` leaves the links' ``<visual>`` elements out
-    (:mod:`tooluse.sim.urdf_visuals`: no visual meshes to load, for a world that
-    is simulated but never drawn). Every joint gets limit enforcement on. DART's
-    load messages are logged at DEBUG level.
-
-    Raises RobotModelError (missing or unreadable file), UnknownName (link or joint),
-    ValueError (T_world_base not a rigid transform).
-    """
-    path = Path(urdf_path)
-    if not path.is_file():
-        raise RobotModelError(f"{path}: robot model file not found")
-    T = _rigid_transform(T_world_base, "T_world_base")
-
-    loader = dart.utils.DartLoader()
-    for package, directory in (package_dirs or {}).items():
-        loader.addPackageDirectory(package, str(Path(directory).resolve()))
-    options = dart.utils.DartLoaderOptions()
-    options.mDefaultRootJointType = dart.utils.DartLoaderRootJointType.FIXED
-    loader.setOptions(options)
-    text = None if visuals else without_visuals(path.read_text(encoding="utf-8", errors="replace"))
-    with _captured_stderr() as messages:
-        if text is None:
-            skeleton = loader.parseSkeleton(str(path.resolve()))
-        else:  # relative mesh paths resolve against the file's own URI
-            skeleton = loader.parseSkeletonString(text, dart.common.Uri(str(path.resolve())))
-    for line in messages:
-        _LOG.debug("%s: dart: %s", path, line)
-    if skeleton is None:
-        reason = _failure_reason(messages)
-        raise RobotModelError(f"{path}: DART could not load the robot model: {reason}")
-    skeleton.getRootJoint().setTransformFromParentBodyNode(dart.math.Isometry3(T))
-    return DartArm(skeleton, base_link, tip_link, locked_joints, source=str(path))
-
-
-def load_scene_arm(spec, visuals: bool = True) -> DartArm:  # type: ignore[no-untyped-def]
-    """The arm a scene's ``[robot]`` section describes (a :class:`~tooluse.scene.RobotSpec`)."""
-    return load_arm(
-        spec.urdf,
-        spec.pose.matrix(),
-        base_link=spec.base_link,
-        tip_link=spec.tip_link,
-        package_dirs=dict(spec.package_dirs),
-        locked_joints=spec.locked_joints,
-        visuals=visuals,
-    )

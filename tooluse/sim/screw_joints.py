@@ -15,8 +15,9 @@ caught by the thread and seated.
 
 from __future__ import annotations
 
+import logging
 import math
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import dartpy as dart
 import numpy as np
@@ -27,6 +28,8 @@ from tooluse.sim.clearance import reach_from_axis
 from tooluse.snapshot import Snapshot, stands_in
 
 __all__ = ["SCREW_FRICTION", "SeatedScrew", "ScrewJoints", "catching_hole"]
+
+log = logging.getLogger(__name__)
 
 SCREW_FRICTION = 0.05  # N·m of Coulomb friction on a seated screw's joint (physics: no back-driving)
 # The seating rule: a released screw is caught by a hole when it stands in it this well
@@ -51,9 +54,9 @@ def catching_hole(snap: Snapshot, scene: Scene, screw: str) -> str | None:
 class SeatedScrew(NamedTuple):
     """What the kinematic mode needs per seated screw."""
 
-    skeleton: object  # the block's skeleton, which carries the screw joint
+    skeleton: Any  # the block's skeleton, which carries the screw joint
     dof: int  # the screw joint's dof index in that skeleton
-    block: object  # the block's BodyNode (the joint's parent)
+    block: Any  # the block's BodyNode (the joint's parent)
     R_block_joint: np.ndarray  # the joint's zero frame in the block's frame
     axis: tuple[float, float, float]  # the joint axis in its zero frame (unit)
     lower: float  # joint range (rad)
@@ -71,10 +74,10 @@ class SeatedScrew(NamedTuple):
 class ScrewJoints:
     """The seated screws of one world: which hole each is in, their joints and frames."""
 
-    def __init__(self, physics: bool) -> None:
-        self.physics = bool(physics)
+    def __init__(self, world: dart.simulation.World, physics: bool) -> None:
+        self._world, self.physics = world, bool(physics)
         self.seated_in: dict[str, str] = {}  # screw -> hole
-        self.joints: dict[str, object] = {}  # screw -> its ScrewJoint
+        self.joints: dict[str, Any] = {}  # screw -> its ScrewJoint
         self._frames: dict[str, SeatedScrew] = {}
         # kinematic: R_world_joint0ᵀ of a welded, seated screw (its block cannot move while
         # a tool is welded to it: moving a block unwelds first), see turn
@@ -83,10 +86,12 @@ class ScrewJoints:
     def frame(self, screw: str) -> SeatedScrew:
         return self._frames[screw]
 
-    def seat(self, screw: str, hole: str, spec, hole_spec, block_bn, T_world_screw: np.ndarray):  # type: ignore[no-untyped-def]
-        """The ScrewJoint body of ``block_bn`` for ``screw`` (its ScrewSpec ``spec``) at
-        ``T_world_screw`` in ``hole`` (HoleSpec ``hole_spec``); the free screw's skeleton
-        must be gone from the World already."""
+    def seat(self, screw: str, hole: str, scene: Scene, bodies: dict[str, Any], T_world_screw: np.ndarray) -> Any:
+        """The ScrewJoint body for ``screw`` at ``T_world_screw`` in ``hole`` of ``scene``, on
+        the hole's block (in ``bodies``), in place of the free screw's skeleton."""
+        spec, hole_spec = scene.screw(screw), scene.hole(hole)
+        self._world.removeSkeleton(bodies[screw].getSkeleton())
+        block_bn = bodies[hole_spec.block]
         T_block_screw = np.linalg.inv(block_bn.getWorldTransform().matrix()) @ T_world_screw
         T_block_hole = hole_spec.T_block_hole()
         axis_block = T_block_hole[:3, 2]
@@ -116,10 +121,11 @@ class ScrewJoints:
         )
         self._zero_rotation.pop(screw, None)
         for name, frames in self._frames.items():  # dof indices change with the skeleton
-            index = self.joints.get(name, joint).getIndexInSkeleton(0)  # type: ignore[attr-defined]
+            index = self.joints.get(name, joint).getIndexInSkeleton(0)
             self._frames[name] = frames._replace(dof=index)
         self.seated_in[screw] = hole
         self.joints[screw] = joint
+        log.info("%s seated in %s on a ScrewJoint (pitch %.4g m/rev, depth %.4g m)", screw, hole, spec.pitch, depth)
         return bn
 
     def depth(self, screw: str) -> float | None:
@@ -131,7 +137,7 @@ class ScrewJoints:
         frames = self._frames.get(screw)
         if frames is None:
             return None
-        return frames.depth0 + frames.pitch * frames.skeleton.getPosition(frames.dof) / (2.0 * math.pi)  # type: ignore[attr-defined]
+        return frames.depth0 + frames.pitch * frames.skeleton.getPosition(frames.dof) / (2.0 * math.pi)
 
     def turn(self, screw: str, T_world_wanted: np.ndarray) -> float:
         """Set the screw's joint to the turn about its axis closest to ``T_world_wanted``
@@ -139,19 +145,27 @@ class ScrewJoints:
         skel, dof, block_bn, R_block_joint, axis, lower, upper, _, _, _ = self._frames[screw]
         R0T = self._zero_rotation.get(screw)
         if R0T is None:  # the joint's zero frame in the world, transposed
-            R0T = self._zero_rotation[screw] = (block_bn.getTransform().matrix()[:3, :3] @ R_block_joint).T  # type: ignore[attr-defined]
+            R0T = self._zero_rotation[screw] = (block_bn.getTransform().matrix()[:3, :3] @ R_block_joint).T
         # the wanted rotation relative to the joint's zero frame: a turn about ``axis``
         (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R0T.dot(T_world_wanted[:3, :3]).tolist()
         ax, ay, az = axis
         sin = 0.5 * (ax * (r21 - r12) + ay * (r02 - r20) + az * (r10 - r01))
         theta = math.atan2(sin, 0.5 * (r00 + r11 + r22 - 1.0))
-        q_prev = skel.getPosition(dof)  # type: ignore[attr-defined]  # the Skeleton's: 30x faster than ScrewJoint's
+        q_prev = skel.getPosition(dof)  # the Skeleton's: 30x faster than ScrewJoint's
         q = q_prev + (theta - q_prev + math.pi) % (2 * math.pi) - math.pi
         q = lower if q < lower else (upper if q > upper else q)
         if q == q_prev:
             return 0.0
-        skel.setPosition(dof, q)  # type: ignore[attr-defined]
+        skel.setPosition(dof, q)
         return q - q_prev
+
+    def stop(self, screw: str) -> bool:
+        """Zero a seated screw's joint velocity; False if ``screw`` is not seated."""
+        joint = self.joints.get(screw)
+        if joint is None:
+            return False
+        joint.setVelocities(np.zeros(1))
+        return True
 
     def forget_zero_frame(self, screw: str | None = None) -> None:
         """A block moved or a tool left the screw: read the joint's zero frame again."""

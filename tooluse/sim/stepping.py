@@ -6,7 +6,7 @@ step started (:meth:`undo`, after a collision, so a recovery can move away).
 
 - :class:`KinematicStepper`: sets the arm's joints to ``q + q̇·dt`` (what DART's
   VELOCITY actuator integrates), then moves what the arm carries along the
-  kinematic welds (the ``follow`` callback: grasp and couplings). No dynamics
+  kinematic welds (tooluse.sim.grasp, tooluse.sim.coupling). No dynamics
   step; the checks leave out what a certified clearance rules out
   (tooluse.sim.clearance).
 - :class:`PhysicsStepper`: ``PHYSICS_SUBSTEPS`` DART steps with the arm's joints
@@ -15,13 +15,15 @@ step started (:meth:`undo`, after a collision, so a recovery can move away).
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Iterable
 
 import dartpy as dart
 import numpy as np
 
 from tooluse.sim.building import PHYSICS_SUBSTEPS
 from tooluse.sim.collision import CollisionMonitor, Contact
+from tooluse.sim.coupling import Couplings
+from tooluse.sim.grasp import Grasp
 from tooluse.sim.robot import DartArm
 
 __all__ = ["KinematicStepper", "PhysicsStepper"]
@@ -33,7 +35,7 @@ class _Stepper:
     def __init__(self, world: dart.simulation.World, arm: DartArm, collisions: CollisionMonitor) -> None:
         self._world, self._arm, self._collisions = world, arm, collisions
         self._time_step = world.getTimeStep()
-        self._q_before: np.ndarray | None = None
+        self._q_before: np.ndarray = np.zeros(arm.n_dofs)  # where the last step started
 
     def _set_time_step(self, dt: float) -> None:
         sub = dt / self.substeps if self.substeps > 1 else dt
@@ -43,18 +45,18 @@ class _Stepper:
 
     def undo(self) -> None:
         """Put the arm back where the last step started, with no velocity command."""
-        self._arm.set_positions(self._q_before)  # type: ignore[arg-type]
+        self._arm.set_positions(self._q_before)
         self._arm.set_velocity_commands(np.zeros(self._arm.n_dofs))
 
 
 class KinematicStepper(_Stepper):
-    """Integrate the joints; what the arm carries follows (``follow``)."""
+    """Integrate the joints; what the arm carries follows (grasp and couplings)."""
 
     def __init__(self, world: dart.simulation.World, arm: DartArm, collisions: CollisionMonitor,
-                 follow: Callable[[], None]) -> None:
+                 hand: Grasp, couplings: Couplings) -> None:
         super().__init__(world, arm, collisions)
-        self._follow = follow
-        self._step: tuple[bytes, np.ndarray, float] | None = None
+        self._hand, self._couplings, self._seated_in = hand, couplings, couplings.seated_in
+        self._step: tuple[bytes, np.ndarray, float] = (b"", np.zeros(arm.n_dofs), 0.0)
 
     def advance(self, qdot: np.ndarray, dt: float) -> np.ndarray:
         """One step at joint velocities ``qdot``; the new joint positions (nothing but
@@ -68,8 +70,8 @@ class KinematicStepper(_Stepper):
         self._step = (key_before, qdot, dt)
         return q_new
 
-    def contacts(self, allowed) -> list[Contact]:  # type: ignore[no-untyped-def]
-        key_before, qdot, dt = self._step  # type: ignore[misc]
+    def contacts(self, allowed: Iterable[frozenset[str]]) -> list[Contact]:
+        key_before, qdot, dt = self._step
         key_after = self._arm.applied_positions_bytes()
         # (most steps: no check needed, tooluse.sim.clearance)
         return self._collisions.check_step(allowed, key_before, key_after, qdot, dt)
@@ -77,6 +79,11 @@ class KinematicStepper(_Stepper):
     def undo(self) -> None:
         super().undo()
         self._follow()
+
+    def _follow(self) -> None:
+        """The held object moves with the hand (unless screwed in), coupled screws with their tool."""
+        held = self._hand.held
+        self._couplings.follow(held, self._hand.follow(held is not None and held not in self._seated_in))
 
 
 class PhysicsStepper(_Stepper):
@@ -93,5 +100,5 @@ class PhysicsStepper(_Stepper):
         self._arm.invalidate_cache()  # the skeleton moved under the arm's pose cache
         return self._arm.positions()
 
-    def contacts(self, allowed) -> list[Contact]:  # type: ignore[no-untyped-def]
+    def contacts(self, allowed: Iterable[frozenset[str]]) -> list[Contact]:
         return self._collisions.check(allowed)

@@ -24,16 +24,16 @@ from __future__ import annotations
 
 import logging
 import math
-from collections.abc import Callable, Iterable
+from collections.abc import Callable
 from dataclasses import replace
 
 import numpy as np
 
-from tooluse.motion import LinePath, ScrewPath, follow_path, move_joints
+from tooluse.motion import LinePath, MotionResult, ScrewPath, follow_path, move_joints
 from tooluse.errors import UnreachablePose
 from tooluse.motion.ik import IKParams, solve_ik
 from tooluse.motion.redundancy import PlannedPath, plan_path
-from tooluse.skills.base import SkillContext
+from tooluse.skills.base import Pairs, SkillContext
 
 __all__ = [
     "move_line",
@@ -42,8 +42,6 @@ __all__ = [
     "best_about_z",
     "offset_along_z",
 ]
-
-Pairs = Iterable[tuple[str, str]]
 
 _log = logging.getLogger(__name__)
 
@@ -74,7 +72,7 @@ def move_line(
     allowed: Pairs = (),
     speed_scale: float = 1.0,
     stop_when: Callable[[np.ndarray], bool] | None = None,
-):  # type: ignore[no-untyped-def]
+) -> MotionResult:
     """Straight line of the controlled frame from where it is to ``T_world_goal``."""
     arm, p = ctx.arm, ctx.params
     q0 = arm.positions()
@@ -98,7 +96,7 @@ def move_screw(
     angular_speed: float,
     allowed: Pairs = (),
     stop_when: Callable[[np.ndarray], bool] | None = None,
-):  # type: ignore[no-untyped-def]
+) -> MotionResult:
     """Turn the controlled frame about a world axis by ``angle``, advancing by the pitch."""
     arm = ctx.arm
     q0 = arm.positions()
@@ -139,12 +137,12 @@ def dry_run_line(ctx: SkillContext, path: LinePath) -> PlannedPath | None:
     """
     p = ctx.params
     dry = replace(p, dt=p.dt * DRY_RUN_STRIDE, max_settle_steps=max(1, p.max_settle_steps // DRY_RUN_STRIDE))
-    model = ctx.world.kinematic_copy()
-    q0 = model.positions()
+    copy = ctx.world.kinematic_copy()
+    q0 = copy.positions()
     dry = replace(dry, position_tolerance=max(p.position_tolerance, 1e-3),
                   orientation_tolerance=max(p.orientation_tolerance, 1e-2))
     try:
-        result = follow_path(model, q0, path, dry)
+        result = follow_path(copy, q0, path, dry)
     except UnreachablePose as exc:
         why: str = str(exc)
     else:
@@ -163,9 +161,9 @@ def dry_run_line(ctx: SkillContext, path: LinePath) -> PlannedPath | None:
 def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> bool:
     """Go to ``T_world_goal`` in joint space if a collision-free joint path is found (else False)."""
     world = ctx.world
-    model = world.kinematic_copy()
+    copy = world.kinematic_copy()
     q0 = ctx.q()
-    ik = solve_ik(model, T_world_goal, q0, TRANSIT_IK)
+    ik = solve_ik(copy, T_world_goal, q0, TRANSIT_IK)
     if not ik.success:
         return False
     delta = ik.q - q0

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tooluse.skills.base import SkillContext
+from tooluse.skills.base import Pairs, SkillContext
 
 __all__ = ["WristRange", "wrist_range", "unwind", "UNWIND_OVERSHOOT"]
 
@@ -36,7 +36,7 @@ class WristRange:
         return float((self.start - q[self.index]) * self.sign)
 
 
-def unwind(ctx: SkillContext, wrist: WristRange, axis: np.ndarray, allowed=()) -> None:  # type: ignore[no-untyped-def]
+def unwind(ctx: SkillContext, wrist: WristRange, axis: np.ndarray, allowed: Pairs = ()) -> None:
     """Turn the controlled frame about ``axis`` (through its origin, no advance) until
     the roll joint is back at the start of its range.
 
