@@ -221,3 +221,40 @@ def test_plan_stats_and_config(tmp_path) -> None:
 
 def test_bad_limit_is_exit_2() -> None:
     assert_one_line_error(tooluse("plan", DEMO, "--memory-limit", "-5"), 2, "--memory-limit")
+
+
+ALIGN_GOAL = "(and (aligned screw1 hole1) (handempty))"
+ALIGN_PLAN = "(pick screw1 tray1)\n(insert screw1 hole1)\n(release screw1 hole1)\n"
+
+
+@pytest.mark.parametrize("text, needles", [
+    ("(insert screw1 hole1)\n(release screw1 hole1)\n",
+     ["step 0 (insert screw1 hole1)", "precondition (holding screw1)"]),
+    ("(pick screw1 tray1)\n(insert screw1 hole1)\n", ["goal is not reached", "(handempty)"]),
+    ("(pick screw1 tray1)\n(fly screw1)\n", ["step 1 (fly screw1)", "unknown action 'fly'", "pick"]),
+    ("(pick screw1 tray1\n", ["plan.txt:2:1", "expected ')'"]),
+    ("pick screw1 tray1\n", ["plan.txt:1:1", "expected '('"]),
+])
+def test_run_with_a_bad_plan_file_is_exit_2(tmp_path, text, needles) -> None:
+    plan_file = tmp_path / "plan.txt"
+    plan_file.write_text(text)
+    proc = tooluse("run", DEMO, "--plan", plan_file, "--goal", ALIGN_GOAL, "--out", tmp_path / "run")
+    assert_one_line_error(proc, 2, str(plan_file) if "plan.txt:" not in needles[0] else "", *needles)
+    assert json.loads((tmp_path / "run" / "report.json").read_text())["steps"] == []
+
+
+def test_run_with_a_missing_plan_file_is_exit_2(tmp_path) -> None:
+    proc = tooluse("run", DEMO, "--plan", tmp_path / "none.plan", "--out", tmp_path / "run")
+    assert_one_line_error(proc, 2, str(tmp_path / "none.plan"), "cannot read plan")
+
+
+def test_run_with_a_plan_file_executes_it_and_replans_with_the_planner(tmp_path) -> None:
+    plan_file = tmp_path / "plan.txt"
+    plan_file.write_text("; the plan of `tooluse plan`\n" + ALIGN_PLAN)
+    proc = tooluse("run", DEMO, "--plan", plan_file, "--goal", ALIGN_GOAL, "--out", tmp_path / "run",
+                   "--fault", "drop@2")
+    assert proc.returncode == 0, proc.stderr
+    report = json.loads((tmp_path / "run" / "report.json").read_text())
+    assert report["plan"] == ALIGN_PLAN.split("\n")[:3] and report["options"]["plan_file"] == str(plan_file)
+    assert len(report["replans"]) == 1 and report["replans"][0]["plan"][0] == "(pick screw1 tray1)"
+    assert report["success"] is True

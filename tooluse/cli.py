@@ -77,6 +77,10 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("run", help="plan and execute in DART, write a report")
     p.add_argument("world", help="scene file (TOML)")
     p.add_argument("--goal", help="goal formula; default: the scene's")
+    p.add_argument("--plan", metavar="PLANFILE",
+                   help="execute this IPC plan (e.g. from `tooluse plan -o`) instead of planning; it is "
+                   "validated against the perceived state first (exit 2 if it does not apply or reach the goal); "
+                   "replans after a fault or failure use the planner")
     p.add_argument("--out", metavar="DIR", help="output folder (default runs/<timestamp>)")
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.add_argument(
@@ -314,6 +318,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         config=args.config,
         time_limit=args.time_limit,
         memory_limit=args.memory_limit,
+        plan_file=args.plan,
     )
     out = Path(args.out) if args.out else Path("runs") / time.strftime("%Y%m%d-%H%M%S")
     video = _video_request(args, out)

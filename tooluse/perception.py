@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from tooluse.atoms import Atom
 from tooluse.scene import HoleSpec, Scene, ScrewSpec, ToolSpec
 
 __all__ = [
@@ -55,8 +56,6 @@ ENTRY_MIN_DEPTH = 0.5e-3  # m: the tip must be at least this far inside the entr
 SEATED_TOL = 0.5e-3  # m: seated when depth >= seated_depth - SEATED_TOL
 ENGAGE_DIST_TOL = 1.0e-3  # m: tool tip to screw head socket
 ENGAGE_ANGLE_TOL = math.radians(2.0)  # rad: tool axis vs screw axis
-
-Atom = tuple[str, ...]
 
 
 @dataclass(frozen=True)

@@ -137,3 +137,19 @@ def test_the_task_succeeds_in_physics_mode(physics_run, scene_file) -> None:
     assert m.tool_offset_from_place_m["driver1"] <= 5e-3
     data = json.loads((out / "report.json").read_text())
     assert data["metrics"]["real_time_factor"] > 0.0
+
+
+def test_a_plan_file_runs_the_same_trajectory(demo_run, scene_file, tmp_path) -> None:
+    """The plan file is the seam: executing ``tooluse plan``'s output is the planned run."""
+    report, out = demo_run
+    plan_file = tmp_path / "demo.plan"
+    plan_file.write_text("; written by the test\n" + "\n".join(report.plan) + "\n; cost = 8\n")
+    replayed = run_scene(load_scene(scene_file), out_dir=tmp_path / "run",
+                         options=RunOptions(plan_file=plan_file))
+    assert replayed.success and replayed.plan == report.plan and not replayed.replans
+    assert replayed.options["plan_file"] == str(plan_file)
+    a, b = np.load(out / "trajectory.npz"), np.load(tmp_path / "run" / "trajectory.npz")
+    assert sorted(a.files) == sorted(b.files)
+    for key in a.files:
+        nan_ok = a[key].dtype.kind == "f"  # screw_depth is NaN while no screw is seated
+        assert np.array_equal(a[key], b[key], equal_nan=nan_ok), key

@@ -13,6 +13,12 @@ rest of the plan no longer works from what is perceived, or a motion fails
 perceived state, at most ``max_replans`` times; the report lists each replan
 (when, why, which facts differed, the new plan). Faults
 (:mod:`tooluse.execution.faults`) are injected before the actions they name.
+
+With ``RunOptions(plan_file=...)`` the first plan is read from an IPC plan file
+instead of planned: it is validated against the perceived initial state (a plan
+that does not apply or does not reach the goal is a
+:class:`~tooluse.errors.PlanFileError`, exit code 2), then executed. A replan
+(after a fault or a failed motion) is the planner's, as in a planned run.
 """
 
 from __future__ import annotations
@@ -26,7 +32,9 @@ from pathlib import Path
 import numpy as np
 
 from tooluse import planning
-from tooluse.errors import CollisionError, ExecutionError, MotionError, NoPlanFound, ToolUseError, UnknownName
+from tooluse.atoms import Atom
+from tooluse.errors import (CollisionError, ExecutionError, InputError, MotionError, NoPlanFound, PlanFileError,
+                            ToolUseError, UnknownName)
 from tooluse.execution.faults import Fault, apply_fault
 from tooluse.execution.metrics import final_metrics
 from tooluse.execution.monitor import check_rest, expected_after, fact_diff
@@ -34,6 +42,7 @@ from tooluse.execution.recorder import Recorder
 from tooluse.execution.report import RunReport, StepReport, object_poses
 from tooluse.motion import ResolvedRateParams
 from tooluse.perception import perceive
+from tooluse.planning.api import read_text
 from tooluse.scene import Scene
 from tooluse.sim import SimWorld
 from tooluse.skills import SKILLS, MotionStats, SkillContext
@@ -44,15 +53,16 @@ __all__ = ["PlannedTask", "RunOptions", "plan_scene", "run_scene", "control_para
 
 log = logging.getLogger(__name__)
 
-Atom = tuple[str, ...]
-
 
 @dataclass(frozen=True)
 class PlannedTask:
-    domain: object
-    problem: object
-    task: object
-    plan: object
+    """A plan with what it was made from: the PDDL problem of the perceived ``init_facts``,
+    its grounded task, and the planner's result (or a plan file's, validated)."""
+
+    domain: planning.Domain
+    problem: planning.Problem
+    task: planning.Task
+    plan: planning.Plan
     init_facts: frozenset[Atom]
     goal: str
     planning_time_s: float = 0.0
@@ -71,6 +81,7 @@ class RunOptions:
     config: str | None = None  # a planning.CONFIGS name; replaces search and heuristic
     time_limit: float | None = None  # seconds per planner call
     memory_limit: float | None = None  # MiB of peak memory per planner call
+    plan_file: str | Path | None = None  # an IPC plan to execute first (replans are planned)
 
 
 def control_params(scene: Scene) -> ResolvedRateParams:
@@ -93,12 +104,32 @@ class _Planner:
         source = "--goal" if goal is not None else f"{scene.file}: goal"
         self.goal = planning.parse_goal(self.goal_text, self.domain, scene.pddl_objects(), source=source)
 
-    def plan(self, facts: frozenset[Atom]) -> PlannedTask:
+    def _ground(self, facts: frozenset[Atom]) -> tuple[planning.Problem, planning.Task]:
         objects = self.scene.pddl_objects()
         problem = planning.make_problem(self.domain, self.scene.name, objects, facts, self.goal)
-        task = planning.ground(self.domain, problem)
+        return problem, planning.ground(self.domain, problem)
+
+    def plan(self, facts: frozenset[Atom]) -> PlannedTask:
+        problem, task = self._ground(facts)
         t0 = time.perf_counter()
         plan = planning.plan(task, search=self.search, heuristic=self.heuristic, **self.limits)  # type: ignore[arg-type]
+        return PlannedTask(self.domain, problem, task, plan, facts, self.goal_text, time.perf_counter() - t0)
+
+    def read(self, facts: frozenset[Atom], plan_file: str | Path) -> PlannedTask:
+        """The plan of ``plan_file``, validated from ``facts``, as operators of their task."""
+        path = str(plan_file)
+        try:
+            text = read_text(path)
+        except InputError as exc:
+            raise PlanFileError(f"{path}: cannot read plan: {getattr(exc, 'reason', exc)}") from None
+        steps = planning.read_plan(text, path)
+        problem, task = self._ground(facts)
+        t0 = time.perf_counter()
+        result = planning.validate_plan(task, steps)
+        if not result.valid:
+            raise PlanFileError(f"{path}: {result.reason} (from the perceived state of {self.scene.file})")
+        actions = planning.operators_of(task, steps)
+        plan = planning.Plan(actions, sum(op.cost for op in actions), planning.SearchStats(), "plan file")
         return PlannedTask(self.domain, problem, task, plan, facts, self.goal_text, time.perf_counter() - t0)
 
 
@@ -189,7 +220,10 @@ class _Execution:
 
     def run(self) -> None:
         report = self.report
-        planned = self.planner.plan(self.perceive())
+        if self.options.plan_file is not None:
+            planned = self.planner.read(self.perceive(), self.options.plan_file)
+        else:
+            planned = self.planner.plan(self.perceive())
         task, ops, i = planned.task, list(planned.plan.actions), 0
         report.plan = [op.name for op in ops]
         report.initial_facts = sorted(planning.format_atom(a) for a in planned.init_facts)
@@ -212,7 +246,7 @@ class _Execution:
                 report.success = True
                 return
             op = ops[i]
-            skill = SKILLS.get(op.schema)
+            skill: Callable[..., None] | None = SKILLS.get(op.schema)
             if skill is None:
                 raise UnknownName("skill for action", op.schema, SKILLS, where=str(self.scene.domain))
             if self.progress is not None:
@@ -270,7 +304,8 @@ def run_scene(
     report = RunReport(scene=str(scene.file), goal=goal if goal is not None else scene.goal)
     report.options = {"max_replans": options.max_replans, "physics": options.physics,
                       "search": options.search, "heuristic": options.heuristic, "config": options.config,
-                      "time_limit": options.time_limit, "memory_limit": options.memory_limit}
+                      "time_limit": options.time_limit, "memory_limit": options.memory_limit,
+                      "plan_file": None if options.plan_file is None else str(options.plan_file)}
     run: _Execution | None = None
     wall0 = time.perf_counter()
     try:

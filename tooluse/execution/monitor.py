@@ -1,8 +1,10 @@
 """Execution monitoring on perceived facts: does the rest of the plan still work?
 
 Everything here works on sets of ground atoms, so it checks a plan against
-what perception saw, not against the planner's internal state. Static facts
-(``fits``) are part of what perception reports, so they are checked too.
+what perception saw, not against the planner's internal state. The replay is
+the planner's own (:func:`tooluse.planning.replay.replay`: conditional effects
+and derived predicates included), so monitoring and plan validation agree on
+what every action does.
 """
 
 from __future__ import annotations
@@ -10,11 +12,11 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from tooluse.planning import format_atom
+from tooluse.atoms import Atom, format_atom
+from tooluse.planning import Operator, Task
+from tooluse.planning.replay import atom_deriver, replay, successor_atoms
 
 __all__ = ["Check", "check_rest", "expected_after", "fact_diff", "goal_holds"]
-
-Atom = tuple[str, ...]
 
 
 @dataclass(frozen=True)
@@ -26,31 +28,24 @@ class Check:
     reason: str = ""
 
 
-def applicable(op, facts: frozenset[Atom]) -> list[str]:  # type: ignore[no-untyped-def]
-    """The preconditions of ``op`` that ``facts`` violate (empty when it applies)."""
-    bad = [format_atom(a) for a in sorted(op.preconditions) if a not in facts]
-    bad += ["(not " + format_atom(a) + ")" for a in sorted(op.negative_preconditions) if a in facts]
-    return bad
-
-
-def expected_after(op, facts: frozenset[Atom]) -> frozenset[Atom]:  # type: ignore[no-untyped-def]
+def expected_after(op: Operator, facts: frozenset[Atom]) -> frozenset[Atom]:
     """The facts an action should leave, applied to the facts it started from."""
-    return frozenset((facts - op.del_effects) | op.add_effects)
+    return successor_atoms(op, facts)
 
 
-def goal_holds(task, facts: Iterable[Atom]) -> bool:  # type: ignore[no-untyped-def]
+def goal_holds(task: Task, facts: Iterable[Atom]) -> bool:
     facts = frozenset(facts)
     return task.goal <= facts and not (task.negative_goal & facts)
 
 
-def check_rest(task, ops: Sequence, facts: frozenset[Atom]) -> Check:  # type: ignore[no-untyped-def]
+def check_rest(task: Task, ops: Sequence[Operator], facts: frozenset[Atom]) -> Check:
     """Replay ``ops`` from ``facts``: each must apply, and the goal must hold at the end."""
-    state = facts
-    for i, op in enumerate(ops):
-        bad = applicable(op, state)
-        if bad:
-            return Check(False, i, f"{op.name} would fail: {' '.join(bad)} not perceived as needed")
-        state = expected_after(op, state)
+    result = replay(ops, facts, derive=atom_deriver(task))
+    if result.failed_step is not None:
+        op = ops[result.failed_step]
+        return Check(False, result.failed_step,
+                     f"{op.name} would fail: {' '.join(result.unmet)} not perceived as needed")
+    state = result.atoms
     if not goal_holds(task, state):
         missing = sorted(format_atom(a) for a in task.goal - state)
         extra = sorted(format_atom(a) for a in task.negative_goal & state)

@@ -22,6 +22,14 @@ from .plan_io import read_plan, write_plan
 from .search import SEARCHES, SearchStats
 from .task import Operator, State, Task
 
+TYPE_CHECKING = False
+if TYPE_CHECKING:  # the lazily imported names below, for type checkers
+    from .goals import parse_goal
+    from .problem_builder import make_problem
+    from .problem_writer import write_problem
+    from .replay import operators_of
+    from .validate import ValidationResult, validate_plan
+
 __all__ = [
     "Atom", "format_atom", "Domain", "Problem", "Formula",
     "parse_domain", "parse_problem", "parse_goal", "make_problem", "write_problem",
@@ -29,6 +37,7 @@ __all__ = [
     "ground", "Task", "Operator", "State",
     "SEARCHES", "HEURISTICS", "CONFIGS", "Config", "plan", "Plan", "SearchStats",
     "write_plan", "read_plan", "validate_plan", "ValidationResult", "solve_files",
+    "operators_of",
     "UnknownPDDLName", "PDDLFileError", "ProblemDefinitionError",
 ]
 
@@ -36,7 +45,7 @@ __all__ = [
 _LAZY = {
     "parse_goal": ".goals", "make_problem": ".problem_builder",
     "write_problem": ".problem_writer", "validate_plan": ".validate",
-    "ValidationResult": ".validate",
+    "ValidationResult": ".validate", "operators_of": ".replay",
 }
 
 

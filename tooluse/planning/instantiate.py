@@ -17,7 +17,7 @@ from .pddl.ast import (EQUALITY, Action, And, Atom, AtomFormula, Exists, Forall,
                        Not, Or, Problem, When)
 
 __all__ = ["Literals", "flatten", "substitute", "holds", "unsatisfied", "ground_effects",
-           "action_cost", "apply_to_atoms", "ground_text"]
+           "action_cost", "ground_text"]
 
 
 @frozen
@@ -169,8 +169,3 @@ def action_cost(action: Action, binding: Mapping[str, str], problem: Problem) ->
 
     walk(action.effect)
     return int(total) if total == int(total) else total
-
-
-def apply_to_atoms(atoms: Iterable[Atom], adds: set[Atom], dels: set[Atom]) -> frozenset[Atom]:
-    """The atom set after deleting ``dels`` and adding ``adds``."""
-    return frozenset((set(atoms) - dels) | adds)

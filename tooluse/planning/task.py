@@ -86,6 +86,26 @@ class Operator:
     def __str__(self) -> str:
         return self.name
 
+    # -- on atom sets (see :mod:`.replay`) -----------------------------------------------
+    def unmet(self, atoms: frozenset[Atom]) -> list[str]:
+        """The fluent preconditions false in ``atoms``, as PDDL text (empty when it applies)."""
+        bad = [format_atom(a) for a in sorted(self.preconditions) if a not in atoms]
+        bad += [f"(not {format_atom(a)})" for a in sorted(self.negative_preconditions)
+                if a in atoms]
+        return bad
+
+    def effects(self, atoms: frozenset[Atom]) -> tuple[frozenset[Atom], frozenset[Atom]]:
+        """``(adds, deletes)`` in ``atoms``: the ``when`` effects whose conditions hold there
+        included; an atom both added and deleted is added (as :meth:`Task.apply` does)."""
+        if not self.conditional_effects:
+            return self.add_effects, self.del_effects - self.add_effects
+        adds, dels = set(self.add_effects), set(self.del_effects)
+        for cond, neg, add, delete in self.conditional_effects:
+            if cond <= atoms and not neg & atoms:
+                adds |= add
+                dels |= delete
+        return frozenset(adds), frozenset(dels - adds)
+
 
 @frozen(eq=False)
 class Task:

@@ -19,13 +19,14 @@ from typing import Any, NamedTuple
 import networkx as nx
 import numpy as np
 
+from tooluse.atoms import Atom, format_atom
 from tooluse.errors import InputError, format_choices
+from tooluse.planning.replay import successor_atoms
 
 __all__ = ["GRAPH_SUFFIXES", "Link", "causal_links", "plan_graph", "report_graph", "run_graph",
            "scene_task_builder", "draw_plan_graph", "check_graph_path"]
 
 GRAPH_SUFFIXES = (".svg", ".png")
-Atom = tuple[str, ...]
 
 
 class Link(NamedTuple):
@@ -45,10 +46,6 @@ def check_graph_path(path: str | Path) -> Path:
     return p
 
 
-def _fmt(atom: Atom) -> str:
-    return "(" + " ".join(atom) + ")"
-
-
 def causal_links(init: Iterable[Atom], actions: Sequence[Any], goal: Iterable[Atom] = ()) -> list[Link]:
     """Causal links of a totally ordered plan; ``actions`` are Operators (preconditions,
     negative_preconditions, add_effects, del_effects)."""
@@ -58,10 +55,10 @@ def causal_links(init: Iterable[Atom], actions: Sequence[Any], goal: Iterable[At
     for i, op in enumerate(actions, start=1):
         for p in sorted(op.preconditions):
             if p in producer:
-                links.append(Link(producer[p], i, _fmt(p)))
+                links.append(Link(producer[p], i, format_atom(p)))
         for p in sorted(getattr(op, "negative_preconditions", ())):
             if p in deleter and p not in producer:
-                links.append(Link(deleter[p], i, f"(not {_fmt(p)})", True))
+                links.append(Link(deleter[p], i, f"(not {format_atom(p)})", True))
         for d in op.del_effects:
             if d not in op.add_effects and d in producer:
                 del producer[d]
@@ -70,7 +67,7 @@ def causal_links(init: Iterable[Atom], actions: Sequence[Any], goal: Iterable[At
             producer[a] = i
             deleter.pop(a, None)
     n = len(actions) + 1
-    links += [Link(producer[g], n, _fmt(g)) for g in sorted(goal) if g in producer]
+    links += [Link(producer[g], n, format_atom(g)) for g in sorted(goal) if g in producer]
     return links
 
 
@@ -94,11 +91,10 @@ def _add_row(G: nx.DiGraph, row: int, start_label: str, actions: Sequence[Any],
 
 
 def _state_after(init: frozenset[Atom], actions: Sequence[Any]) -> frozenset[Atom]:
-    state = set(init)
+    state = init
     for op in actions:
-        state -= set(op.del_effects)
-        state |= set(op.add_effects)
-    return frozenset(state)
+        state = successor_atoms(op, state)
+    return state
 
 
 def _atom(text: str) -> Atom:
@@ -136,7 +132,7 @@ def plan_graph(task: Any, actions: Sequence[Any], replans: Sequence[Mapping[str,
         row_task = task_for(state | task.static_atoms) if task_for is not None else task
         by_name = {op.name: op for op in row_task.operators}
         new = [_operator(by_name, name, r) for name in replan.get("plan") or []]
-        notes = [f"- {_fmt(a)}" for a in missing] + [f"+ {_fmt(a)}" for a in unexpected]
+        notes = [f"- {format_atom(a)}" for a in missing] + [f"+ {format_atom(a)}" for a in unexpected]
         notes += [str(f) for f in replan.get("facts_differed") or []]
         label = f"replan {r}\nafter step {done}" + "".join(f"\n{n}" for n in notes[:4])
         new_ids = _add_row(G, r, label, new, frozenset(row_task.atoms(row_task.init)) if task_for else state, goal)

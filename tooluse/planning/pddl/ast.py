@@ -12,21 +12,17 @@ from ..values import field, frozen
 from functools import cached_property
 from typing import Union
 
+from tooluse.atoms import Atom, format_atom
+
 __all__ = [
     "Atom", "format_atom", "Loc", "NOWHERE", "TypedName", "Predicate", "AtomFormula", "Not",
     "And", "Or", "Exists", "Forall", "When", "Increase", "Axiom", "Formula", "TRUE", "Action",
     "Domain", "Problem", "ROOT_TYPE", "EQUALITY", "TOTAL_COST",
 ]
 
-Atom = tuple[str, ...]
 ROOT_TYPE = "object"
 EQUALITY = "="
 TOTAL_COST = "total-cost"
-
-
-def format_atom(atom: Atom) -> str:
-    """``("holding", "screw1")`` -> ``"(holding screw1)"``; ``("handempty",)`` -> ``"(handempty)"``."""
-    return "(" + " ".join(atom) + ")"
 
 
 @frozen
