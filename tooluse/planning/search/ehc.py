@@ -12,12 +12,12 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from ..heuristics.base import notifier, preferred_evaluator
 from ..lazylog import get_logger
 from ..values import replace
 from collections.abc import Callable
 from typing import Any
 
-from .gbfs import evaluator
 from .lazy import lazy_greedy_search
 from .space import Counters, SearchOptions, SearchProblem, SearchResult, SearchStats, extract_path
 
@@ -30,8 +30,8 @@ def enforced_hill_climbing(problem: SearchProblem, heuristic: Callable[[Any], fl
                            options: SearchOptions = SearchOptions()) -> SearchResult:
     """EHC with helpful actions; falls back to lazy GBFS if it gets stuck."""
     counters = Counters("ehc", options)
-    evaluate, use_pref = evaluator(heuristic, True)
-    notify = getattr(heuristic, "notify", None)
+    evaluate, use_pref = preferred_evaluator(heuristic, True)
+    notify = notifier(heuristic)
     state = problem.initial_state
     plan: list[Any] = []
     if problem.is_goal(state):

@@ -9,35 +9,24 @@ boosted second queue.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Collection
+from collections.abc import Callable
 from typing import Any
 
+from ..heuristics.base import preferred_evaluator
 from ..lazylog import get_logger
 from .open_lists import AlternatingOpenList
 from .space import Counters, SearchOptions, SearchProblem, SearchResult, extract_path
 
-__all__ = ["greedy_best_first_search", "evaluator"]
+__all__ = ["greedy_best_first_search"]
 
 _log = get_logger(__name__)
-_NONE: frozenset[Any] = frozenset()
-
-
-def evaluator(heuristic: Callable[[Any], float] | None, use_preferred: bool
-              ) -> tuple[Callable[[Any], tuple[float, Collection[Any]]], bool]:
-    """``(evaluate, uses_preferred)``: ``evaluate(state) -> (h, preferred operators)``."""
-    if heuristic is None:
-        return (lambda _s: (0, _NONE)), False
-    evaluate = getattr(heuristic, "evaluate", None)
-    if use_preferred and callable(evaluate):
-        return evaluate, True
-    return (lambda s: (heuristic(s), _NONE)), False
 
 
 def greedy_best_first_search(problem: SearchProblem, heuristic: Callable[[Any], float] | None,
                              options: SearchOptions = SearchOptions()) -> SearchResult:
     """Eager GBFS; not optimal, usually fast."""
     counters = Counters("gbfs", options)
-    evaluate, use_pref = evaluator(heuristic, options.preferred)
+    evaluate, use_pref = preferred_evaluator(heuristic, options.preferred)
     init = problem.initial_state
     parents: dict[Any, tuple[Any, Any] | None] = {init: None}
     if problem.is_goal(init):

@@ -2,12 +2,12 @@
 
 A successor is queued with its parent's h and evaluated only when popped, so a
 state's children are never all evaluated; preferred operators of the parent go
-into a boosted second queue. A heuristic offering ``evaluate_all(state) ->
-(values, preferred)`` gets one queue (and one preferred queue) per value, as in
-LAMA; if it has ``preferred_kinds = k > 1``, ``preferred`` is a tuple of ``k`` sets
-and each kind gets its own preferred queues (all boosted). A heuristic offering
-``notify(parent, state)`` is told each new transition before the state is
-evaluated (path-dependent heuristics such as the landmark count).
+into a boosted second queue. A :class:`~..heuristics.base.MultiHeuristic`
+(``evaluate_all(state) -> (values, preferred)``) gets one queue (and one preferred
+queue) per value, as in LAMA; with ``preferred_kinds = k > 1``, ``preferred`` is a
+tuple of ``k`` sets and each kind gets its own preferred queues (all boosted). A
+:class:`~..heuristics.base.PathDependentHeuristic` is told each new transition
+(``notify(parent, state)``) before the state is evaluated.
 """
 
 from __future__ import annotations
@@ -16,8 +16,8 @@ import math
 from collections.abc import Callable
 from typing import Any
 
+from ..heuristics.base import MultiHeuristic, multi_valued, notifier, preferred_evaluator
 from ..lazylog import get_logger
-from .gbfs import evaluator
 from .open_lists import AlternatingOpenList, TieredOpenList
 from .space import Counters, SearchOptions, SearchProblem, SearchResult, extract_path
 
@@ -29,11 +29,12 @@ _log = get_logger(__name__)
 def lazy_greedy_search(problem: SearchProblem, heuristic: Callable[[Any], float] | None,
                        options: SearchOptions = SearchOptions()) -> SearchResult:
     """Lazy GBFS; not optimal, few evaluations."""
-    if heuristic is not None and callable(getattr(heuristic, "evaluate_all", None)):
-        return _lazy_tiered(problem, heuristic, options)
+    multi = multi_valued(heuristic)
+    if multi is not None:
+        return _lazy_tiered(problem, multi, options)
     counters = Counters("lazy-gbfs", options)
-    evaluate, use_pref = evaluator(heuristic, options.preferred)
-    notify = getattr(heuristic, "notify", None)
+    evaluate, use_pref = preferred_evaluator(heuristic, options.preferred)
+    notify = notifier(heuristic)
     init = problem.initial_state
     parents: dict[Any, tuple[Any, Any] | None] = {init: None}
     open_list = AlternatingOpenList(use_pref)
@@ -69,13 +70,14 @@ def lazy_greedy_search(problem: SearchProblem, heuristic: Callable[[Any], float]
     return counters.result(None)
 
 
-def _lazy_tiered(problem: SearchProblem, heuristic: Any, options: SearchOptions) -> SearchResult:
+def _lazy_tiered(problem: SearchProblem, heuristic: MultiHeuristic,
+                 options: SearchOptions) -> SearchResult:
     counters = Counters("lazy-gbfs", options)
     evaluate_all = heuristic.evaluate_all
-    notify = getattr(heuristic, "notify", None)
+    notify = notifier(heuristic)
     use_pref = options.preferred
     # a heuristic with ``preferred_kinds = k > 1`` gives a tuple of k preferred sets
-    kinds = getattr(heuristic, "preferred_kinds", 1)
+    kinds = heuristic.preferred_kinds
     init = problem.initial_state
     parents: dict[Any, tuple[Any, Any] | None] = {init: None}
     hs0, pref0 = evaluate_all(init)
