@@ -15,7 +15,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "tooluse"
 FORBIDDEN = {
     "tooluse.errors": ["numpy", "dartpy", "scipy", "tooluse.planning", "tooluse.sim"],
     "tooluse.atoms": ["numpy", "dartpy", "scipy", "tooluse.planning", "tooluse.sim", "tooluse.errors"],
-    "tooluse.machine": ["numpy", "dartpy", "scipy", "tooluse.planning", "tooluse.sim"],
+    "tooluse.machine_info": ["numpy", "dartpy", "scipy", "tooluse.planning", "tooluse.sim"],
     "tooluse.planning": ["numpy", "scipy", "dartpy", "networkx", "tooluse.sim", "tooluse.motion"],
     "tooluse.geometry": ["dartpy", "tooluse.sim", "tooluse.motion", "tooluse.planning", "matplotlib"],
     "tooluse.motion": ["dartpy", "tooluse.sim", "tooluse.planning", "tooluse.skills", "matplotlib"],

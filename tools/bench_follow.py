@@ -19,7 +19,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from tests.motion.toy_arm import Q_READY, ToyArm  # noqa: E402
 from tooluse.geometry import rotation_about_axis  # noqa: E402
 from tooluse.motion import LinePath, ResolvedRateParams, ScrewPath, follow_path  # noqa: E402
-from tooluse import machine  # noqa: E402
+from tooluse import machine_info  # noqa: E402
 
 
 class Recorder:
@@ -75,7 +75,7 @@ def bench(path, params: ResolvedRateParams, label: str, repeats: int = 20) -> No
 
 
 def main() -> None:
-    print(machine.summary())
+    print(machine_info.summary())
     params = ResolvedRateParams()
     arm = ToyArm()
     T0 = arm.forward(Q_READY)

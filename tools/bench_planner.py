@@ -46,7 +46,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from tooluse import machine  # noqa: E402
+from tooluse import machine_info  # noqa: E402
 from tooluse.planning import (CONFIGS, ground, parse_domain, parse_problem,  # noqa: E402
                               read_plan, validate_plan)
 from tooluse.planning.api import read_text  # noqa: E402
@@ -304,7 +304,7 @@ def main(argv: list[str] | None = None) -> int:
     work = Path(tempfile.mkdtemp(prefix="bench-planner-"))
     try:
         if args.scaling:
-            print(machine.summary())
+            print(machine_info.summary())
             print(scaling([int(x) for x in args.scaling.split(",")], ours, peers,
                           args.time_limit, work))
             return 0
@@ -331,7 +331,7 @@ def main(argv: list[str] | None = None) -> int:
                       f"cpu {r.cpu:7.3f} wall {r.wall:7.3f} cost {_fmt(r.cost, 0):>5} "
                       f"exp {r.expanded if r.expanded is not None else '-'} {r.note}", flush=True)
         print()
-        print(machine.summary())
+        print(machine_info.summary())
         print(summarize(runs, ours + peers, ours, len(tasks)))
         if len(seeds) > 1:
             print(f"determinism over PYTHONHASHSEED={args.hash_seeds}: "

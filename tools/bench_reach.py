@@ -75,7 +75,7 @@ from tooluse.motion.line_deviation import line_deviation  # noqa: E402
 from tooluse.motion.redundancy import RedundancyParams, plan_path  # noqa: E402
 from tooluse.scene.packages import find_package_dir  # noqa: E402
 from tooluse.sim.robot import DartArm, load_arm  # noqa: E402
-from tooluse import machine  # noqa: E402
+from tooluse import machine_info  # noqa: E402
 
 POS_TOL, ROT_TOL = 1e-3, 0.01
 #: Staying on the line: the skills' dry-run tolerances (tooluse.skills.motions.dry_run_line).
@@ -510,11 +510,11 @@ def main(argv: list[str] | None = None) -> int:
                     spec.name, spec.start_deg = f"{spec.name}, mid-range start", None
     rows = [r for spec in arms
             for r in bench_arm(spec, a.n, a.seed, set(a.only) if a.only else None, a.dense_ceiling)]
-    info = machine.describe()
+    info = machine_info.describe()
     if a.json:
         print(json.dumps([{**r, "machine": info} for r in rows], indent=1))
         return 0
-    print(machine.summary(info))
+    print(machine_info.summary(info))
     print()
     print("| arm | solver | success % | reached % | left the line | line dev. median / max mm "
           "| max rad | median ms | p95 ms | median iterations |")

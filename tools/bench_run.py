@@ -58,7 +58,7 @@ from tooluse.execution.recorder import Recorder  # noqa: E402
 from tooluse.perception import perceive  # noqa: E402
 from tooluse.scene import load_scene  # noqa: E402
 from tooluse.sim import SimWorld  # noqa: E402
-from tooluse import machine  # noqa: E402
+from tooluse import machine_info  # noqa: E402
 from tooluse.skills import SKILLS, SkillContext  # noqa: E402
 
 SCENES = [ROOT / "worlds/screwdriver.toml", ROOT / "worlds/screwdriver_panda.toml"]
@@ -243,11 +243,11 @@ def main(argv: list[str] | None = None) -> int:
     if a.repeat < 1:
         ap.error(f"--repeat: expected a positive number of runs, got {a.repeat}")
     rows = [bench(f, mode == "physics", a.repeat, not a.no_cli) for f in a.scene for mode in a.modes]
-    info = machine.describe()
+    info = machine_info.describe()
     if a.json:
         print(json.dumps([{**r, "machine": info} for r in rows], indent=1))
         return 0
-    print(machine.summary(info))
+    print(machine_info.summary(info))
     print()
     print("| scene | mode | success | sim s | wall s | CPU s | real-time factor (wall / CPU) | steps "
           "| median step µs | p95 step µs | `tooluse run` factor (report / process CPU) "

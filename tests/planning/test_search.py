@@ -116,7 +116,7 @@ def test_unknown_search_and_heuristic_list_choices(gripper2):
 
 
 def test_goal_already_true_gives_empty_plan(gripper2):
-    from tooluse.planning.values import replace
+    from tooluse.planning.frozen_dataclass import replace
     goal_state = gripper2.state_from_atoms(
         [("at-robby", "roomb"), ("at", "ball1", "roomb"), ("at", "ball2", "roomb"),
          ("free", "left"), ("free", "right")])

@@ -162,7 +162,8 @@ def _refresh_grasp(ctx: SkillContext) -> None:
 class _Execution:
     """One run's mutable state: the world, the current plan, the report."""
 
-    def __init__(self, scene: Scene, goal: str | None, options: RunOptions, report: RunReport, progress) -> None:  # type: ignore[no-untyped-def]
+    def __init__(self, scene: Scene, goal: str | None, options: RunOptions, report: RunReport,
+                 progress: Callable[[int, int, str, float], None] | None) -> None:
         self.scene, self.options, self.report, self.progress = scene, options, report, progress
         self.world = SimWorld(scene, physics=True) if options.physics else SimWorld(scene)
         self.planner = _Planner(

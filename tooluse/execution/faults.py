@@ -20,11 +20,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from tooluse.errors import InputError, format_choices
 from tooluse.scene import Scene
+
+if TYPE_CHECKING:  # the simulator is imported only when a fault is applied
+    from tooluse.sim import SimWorld
 
 __all__ = ["Fault", "FAULT_KINDS", "parse_fault", "apply_fault", "RANDOM_OFFSET_M"]
 
@@ -64,7 +68,7 @@ def _vector(spec: str, text: str) -> tuple[float, float, float]:
         raise FaultSpecError(spec, f"expected DX,DY,DZ in metres, got '{text}'") from None
     if len(values) != 3 or not all(math.isfinite(v) for v in values):
         raise FaultSpecError(spec, f"expected three finite numbers DX,DY,DZ, got '{text}'")
-    return values  # type: ignore[return-value]
+    return values[0], values[1], values[2]
 
 
 def parse_fault(spec: str, scene: Scene) -> Fault:
@@ -112,7 +116,13 @@ def random_offset(rng: np.random.Generator) -> tuple[float, float, float]:
     return (r * math.cos(a), r * math.sin(a), 0.0)
 
 
-def apply_fault(world, fault: Fault, rng: np.random.Generator) -> tuple[Fault, str]:  # type: ignore[no-untyped-def]
+def _target(fault: Fault) -> str:
+    if fault.target is None:  # parse_fault gives every kind but drop and slip its target
+        raise FaultSpecError(fault.spec, f"fault '{fault.kind}' needs a target")
+    return fault.target
+
+
+def apply_fault(world: SimWorld, fault: Fault, rng: np.random.Generator) -> tuple[Fault, str]:
     """Change the world; return the fault as applied (random offsets drawn) and what happened."""
     from tooluse.sim import faults as sim_faults
 
@@ -121,11 +131,11 @@ def apply_fault(world, fault: Fault, rng: np.random.Generator) -> tuple[Fault, s
         fault = Fault(fault.kind, fault.at, fault.target, offset, spec=fault.spec)
         if world.held == fault.target or fault.target in world.seated_in:
             return fault, f"{fault.target} is held or screwed in: not displaced"
-        return fault, sim_faults.displace_object(world, fault.target, np.array(offset))
+        return fault, sim_faults.displace_object(world, _target(fault), np.array(offset))
     if fault.kind == "drop":
         return fault, sim_faults.drop_held(world)
     if fault.kind == "move-block":
-        return fault, sim_faults.move_block(world, fault.target, np.array(fault.offset))
+        return fault, sim_faults.move_block(world, _target(fault), np.array(fault.offset))
     if fault.kind == "slip":
         return fault, sim_faults.slip_grasp(world, fault.distance)
-    return fault, sim_faults.block_place(world, fault.target)
+    return fault, sim_faults.block_place(world, _target(fault))

@@ -14,16 +14,22 @@ from __future__ import annotations
 
 import math
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from tooluse.perception import screw_alignment
+
+if TYPE_CHECKING:
+    from tooluse.execution.report import Metrics
+    from tooluse.sim import SimWorld
 
 __all__ = ["final_metrics", "LIMIT_SLACK"]
 
 LIMIT_SLACK = 1e-6  # rad
 
 
-def final_metrics(metrics, world, arrays) -> None:  # type: ignore[no-untyped-def]
+def final_metrics(metrics: Metrics, world: SimWorld, arrays: dict[str, np.ndarray] | None) -> None:
     scene = world.scene
     snap = world.snapshot()
     for s in scene.screws:

@@ -18,10 +18,14 @@ in :meth:`Recorder.arrays`.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from tooluse.execution.atomic import write_atomically
+
+if TYPE_CHECKING:
+    from tooluse.sim import SimWorld
 
 __all__ = ["Recorder", "quaternions_wxyz"]
 
@@ -41,7 +45,7 @@ def quaternions_wxyz(R: np.ndarray) -> np.ndarray:
 class Recorder:
     """Appends one row per control step; converts to arrays only when asked."""
 
-    def __init__(self, world) -> None:  # type: ignore[no-untyped-def]
+    def __init__(self, world: SimWorld) -> None:
         self.world = world
         scene = world.scene
         self.object_names = [s.name for s in scene.screws] + [t.name for t in scene.tools]
@@ -50,7 +54,7 @@ class Recorder:
         self.action_index = -1
         #: One tuple per step: (time, action index, q, T_world_tcp, object poses, screw depths).
         #: A row is appended in one operation, so an interrupt never leaves half a row.
-        self._rows: list[tuple] = []  # type: ignore[type-arg]
+        self._rows: list[tuple[Any, ...]] = []
         self._nan = (np.nan,) * len(self.screw_names)
         self.record()
 
@@ -110,5 +114,5 @@ class Recorder:
 
     def save(self, path: str | Path, arrays: dict[str, np.ndarray] | None = None) -> None:
         """Write ``trajectory.npz`` atomically (temporary file, then rename)."""
-        data = arrays if arrays is not None else self.arrays()
+        data: dict[str, Any] = arrays if arrays is not None else self.arrays()
         write_atomically(path, lambda f: np.savez_compressed(f, **data))

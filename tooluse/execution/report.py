@@ -9,7 +9,7 @@ motion, ``facts_missing`` / ``facts_unexpected`` against the action's expected e
 ``replans`` (each: ``at_step``, ``sim_time_s``, ``reason``, ``facts_missing``,
 ``facts_unexpected``, ``plan``), ``faults`` (as applied, with their ``effect``),
 ``seed``, ``options``, ``error``, ``error_type``, ``exit_code``, timings, ``versions``
-and ``machine`` (``cpu``, ``cpus``, ``system``: :mod:`tooluse.machine`).
+and ``machine`` (``cpu``, ``cpus``, ``system``: :mod:`tooluse.machine_info`).
 """
 
 from __future__ import annotations
@@ -18,11 +18,15 @@ import json
 import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from tooluse.execution.atomic import write_atomically
 from tooluse.geometry import quaternion_wxyz_from_matrix
-from tooluse.machine import machine, package_versions
+from tooluse.machine_info import machine, package_versions
+
+if TYPE_CHECKING:
+    from tooluse.sim import SimWorld
+    from tooluse.skills import MotionStats
 
 __all__ = ["StepReport", "Metrics", "RunReport", "object_poses", "versions"]
 
@@ -42,7 +46,7 @@ class StepReport:
     facts_missing: list[str] = field(default_factory=list)
     facts_unexpected: list[str] = field(default_factory=list)
 
-    def fill(self, outcome, sim_time_s: float, wall_time_s: float) -> None:  # type: ignore[no-untyped-def]
+    def fill(self, outcome: MotionStats, sim_time_s: float, wall_time_s: float) -> None:
         """Copy a skill's MotionStats and the step's timings."""
         self.sim_time_s, self.wall_time_s = sim_time_s, wall_time_s
         self.position_error_m = outcome.position_error_m
@@ -115,7 +119,7 @@ def _clean(value: Any) -> Any:
     return value
 
 
-def object_poses(world) -> dict[str, dict[str, list[float]]]:  # type: ignore[no-untyped-def]
+def object_poses(world: SimWorld) -> dict[str, dict[str, list[float]]]:
     names = [s.name for s in world.scene.screws] + [t.name for t in world.scene.tools]
     names += [b.name for b in world.scene.blocks]
     out = {}

@@ -80,10 +80,10 @@ def _plain_json(value: object) -> str:
         if text.isascii() and text.isprintable() and '"' not in text and "\\" not in text:
             return '"' + text + '"'
     elif kind is int:
-        return int.__repr__(value)  # type: ignore[arg-type]
+        return int.__repr__(value)
     elif kind is float:
         if value == value and value not in (float("inf"), float("-inf")):
-            return float.__repr__(value)  # type: ignore[arg-type]
+            return float.__repr__(value)
     elif kind is list or kind is tuple:
         return "[" + ", ".join([_plain_json(v) for v in value]) + "]"  # type: ignore[attr-defined]
     elif kind is dict and all(type(k) is str for k in value):  # type: ignore[attr-defined]

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping
-from .lazylog import get_logger
-from .values import field, frozen, replace
+from .lazy_logger import get_logger
+from .frozen_dataclass import field, frozen, replace
 
 from tooluse.errors import InputError, LimitReached, NoPlanFound, UnknownName
 
@@ -156,7 +156,7 @@ def plan(task: Task, search: str = "gbfs", heuristic: str = "hff",
                             memory_limit=memory_limit, progress=progress,
                             progress_every=progress_every)
     if symmetry or stubborn:
-        from .reduced import ReducedProblem
+        from .pruned_space import ReducedProblem
         from .stubborn import stubborn_sets
         from .symmetry import find_symmetries
         reduced = ReducedProblem(task, stubborn_sets(task) if stubborn else None,

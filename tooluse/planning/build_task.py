@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping
-from .lazylog import get_logger
-from .values import frozen
+from .lazy_logger import get_logger
+from .frozen_dataclass import frozen
 
 from tooluse.errors import InputError, PDDLSemanticError
 

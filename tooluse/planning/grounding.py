@@ -22,7 +22,7 @@ from collections.abc import Iterable, Iterator, Mapping
 
 from tooluse.errors import LimitReached
 
-from .lazylog import get_logger
+from .lazy_logger import get_logger
 from .instantiate import Literals, substitute
 from .normalize import Conj, EffectEntry, conj_literals, dnf, effect_entries
 from .pddl.ast import (EQUALITY, Atom, AtomFormula, Domain, Formula, Increase, Problem,

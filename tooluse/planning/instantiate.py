@@ -9,7 +9,7 @@ from __future__ import annotations
 import itertools
 import re
 from collections.abc import Iterable, Mapping, Sequence
-from .values import frozen
+from .frozen_dataclass import frozen
 
 from tooluse.errors import PDDLSemanticError
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Mapping, Sequence
-from .values import frozen
+from .frozen_dataclass import frozen
 
 from tooluse.errors import InputError, LimitReached
 

@@ -22,7 +22,7 @@ from tooluse.errors import PlanFileError
 
 from .pddl.ast import Atom, format_atom
 from .task import Operator, Task
-from .values import frozen
+from .frozen_dataclass import frozen
 
 __all__ = ["GroundAction", "Replay", "replay", "successor_atoms", "atom_deriver",
            "operators_of", "AtomSet"]
@@ -132,10 +132,10 @@ def operators_of(task: Task, steps: Iterable[tuple[str, tuple[str, ...]]]) -> tu
     out: list[Operator] = []
     for i, (name, args) in enumerate(steps):
         key = (name.lower(), tuple(a.lower() for a in args))
-        op = next((o for o in by_name.get(key, ()) if not o.unmet(atoms)), None)
-        if op is None:
+        found = next((o for o in by_name.get(key, ()) if not o.unmet(atoms)), None)
+        if found is None:
             raise PlanFileError(f"step {i} {format_atom(key[:1] + key[1])}: no action of the "
                                 f"grounded task '{task.name}' applies")
-        out.append(op)
-        atoms = derive(successor_atoms(op, atoms))
+        out.append(found)
+        atoms = derive(successor_atoms(found, atoms))
     return tuple(out)

@@ -31,7 +31,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from .lazylog import get_logger
+from .lazy_logger import get_logger
 from .task import Operator, State, Task, bits
 
 __all__ = ["StubbornSets", "stubborn_sets"]

@@ -15,7 +15,7 @@ search").
 the members are sorted by their signature in the state (the facts they occur in,
 with every interchangeable object written as its class) and renamed to the class's
 members in order. The result is a real group element applied to the state, so a
-search over canonical states (:class:`~.reduced.ReducedProblem`) finds plans of
+search over canonical states (:class:`~.pruned_space.ReducedProblem`) finds plans of
 optimal cost; equivalent states may keep distinct canonical forms (signatures that
 tie), which costs pruning only. :meth:`ObjectSymmetries.lift` turns a path found
 over canonical states back into a plan from the real initial state.
@@ -30,7 +30,7 @@ from collections.abc import Iterable, Sequence
 from typing import Any
 
 from .grounding import GOAL_PREDICATE
-from .lazylog import get_logger
+from .lazy_logger import get_logger
 from .pddl.ast import Atom
 from .task import Operator, State, Task, bits
 

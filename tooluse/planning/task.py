@@ -9,8 +9,8 @@ Static facts (never changed by any action) are not part of states; they are in
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
-from .lazylog import get_logger
-from .values import field, frozen
+from .lazy_logger import get_logger
+from .frozen_dataclass import field, frozen
 from typing import NewType
 
 from tooluse.errors import UnknownName

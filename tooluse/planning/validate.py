@@ -17,7 +17,7 @@ from .instantiate import Members, action_cost, ground_effects, unsatisfied
 from .pddl.ast import Action, Atom, Problem, format_atom
 from .replay import AtomSet, atom_deriver, replay
 from .task import Task
-from .values import frozen
+from .frozen_dataclass import frozen
 
 __all__ = ["ValidationResult", "validate_plan", "SchemaStep"]
 

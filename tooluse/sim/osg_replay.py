@@ -28,7 +28,7 @@ KEY_NAMES = {
 class _ReplayNode(dart.gui.osg.WorldNode):
     """Calls ``on_refresh()`` before every redraw (the world is never simulated)."""
 
-    def __init__(self, world, on_refresh: Callable[[], None]) -> None:  # type: ignore[no-untyped-def]
+    def __init__(self, world, on_refresh: Callable[[], None]) -> None:
         super().__init__(world)
         self._on_refresh = on_refresh
 
@@ -41,7 +41,7 @@ class _Keys(dart.gui.osg.GUIEventHandler):
         super().__init__()
         self._on_key = on_key
 
-    def handle(self, ea, aa) -> bool:  # type: ignore[no-untyped-def]
+    def handle(self, ea, aa) -> bool:
         if ea.getEventType() != _G.KEYDOWN:
             return False
         name = KEY_NAMES.get(int(ea.getKey()))
@@ -52,7 +52,7 @@ class _Keys(dart.gui.osg.GUIEventHandler):
 
 
 def open_window(
-    world,  # type: ignore[no-untyped-def]
+    world,
     on_refresh: Callable[[], None],
     on_key: Callable[[str], None],
     instructions: Sequence[str] = (),

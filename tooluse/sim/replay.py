@@ -35,7 +35,7 @@ class ShapeView(NamedTuple):
     color: tuple[float, float, float]
 
 
-def _kind_and_size(shape) -> tuple[str, tuple[float, ...]] | None:  # type: ignore[no-untyped-def]
+def _kind_and_size(shape) -> tuple[str, tuple[float, ...]] | None:
     if isinstance(shape, dart.dynamics.BoxShape):
         return "box", tuple(float(v) for v in shape.getSize())
     if isinstance(shape, dart.dynamics.CylinderShape):
@@ -126,7 +126,7 @@ class ReplayWorld:
         return frame
 
 
-def _drawables(bn, label: str) -> list[_Drawable]:  # type: ignore[no-untyped-def]
+def _drawables(bn, label: str) -> list[_Drawable]:
     """Visual shape nodes of a body; a body without any gets its other shapes in grey
     (and a visual aspect, so the OSG viewer shows it too)."""
     nodes = [bn.getShapeNode(i) for i in range(bn.getNumShapeNodes())]

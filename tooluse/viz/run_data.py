@@ -84,7 +84,7 @@ class RunData:
             f"folder and the run folder's parents); pass --scene WORLD"
         )
 
-    def load_scene(self, override: str | Path | None = None):  # type: ignore[no-untyped-def]
+    def load_scene(self, override: str | Path | None = None):
         from tooluse.scene import load_scene
 
         return load_scene(self.scene_path(override))

@@ -40,7 +40,7 @@ from __future__ import annotations
 
 from tooluse.errors import InputError
 
-from ..lazylog import get_logger
+from ..lazy_logger import get_logger
 from ..task import State, Task, bits
 from .lmcut_explore import explore_heap, explore_integer, explore_unit
 from .lmcut_task import TIE_BREAKING, LMCutTask

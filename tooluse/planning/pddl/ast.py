@@ -8,7 +8,7 @@ Positions (:class:`Loc`) are kept for error messages and never compared.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from ..values import field, frozen
+from ..frozen_dataclass import field, frozen
 from functools import cached_property
 from typing import Union
 

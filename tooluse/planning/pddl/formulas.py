@@ -12,7 +12,7 @@ Constructs of a requirement we do not support raise a
 from __future__ import annotations
 
 from collections.abc import Mapping
-from ..values import frozen
+from ..frozen_dataclass import frozen
 from typing import Literal
 
 from tooluse.errors import PDDLSemanticError, PDDLSyntaxError, format_choices

@@ -10,8 +10,8 @@ requirement it needs.
 
 from __future__ import annotations
 
-from ..lazylog import get_logger
-from ..values import replace
+from ..lazy_logger import get_logger
+from ..frozen_dataclass import replace
 
 from tooluse.errors import PDDLSyntaxError
 

@@ -6,7 +6,7 @@ from collections import deque
 from collections.abc import Callable
 from typing import Any
 
-from ..lazylog import get_logger
+from ..lazy_logger import get_logger
 from .space import Counters, SearchOptions, SearchProblem, SearchResult, extract_path
 
 __all__ = ["breadth_first_search"]

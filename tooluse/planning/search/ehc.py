@@ -13,8 +13,8 @@ from __future__ import annotations
 import math
 from collections import deque
 from ..heuristics.base import notifier, preferred_evaluator
-from ..lazylog import get_logger
-from ..values import replace
+from ..lazy_logger import get_logger
+from ..frozen_dataclass import replace
 from collections.abc import Callable
 from typing import Any
 

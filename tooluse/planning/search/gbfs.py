@@ -13,7 +13,7 @@ from collections.abc import Callable
 from typing import Any
 
 from ..heuristics.base import preferred_evaluator
-from ..lazylog import get_logger
+from ..lazy_logger import get_logger
 from .open_lists import AlternatingOpenList
 from .space import Counters, SearchOptions, SearchProblem, SearchResult, extract_path
 

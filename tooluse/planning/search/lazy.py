@@ -17,7 +17,7 @@ from collections.abc import Callable
 from typing import Any
 
 from ..heuristics.base import MultiHeuristic, multi_valued, notifier, preferred_evaluator
-from ..lazylog import get_logger
+from ..lazy_logger import get_logger
 from .open_lists import AlternatingOpenList, TieredOpenList
 from .space import Counters, SearchOptions, SearchProblem, SearchResult, extract_path
 

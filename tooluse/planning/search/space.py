@@ -12,7 +12,7 @@ import resource
 import sys
 import time
 from collections.abc import Callable, Hashable, Iterable
-from ..values import frozen
+from ..frozen_dataclass import frozen
 from typing import Any, Protocol
 
 from tooluse.errors import LimitReached

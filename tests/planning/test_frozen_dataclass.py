@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from tooluse.planning.values import FrozenInstanceError, field, frozen, replace
+from tooluse.planning.frozen_dataclass import FrozenInstanceError, field, frozen, replace
 
 
 @frozen

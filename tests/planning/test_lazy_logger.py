@@ -7,7 +7,7 @@ import subprocess
 import sys
 
 from tooluse.planning import plan
-from tooluse.planning.lazylog import get_logger
+from tooluse.planning.lazy_logger import get_logger
 
 
 def test_planning_starts_without_importing_logging():
