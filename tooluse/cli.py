@@ -222,7 +222,7 @@ def _draw_graph(task: Any, actions: Any, path: str) -> None:
 
 
 def _video_options(args: argparse.Namespace) -> Any:
-    from tooluse.viz import parse_size
+    from tooluse.sim.viewer.run_data import parse_size
     from tooluse.viz.render import RenderOptions
 
     if not 0 < args.fps <= 60:
@@ -244,7 +244,7 @@ def _video_request(args: argparse.Namespace, out: Path) -> tuple[Path, Any] | No
 
 
 def _render(run_dir: Path, out: Path, options: Any, scene: Any = None, quiet: bool = False) -> None:
-    from tooluse.viz import load_run
+    from tooluse.sim.viewer.run_data import load_run
     from tooluse.viz.render import render_run
 
     shown = [0]
@@ -272,7 +272,7 @@ def _video_after_failed_run(video: tuple[Path, Any] | None, out: Path, scene: An
 
 
 def cmd_render(args: argparse.Namespace) -> int:
-    from tooluse.viz import load_run
+    from tooluse.sim.viewer.run_data import load_run
     from tooluse.viz.plan_graph import check_graph_path, draw_plan_graph, run_graph
     from tooluse.viz.render import check_video_path
 
@@ -291,7 +291,7 @@ def cmd_render(args: argparse.Namespace) -> int:
 
 
 def cmd_view(args: argparse.Namespace) -> int:
-    from tooluse.viz.viewer import display_problem, view_run
+    from tooluse.sim.viewer.player import display_problem, view_run
 
     problem = display_problem()
     if problem is not None:

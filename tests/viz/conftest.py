@@ -31,7 +31,7 @@ def demo_run_dir(tmp_path_factory, demo_scene) -> Path:  # type: ignore[no-untyp
 
 @pytest.fixture(scope="session")
 def demo_run(demo_run_dir):  # type: ignore[no-untyped-def]
-    from tooluse.viz import load_run
+    from tooluse.sim.viewer.run_data import load_run
 
     return load_run(demo_run_dir)
 

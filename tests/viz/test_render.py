@@ -7,7 +7,7 @@ import pytest
 from PIL import Image
 
 from tooluse.errors import InputError
-from tooluse.viz import frame_indices, parse_size
+from tooluse.sim.viewer.run_data import frame_indices, parse_size
 from tooluse.viz.render import RenderOptions, auto_speed, check_video_path, render_run
 
 

@@ -7,13 +7,13 @@ import json
 import numpy as np
 import pytest
 
-from tooluse.viz import RunDirError, load_run
-from tooluse.viz.viewer import NO_DISPLAY_MESSAGE, Player, display_problem, set_frame
+from tooluse.sim.viewer.run_data import RunDirError, load_run
+from tooluse.sim.viewer.player import NO_DISPLAY_MESSAGE, Player, display_problem, set_frame
 
 
 @pytest.fixture(scope="module")
 def replay(demo_scene):  # type: ignore[no-untyped-def]
-    from tooluse.sim.replay import ReplayWorld
+    from tooluse.sim.viewer.display_world import ReplayWorld
 
     return ReplayWorld(demo_scene)
 

@@ -166,7 +166,7 @@ def scene_task_builder(scene: Any, goal: str | None = None) -> Callable[[Iterabl
 
 
 def run_graph(run: Any, scene: Any) -> nx.DiGraph:
-    """The graph of a finished run (:class:`tooluse.viz.run_data.RunData`): plan and replans."""
+    """The graph of a finished run (:class:`tooluse.sim.viewer.run_data.RunData`): plan and replans."""
     build = scene_task_builder(scene, run.report.get("goal"))
     task = build(_atom(f) for f in run.report.get("initial_facts") or [])
     return report_graph(run.report, task, build)

@@ -2,7 +2,7 @@
 
 Headless everywhere matplotlib installs (Agg backend: no display, no GPU, no OpenGL).
 Each frame is the trajectory row at its time, posed in a display-only DART world
-(:class:`tooluse.sim.replay.ReplayWorld`, which gives every shape's world transform),
+(:class:`tooluse.sim.viewer.display_world.ReplayWorld`, which gives every shape's world transform),
 projected by a fixed orthographic camera and drawn as flat-shaded polygons in depth
 order (painter's algorithm): boxes as their visible faces, cylinders as the convex hull
 of their end circles plus the visible cap, spheres as discs. The artists are made once
@@ -23,7 +23,7 @@ from typing import NamedTuple
 import numpy as np
 
 from tooluse.errors import InputError, format_choices
-from tooluse.viz.run_data import RunData, frame_indices
+from tooluse.sim.viewer.run_data import RunData, frame_indices
 
 __all__ = ["RenderOptions", "RenderResult", "render_run", "check_video_path", "VIDEO_SUFFIXES", "auto_speed"]
 
@@ -218,7 +218,7 @@ def render_run(
     import matplotlib.pyplot as plt
     from matplotlib.collections import PolyCollection
 
-    from tooluse.sim.replay import ReplayWorld
+    from tooluse.sim.viewer.display_world import ReplayWorld
 
     wall0 = time.perf_counter()
     out = Path(out)

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tooluse.viz.run_data import RunData, load_run
+from tooluse.sim.viewer.run_data import RunData, load_run
 
 __all__ = ["NO_DISPLAY_MESSAGE", "display_problem", "Player", "set_frame", "view_run"]
 
@@ -80,7 +80,7 @@ class Player:
         self.t = float(self.time[int(np.clip(self.index + rows, 0, len(self.time) - 1))])
 
     def key(self, name: str) -> None:
-        """Apply a key (names as in :data:`tooluse.sim.osg_replay.KEY_NAMES`)."""
+        """Apply a key (names as in :data:`tooluse.sim.viewer.window.KEY_NAMES`)."""
         if name in ("space", "p"):
             if not self.playing and self.t >= self.time[-1]:
                 self.t = float(self.time[0])  # play again from the start
@@ -100,7 +100,7 @@ class Player:
 
 
 def set_frame(replay, run: RunData, k: int) -> None:
-    """Pose ``replay`` (a :class:`tooluse.sim.replay.ReplayWorld`) at trajectory row ``k``."""
+    """Pose ``replay`` (a :class:`tooluse.sim.viewer.display_world.ReplayWorld`) at trajectory row ``k``."""
     replay.set_state(run.traj["q"][k], run.object_poses(k))
 
 
@@ -127,8 +127,8 @@ def _timeline_bar(replay):
 def view_run(run_dir: str | Path, scene_file: str | Path | None = None,
              say: Callable[[str], None] = print) -> None:
     """Open the viewer on a run folder and block until its window is closed."""
-    from tooluse.sim.osg_replay import open_window
-    from tooluse.sim.replay import ReplayWorld
+    from tooluse.sim.viewer.window import open_window
+    from tooluse.sim.viewer.display_world import ReplayWorld
 
     run = load_run(run_dir)
     replay = ReplayWorld(run.load_scene(scene_file))

@@ -2,7 +2,7 @@
 
 Only the window lives here (dartpy is imported only under ``tooluse.sim``); what to
 show at each redraw and what a key does are the caller's callbacks
-(:mod:`tooluse.viz.viewer`). The bindings of dartpy 6.20 offer no ImGui widget that
+(:mod:`tooluse.sim.viewer.player`). The bindings of dartpy 6.20 offer no ImGui widget that
 Python can subclass (``ImGuiWidget`` has no constructor), so the timeline is keyboard
 driven and drawn in the scene as a bar with a moving marker.
 """

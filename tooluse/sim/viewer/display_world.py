@@ -1,7 +1,7 @@
 """A recorded run's scene as a display-only DART world: the arm at any ``q``, objects at any pose.
 
 The renderer (:mod:`tooluse.viz.render`) asks it for every visible shape with its world
-transform (:meth:`ReplayWorld.shapes`), the viewer (:mod:`tooluse.viz.viewer`) shows its
+transform (:meth:`ReplayWorld.shapes`), the viewer (:mod:`tooluse.sim.viewer.player`) shows its
 ``world`` in OSG. Nothing is simulated: :meth:`ReplayWorld.set_state` only sets the
 arm's joint positions and the objects' free-joint poses, as recorded in ``trajectory.npz``.
 Screws are free bodies here (the executor's screw joint is not needed to show a pose).
