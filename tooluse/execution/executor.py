@@ -28,13 +28,14 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from tooluse import planning
 from tooluse.atoms import Atom
-from tooluse.errors import (CollisionError, ExecutionError, InputError, MotionError, NoPlanFound, PlanFileError,
-                            ToolUseError, UnknownName)
+from tooluse.errors import (CollisionError, ExecutionError, MotionError, NoPlanFound, PlanFileError, ToolUseError,
+                            UnknownName)
 from tooluse.execution.faults import Fault, apply_fault
 from tooluse.execution.metrics import final_metrics
 from tooluse.execution.monitor import check_rest, expected_after, fact_diff
@@ -98,7 +99,7 @@ class _Planner:
 
     def __init__(self, scene: Scene, goal: str | None, search: str, heuristic: str, **limits: object) -> None:
         self.scene, self.search, self.heuristic = scene, search, heuristic
-        self.limits = {k: v for k, v in limits.items() if v is not None}
+        self.limits: dict[str, Any] = {k: v for k, v in limits.items() if v is not None}
         self.domain = planning.parse_domain(scene.domain.read_text(encoding="utf-8"), str(scene.domain))
         self.goal_text = goal if goal is not None else scene.goal
         source = "--goal" if goal is not None else f"{scene.file}: goal"
@@ -112,7 +113,7 @@ class _Planner:
     def plan(self, facts: frozenset[Atom]) -> PlannedTask:
         problem, task = self._ground(facts)
         t0 = time.perf_counter()
-        plan = planning.plan(task, search=self.search, heuristic=self.heuristic, **self.limits)  # type: ignore[arg-type]
+        plan = planning.plan(task, search=self.search, heuristic=self.heuristic, **self.limits)
         return PlannedTask(self.domain, problem, task, plan, facts, self.goal_text, time.perf_counter() - t0)
 
     def read(self, facts: frozenset[Atom], plan_file: str | Path) -> PlannedTask:
@@ -120,8 +121,8 @@ class _Planner:
         path = str(plan_file)
         try:
             text = read_text(path)
-        except InputError as exc:
-            raise PlanFileError(f"{path}: cannot read plan: {getattr(exc, 'reason', exc)}") from None
+        except planning.PDDLFileError as exc:
+            raise PlanFileError(f"{path}: cannot read plan: {exc.reason}") from None
         steps = planning.read_plan(text, path)
         problem, task = self._ground(facts)
         t0 = time.perf_counter()
@@ -247,7 +248,7 @@ class _Execution:
                 report.success = True
                 return
             op = ops[i]
-            skill: Callable[..., None] | None = SKILLS.get(op.schema)
+            skill = SKILLS.get(op.schema)
             if skill is None:
                 raise UnknownName("skill for action", op.schema, SKILLS, where=str(self.scene.domain))
             if self.progress is not None:

@@ -4,17 +4,17 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping
-from .lazy_logger import get_logger
-from .frozen_dataclass import field, frozen, replace
+from typing import Any
 
 from tooluse.errors import InputError, LimitReached, NoPlanFound, UnknownName
 
 from .exceptions import PDDLFileError
+from .frozen_dataclass import field, frozen, replace
 from .grounding import ground
-from .heuristics import HEURISTICS, reachable_facts
+from .heuristics import ADMISSIBLE, HEURISTICS, reachable_facts
+from .lazy_logger import get_logger
 from .pddl.ast import format_atom
 from .pddl.parser import parse_domain, parse_problem
-from .heuristics import ADMISSIBLE
 from .search import SEARCHES, USES_HEURISTIC, Progress, SearchOptions, SearchStats
 from .task import Operator, Task
 
@@ -200,7 +200,7 @@ def read_text(path: str) -> str:
 
 def solve_files(domain_path: str, problem_path: str, search: str = "gbfs",
                 heuristic: str = "hff", time_limit: float | None = None,
-                **options: object) -> tuple[Task, Plan]:
+                **options: Any) -> tuple[Task, Plan]:
     """Read, ground and solve a domain/problem file pair; ``options`` go to :func:`plan`
     (``config``, ``memory_limit``, ``progress`` ...). The plan's ``times`` include
     ``parse`` and ``ground``; ``time_limit`` counts grounding too."""
@@ -214,6 +214,6 @@ def solve_files(domain_path: str, problem_path: str, search: str = "gbfs",
         if grounded - start >= time_limit:
             raise LimitReached(f"time limit of {time_limit:g} s reached while grounding")
         time_limit -= grounded - start
-    result = plan(task, search, heuristic, time_limit, **options)  # type: ignore[arg-type]
+    result = plan(task, search, heuristic, time_limit, **options)
     times = {"parse": parsed - start, "ground": grounded - parsed, **result.times}
     return task, replace(result, times=times)
