@@ -258,3 +258,11 @@ def test_run_with_a_plan_file_executes_it_and_replans_with_the_planner(tmp_path)
     assert report["plan"] == ALIGN_PLAN.split("\n")[:3] and report["options"]["plan_file"] == str(plan_file)
     assert len(report["replans"]) == 1 and report["replans"][0]["plan"][0] == "(pick screw1 tray1)"
     assert report["success"] is True
+
+
+def test_plan_output_file_is_the_plan_and_stdout_stays_empty(tmp_path) -> None:
+    plan_file = tmp_path / "demo.plan"
+    proc = tooluse("plan", DEMO, "--goal", ALIGN_GOAL, "-o", plan_file)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout == ""
+    assert plan_file.read_text() == ALIGN_PLAN + "; cost = 3 (unit cost)\n"

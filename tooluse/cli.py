@@ -189,7 +189,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
                 "stats": planned.plan.summary(),
             }
         )
-    else:
+    elif not args.output:  # as in plain PDDL mode: -o writes the file instead of stdout
         sys.stdout.write(planning.write_plan(planned.plan.actions))
     return 0
 
