@@ -7,7 +7,8 @@ import random
 
 import pytest
 
-from tooluse.planning import plan, validate_plan
+from tooluse.errors import PlanFileError
+from tooluse.planning import operators_of, plan, validate_plan
 from tooluse.planning.replay import Replay, atom_deriver, replay, successor_atoms
 
 from .conftest import load_task
@@ -82,3 +83,23 @@ def test_unknown_perceived_atoms_are_carried_through() -> None:
     init = task.atoms(task.init) | task.static_atoms
     stray = ("dust", "on", "table")
     assert stray in successor_atoms(op, init | {stray})
+
+
+@pytest.mark.parametrize("name", sorted(TASKS))
+def test_operators_of_a_plan_file_are_the_applicable_ones(name: str) -> None:
+    task = load_task(*TASKS[name])
+    ops = plan(task, "gbfs", "hff").actions
+    found = operators_of(task, [(op.schema.upper(), op.args) for op in ops])
+    assert found == ops
+    state = task.init
+    for op in found:  # the branch chosen (of a disjunctive precondition) applies, by identity
+        assert any(o is op for o in task.applicable(state)), op.name
+        state = task.apply(op, state)
+    assert task.is_goal(state)
+    with pytest.raises(PlanFileError, match=r"step 0 \(no-such-action\): no action of the"):
+        operators_of(task, [("no-such-action", ())])
+    init = atom_deriver(task)(task.atoms(task.init) | task.static_atoms)
+    # a step that cannot come first: no branch of its precondition holds initially
+    late = next(op for op in ops if all(o.unmet(init) for o in task.operators if o == op))
+    with pytest.raises(PlanFileError, match=rf"step 0 \({late.schema} .*\): no action of the"):
+        operators_of(task, [(late.schema, late.args)])

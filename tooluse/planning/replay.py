@@ -134,7 +134,7 @@ def operators_of(task: Task, steps: Iterable[tuple[str, tuple[str, ...]]]) -> tu
         key = (name.lower(), tuple(a.lower() for a in args))
         found = next((o for o in by_name.get(key, ()) if not o.unmet(atoms)), None)
         if found is None:
-            raise PlanFileError(f"step {i} {format_atom(key[:1] + key[1])}: no action of the "
+            raise PlanFileError(f"step {i} {format_atom((key[0], *key[1]))}: no action of the "
                                 f"grounded task '{task.name}' applies")
         out.append(found)
         atoms = derive(successor_atoms(found, atoms))
