@@ -114,3 +114,19 @@ def test_monitor_and_validator_agree_on_plans_and_broken_plans(task: Task) -> No
 def test_fact_diff_lists_both_directions_as_pddl() -> None:
     missing, unexpected = fact_diff(frozenset({("holding", "a")}), frozenset({("handempty",)}))
     assert missing == ["(holding a)"] and unexpected == ["(handempty)"]
+
+
+def test_a_step_applies_when_any_branch_of_a_disjunctive_precondition_does() -> None:
+    from tests.planning.conftest import load_task
+
+    briefcase = load_task("briefcase.pddl", "briefcase-p1.pddl")  # (imply (open) ...) -> branches
+    names = [o.name for o in briefcase.operators]
+    assert len(names) > len(set(names))  # some steps do have several ground branches
+    state = briefcase.init
+    for op in plan(briefcase, "gbfs", "hff").actions:
+        atoms = briefcase.atoms(state) | briefcase.static_atoms
+        applies = {o.name for o in briefcase.applicable(state)}
+        for other in briefcase.operators:  # each branch, as a plan would name it
+            check = check_rest(briefcase, [other], atoms)
+            assert (check.failed_index != 0) == (other.name in applies), other.name
+        state = briefcase.apply(op, state)

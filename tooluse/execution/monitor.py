@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from tooluse.atoms import Atom, format_atom
 from tooluse.planning import Operator, Task
-from tooluse.planning.replay import atom_deriver, replay, successor_atoms
+from tooluse.planning.replay import atom_deriver, branches, replay, successor_atoms
 
 __all__ = ["Check", "check_rest", "expected_after", "fact_diff", "goal_holds"]
 
@@ -39,8 +39,11 @@ def goal_holds(task: Task, facts: Iterable[Atom]) -> bool:
 
 
 def check_rest(task: Task, ops: Sequence[Operator], facts: frozenset[Atom]) -> Check:
-    """Replay ``ops`` from ``facts``: each must apply, and the goal must hold at the end."""
-    result = replay(ops, facts, derive=atom_deriver(task))
+    """Replay ``ops`` from ``facts``: each must apply (any branch of a disjunctive
+    precondition), and the goal must hold at the end."""
+    table = branches(task)
+    result = replay([table.get((op.schema, op.args)) or op for op in ops], facts,
+                    derive=atom_deriver(task))
     if result.failed_step is not None:
         op = ops[result.failed_step]
         return Check(False, result.failed_step,

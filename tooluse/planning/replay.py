@@ -15,7 +15,8 @@ recomputed after every step (and once at the start).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+import weakref
+from collections.abc import Callable, Iterable, Mapping
 from typing import Protocol
 
 from tooluse.errors import PlanFileError
@@ -25,7 +26,7 @@ from .task import Operator, Task
 from .frozen_dataclass import frozen
 
 __all__ = ["GroundAction", "Replay", "replay", "successor_atoms", "atom_deriver",
-           "operators_of", "AtomSet"]
+           "Branches", "branches", "operators_of", "AtomSet"]
 
 AtomSet = frozenset[Atom]
 
@@ -119,20 +120,62 @@ def atom_deriver(task: Task) -> Callable[[AtomSet], AtomSet]:
     return derive
 
 
+@frozen(eq=False)
+class Branches:
+    """One plan step as the task's operators of its name: a disjunctive precondition is
+    ground into one operator per branch, and the step applies when any branch does (a
+    :class:`GroundAction`, taken by its first applicable branch)."""
+
+    ops: tuple[Operator, ...]
+
+    @property
+    def name(self) -> str:
+        return self.ops[0].name
+
+    @property
+    def cost(self) -> float:
+        return self.ops[0].cost
+
+    def branch(self, atoms: AtomSet) -> Operator | None:
+        """The first operator that applies in ``atoms``, or ``None``."""
+        return next((op for op in self.ops if not op.unmet(atoms)), None)
+
+    def unmet(self, atoms: AtomSet) -> list[str]:
+        """Nothing when a branch applies, else the first branch's false preconditions."""
+        return [] if self.branch(atoms) is not None else self.ops[0].unmet(atoms)
+
+    def effects(self, atoms: AtomSet) -> tuple[AtomSet, AtomSet]:
+        return (self.branch(atoms) or self.ops[0]).effects(atoms)
+
+
+_BRANCHES: weakref.WeakKeyDictionary[Task, dict[tuple[str, tuple[str, ...]], Branches]] = (
+    weakref.WeakKeyDictionary())
+
+
+def branches(task: Task) -> Mapping[tuple[str, tuple[str, ...]], Branches]:
+    """``(schema, args) ->`` the :class:`Branches` of the task's operators (made once a task)."""
+    table = _BRANCHES.get(task)
+    if table is None:
+        groups: dict[tuple[str, tuple[str, ...]], list[Operator]] = {}
+        for op in task.operators:
+            groups.setdefault((op.schema, op.args), []).append(op)
+        table = _BRANCHES[task] = {k: Branches(tuple(v)) for k, v in groups.items()}
+    return table
+
+
 def operators_of(task: Task, steps: Iterable[tuple[str, tuple[str, ...]]]) -> tuple[Operator, ...]:
     """The task's operators for a plan's ``(action, args)`` steps, replayed from the initial
-    state: at each step the one (of the operators with its name, the branches of a
-    disjunctive precondition) that applies there. Raises :class:`PlanFileError` naming the
-    first step that none applies to (:func:`~.validate.validate_plan` says why)."""
-    by_name: dict[tuple[str, tuple[str, ...]], list[Operator]] = {}
-    for op in task.operators:
-        by_name.setdefault((op.schema, op.args), []).append(op)
+    state: at each step the branch (:class:`Branches`) that applies there. Raises
+    :class:`PlanFileError` naming the first step that none applies to
+    (:func:`~.validate.validate_plan` says why)."""
+    table = branches(task)
     derive = atom_deriver(task)
     atoms = derive(task.atoms(task.init) | task.static_atoms)
     out: list[Operator] = []
     for i, (name, args) in enumerate(steps):
         key = (name.lower(), tuple(a.lower() for a in args))
-        found = next((o for o in by_name.get(key, ()) if not o.unmet(atoms)), None)
+        step = table.get(key)
+        found = step.branch(atoms) if step is not None else None
         if found is None:
             raise PlanFileError(f"step {i} {format_atom((key[0], *key[1]))}: no action of the "
                                 f"grounded task '{task.name}' applies")
