@@ -77,6 +77,10 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("run", help="plan and execute in DART, write a report")
     p.add_argument("world", help="scene file (TOML)")
     p.add_argument("--goal", help="goal formula; default: the scene's")
+    p.add_argument("--plan", metavar="PLANFILE",
+                   help="execute this IPC plan (e.g. from `tooluse plan -o`) instead of planning; it is "
+                   "validated against the perceived state first (exit 2 if it does not apply or reach the goal); "
+                   "replans after a fault or failure use the planner")
     p.add_argument("--out", metavar="DIR", help="output folder (default runs/<timestamp>)")
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.add_argument(
@@ -185,7 +189,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
                 "stats": planned.plan.summary(),
             }
         )
-    else:
+    elif not args.output:  # as in plain PDDL mode: -o writes the file instead of stdout
         sys.stdout.write(planning.write_plan(planned.plan.actions))
     return 0
 
@@ -218,7 +222,7 @@ def _draw_graph(task: Any, actions: Any, path: str) -> None:
 
 
 def _video_options(args: argparse.Namespace) -> Any:
-    from tooluse.viz import parse_size
+    from tooluse.sim.viewer.run_data import parse_size
     from tooluse.viz.render import RenderOptions
 
     if not 0 < args.fps <= 60:
@@ -240,7 +244,7 @@ def _video_request(args: argparse.Namespace, out: Path) -> tuple[Path, Any] | No
 
 
 def _render(run_dir: Path, out: Path, options: Any, scene: Any = None, quiet: bool = False) -> None:
-    from tooluse.viz import load_run
+    from tooluse.sim.viewer.run_data import load_run
     from tooluse.viz.render import render_run
 
     shown = [0]
@@ -268,7 +272,7 @@ def _video_after_failed_run(video: tuple[Path, Any] | None, out: Path, scene: An
 
 
 def cmd_render(args: argparse.Namespace) -> int:
-    from tooluse.viz import load_run
+    from tooluse.sim.viewer.run_data import load_run
     from tooluse.viz.plan_graph import check_graph_path, draw_plan_graph, run_graph
     from tooluse.viz.render import check_video_path
 
@@ -287,7 +291,7 @@ def cmd_render(args: argparse.Namespace) -> int:
 
 
 def cmd_view(args: argparse.Namespace) -> int:
-    from tooluse.viz.viewer import display_problem, view_run
+    from tooluse.sim.viewer.player import display_problem, view_run
 
     problem = display_problem()
     if problem is not None:
@@ -314,6 +318,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         config=args.config,
         time_limit=args.time_limit,
         memory_limit=args.memory_limit,
+        plan_file=args.plan,
     )
     out = Path(args.out) if args.out else Path("runs") / time.strftime("%Y%m%d-%H%M%S")
     video = _video_request(args, out)

@@ -8,9 +8,11 @@ Positions (:class:`Loc`) are kept for error messages and never compared.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from ..values import field, frozen
+from ..frozen_dataclass import field, frozen
 from functools import cached_property
 from typing import Union
+
+from tooluse.atoms import Atom, format_atom
 
 __all__ = [
     "Atom", "format_atom", "Loc", "NOWHERE", "TypedName", "Predicate", "AtomFormula", "Not",
@@ -18,15 +20,9 @@ __all__ = [
     "Domain", "Problem", "ROOT_TYPE", "EQUALITY", "TOTAL_COST",
 ]
 
-Atom = tuple[str, ...]
 ROOT_TYPE = "object"
 EQUALITY = "="
 TOTAL_COST = "total-cost"
-
-
-def format_atom(atom: Atom) -> str:
-    """``("holding", "screw1")`` -> ``"(holding screw1)"``; ``("handempty",)`` -> ``"(handempty)"``."""
-    return "(" + " ".join(atom) + ")"
 
 
 @frozen

@@ -1,7 +1,7 @@
 """A recorded run's scene as a display-only DART world: the arm at any ``q``, objects at any pose.
 
 The renderer (:mod:`tooluse.viz.render`) asks it for every visible shape with its world
-transform (:meth:`ReplayWorld.shapes`), the viewer (:mod:`tooluse.viz.viewer`) shows its
+transform (:meth:`ReplayWorld.shapes`), the viewer (:mod:`tooluse.sim.viewer.player`) shows its
 ``world`` in OSG. Nothing is simulated: :meth:`ReplayWorld.set_state` only sets the
 arm's joint positions and the objects' free-joint poses, as recorded in ``trajectory.npz``.
 Screws are free bodies here (the executor's screw joint is not needed to show a pose).
@@ -36,7 +36,7 @@ class ShapeView(NamedTuple):
     color: tuple[float, float, float]
 
 
-def _kind_and_size(shape) -> tuple[str, tuple[float, ...]] | None:  # type: ignore[no-untyped-def]
+def _kind_and_size(shape) -> tuple[str, tuple[float, ...]] | None:
     if isinstance(shape, dart.dynamics.BoxShape):
         return "box", tuple(float(v) for v in shape.getSize())
     if isinstance(shape, dart.dynamics.CylinderShape):
@@ -127,7 +127,7 @@ class ReplayWorld:
         return frame
 
 
-def _drawables(bn, label: str) -> list[_Drawable]:  # type: ignore[no-untyped-def]
+def _drawables(bn, label: str) -> list[_Drawable]:
     """Visual shape nodes of a body; a body without any gets its other shapes in grey
     (and a visual aspect, so the OSG viewer shows it too)."""
     nodes = [bn.getShapeNode(i) for i in range(bn.getNumShapeNodes())]
