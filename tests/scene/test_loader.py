@@ -266,7 +266,9 @@ def test_seated_depth_deeper_than_hole(tmp_path: Path) -> None:
 
 
 def test_seated_depth_equal_to_depth_is_accepted(tmp_path: Path) -> None:
-    path = write_scene(tmp_path, ("seated_depth = 0.016", "seated_depth = 0.03"))
+    # a screw as long as the hole is deep, seated at the bottom
+    path = write_scene(tmp_path, ("seated_depth = 0.016", "seated_depth = 0.03"),
+                       ("length = 0.016 ", "length = 0.03 "))
     assert load_scene(path).hole("hole1").seated_depth == 0.03
 
 

@@ -33,6 +33,7 @@ from tooluse.execution.monitor import check_rest, expected_after, fact_diff
 from tooluse.execution.recorder import Recorder
 from tooluse.execution.report import RunReport, StepReport, object_poses
 from tooluse.motion import ResolvedRateParams
+from tooluse.planning.api import read_text
 from tooluse.perception import perceive
 from tooluse.scene import Scene
 from tooluse.sim import SimWorld
@@ -88,7 +89,7 @@ class _Planner:
     def __init__(self, scene: Scene, goal: str | None, search: str, heuristic: str, **limits: object) -> None:
         self.scene, self.search, self.heuristic = scene, search, heuristic
         self.limits = {k: v for k, v in limits.items() if v is not None}
-        self.domain = planning.parse_domain(scene.domain.read_text(encoding="utf-8"), str(scene.domain))
+        self.domain = planning.parse_domain(read_text(str(scene.domain)), str(scene.domain))
         self.goal_text = goal if goal is not None else scene.goal
         source = "--goal" if goal is not None else f"{scene.file}: goal"
         self.goal = planning.parse_goal(self.goal_text, self.domain, scene.pddl_objects(), source=source)

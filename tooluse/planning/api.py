@@ -8,6 +8,7 @@ from .lazylog import get_logger
 from .values import field, frozen, replace
 
 from tooluse.errors import InputError, LimitReached, NoPlanFound, UnknownName
+from tooluse.input_files import UnreadableFile, read_text_bounded
 
 from .exceptions import PDDLFileError
 from .grounding import ground
@@ -184,18 +185,12 @@ MAX_PDDL_BYTES = 64 * 1024 * 1024  # a PDDL file larger than this is refused bef
 
 
 def read_text(path: str) -> str:
-    """A file's text; an OSError, bad encoding or a file over ``MAX_PDDL_BYTES``
-    becomes :class:`PDDLFileError` naming it."""
+    """A file's text; a missing, non-regular (FIFO, device), non-UTF-8 file or one over
+    ``MAX_PDDL_BYTES`` becomes :class:`PDDLFileError` naming it (never blocks)."""
     try:
-        with open(path, encoding="utf-8") as handle:
-            text = handle.read(MAX_PDDL_BYTES + 1)
-        if len(text) > MAX_PDDL_BYTES:
-            raise PDDLFileError(path, f"larger than the limit of {MAX_PDDL_BYTES} bytes")
-        return text
-    except OSError as exc:
-        raise PDDLFileError(path, exc.strerror or str(exc)) from exc
-    except UnicodeDecodeError as exc:
-        raise PDDLFileError(path, f"not UTF-8 text ({exc.reason})") from exc
+        return read_text_bounded(path, MAX_PDDL_BYTES)
+    except UnreadableFile as exc:
+        raise PDDLFileError(path, exc.reason) from None
 
 
 def solve_files(domain_path: str, problem_path: str, search: str = "gbfs",

@@ -12,6 +12,7 @@ import tomllib
 from pathlib import Path
 
 from tooluse.errors import SceneError, format_choices
+from tooluse.input_files import UnreadableFile, read_text_bounded
 from tooluse.scene.model import (
     TABLE_PLACE,
     BlockSpec,
@@ -25,14 +26,17 @@ from tooluse.scene.model import (
     TableSpec,
     ToolSpec,
 )
+from tooluse.scene.checks import check_scene
 from tooluse.scene.packages import PACKAGE_SCHEME, find_package_dir
-from tooluse.scene.schema import Table
+from tooluse.scene.schema import MAX_ECHO, Table
+from tooluse.scene.toml_guard import check_toml_text
 
 __all__ = ["load_scene", "PLACE_KINDS", "MAX_SCENE_BYTES", "MAX_OBJECTS"]
 
 PLACE_KINDS = ("spot", "rack")
 MAX_SCENE_BYTES = 1_000_000  # a scene file larger than this is refused before parsing
 MAX_OBJECTS = 500  # screws + blocks + holes + tools + places
+MAX_DOMAIN_BYTES = 64 * 1024 * 1024  # as tooluse.planning.api.MAX_PDDL_BYTES
 
 
 def _pose(t: Table, prefix: str = "") -> Pose:
@@ -58,7 +62,10 @@ def _robot(t: Table, base_dir: Path) -> RobotSpec:
                 dirs[name] = find_package_dir(name)
             except LookupError as exc:
                 raise t.error("urdf", str(exc)) from None
-        urdf = Path(dirs[name]) / rest
+        package_root = Path(dirs[name]).resolve()
+        urdf = (package_root / rest).resolve()
+        if not urdf.is_relative_to(package_root):
+            raise t.error("urdf", f"'{text[:MAX_ECHO]}' leaves its package folder {package_root}")
     else:
         urdf = (base_dir / text).resolve()
     if not urdf.is_file():
@@ -187,14 +194,10 @@ def load_scene(path: str | Path) -> Scene:
     path = Path(path)
     file = str(path)
     try:
-        size = path.stat().st_size
-        if size > MAX_SCENE_BYTES:
-            raise SceneError(file, "<file>", f"scene file is {size} bytes; the limit is {MAX_SCENE_BYTES}")
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError as exc:
-        raise SceneError(file, "<file>", f"not UTF-8 text: {exc.reason} at byte {exc.start}") from None
-    except OSError as exc:
-        raise SceneError(file, "<file>", f"cannot read scene file: {exc.strerror or exc}") from None
+        text = read_text_bounded(path, MAX_SCENE_BYTES)
+    except UnreadableFile as exc:
+        raise SceneError(file, "<file>", f"cannot read scene file: {exc.reason}") from None
+    check_toml_text(text, file)  # nesting and number lengths tomllib cannot bound
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
@@ -208,6 +211,10 @@ def load_scene(path: str | Path) -> Scene:
     domain = (base_dir / top.string("domain", "../domain/tooluse.pddl")).resolve()
     if not domain.is_file():
         raise top.error("domain", f"PDDL domain file not found: {domain}")
+    try:
+        read_text_bounded(domain, MAX_DOMAIN_BYTES)
+    except UnreadableFile as exc:
+        raise top.error("domain", f"cannot read PDDL domain {domain}: {exc.reason}") from None
     scene = Scene(
         file=path,
         name=top.string("name", path.stem),
@@ -225,26 +232,9 @@ def load_scene(path: str | Path) -> Scene:
     count = len(scene.screws) + len(scene.blocks) + len(scene.holes) + len(scene.tools) + len(scene.places)
     if count > MAX_OBJECTS:
         raise SceneError(file, "<top>", f"{count} objects; the limit is {MAX_OBJECTS}")
-    _check_names(scene, file)
     _check_references(scene, file)
+    check_scene(scene, file)
     return scene
-
-
-def _check_names(scene: Scene, file: str) -> None:
-    keyed = [(f"screw[{i}].name", s.name, "screw") for i, s in enumerate(scene.screws)]
-    keyed += [(f"block[{i}].name", b.name, "block") for i, b in enumerate(scene.blocks)]
-    keyed += [
-        (f"block[{i}].hole[{j}].name", h.name, "hole")
-        for i, b in enumerate(scene.blocks)
-        for j, h in enumerate(b.holes)
-    ]
-    keyed += [(f"tool[{i}].name", t.name, "tool") for i, t in enumerate(scene.tools)]
-    keyed += [(f"place[{i}].name", p.name, "place") for i, p in enumerate(scene.places)]
-    seen: dict[str, str] = {TABLE_PLACE: "the table (a reserved name)"}
-    for key, name, kind in keyed:
-        if name in seen:
-            raise SceneError(file, key, f"name '{name}' is already used by a {seen[name]}")
-        seen[name] = kind
 
 
 def _check_references(scene: Scene, file: str) -> None:

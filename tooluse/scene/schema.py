@@ -6,13 +6,40 @@ the file it came from, so every error names the file and the key.
 
 from __future__ import annotations
 
+import difflib
 import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 from tooluse.errors import SceneError, format_choices
 
-__all__ = ["Table"]
+__all__ = ["Table", "short_repr", "MAX_ECHO"]
+
+MAX_ECHO = 60  # characters of a bad value an error message quotes
+
+
+def short_repr(value: Any) -> str:
+    """``repr(value)`` cut to :data:`MAX_ECHO` characters: an error line quotes, never dumps.
+
+    Containers are cut before their repr is built, so a huge or deep value costs nothing."""
+    if isinstance(value, (list, tuple)):
+        head = ", ".join(short_repr(v) if not isinstance(v, (list, tuple, Mapping)) else "[...]"
+                         for v in value[:8])
+        text = f"[{head}{', ...' if len(value) > 8 else ''}]"
+    elif isinstance(value, Mapping):
+        text = "{" + ", ".join(f"{k!s:.20} = ..." for k in list(value)[:4]) + (", ...}" if len(value) > 4 else "}")
+    elif isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 200:
+        return f"an integer of about {int(value.bit_length() * 0.30103)} digits"
+    else:
+        text = repr(value)
+    return text if len(text) <= MAX_ECHO else text[: MAX_ECHO - 3] + "..."
+
+
+def _float(table: "Table", name: str, value: int | float) -> float:
+    try:
+        return float(value)
+    except OverflowError:
+        raise table.error(name, f"number too large for a float: {short_repr(value)}") from None
 
 
 class Table:
@@ -28,13 +55,17 @@ class Table:
         return f"{self.path}.{name}" if self.path else name
 
     def error(self, name: str, message: str) -> SceneError:
-        return SceneError(self.file, self.key(name), message)
+        key = self.key(name)
+        return SceneError(self.file, key if len(key) <= MAX_ECHO else key[: MAX_ECHO - 3] + "...", message)
 
     def _get(self, name: str, default: Any, required: bool) -> Any:
         self._read.add(name)
         if name not in self.data:
             if required:
-                raise self.error(name, "missing required key")
+                unread = [k for k in self.data if k not in self._read]
+                close = difflib.get_close_matches(name, unread, n=1, cutoff=0.75)
+                hint = f" (found unknown key '{close[0]}': did you mean '{name}'?)" if close else ""
+                raise self.error(name, f"missing required key{hint}")
             return default
         return self.data[name]
 
@@ -44,7 +75,7 @@ class Table:
     def string(self, name: str, default: str | None = None, required: bool = True) -> str:
         value = self._get(name, default, required and default is None)
         if not isinstance(value, str) or not value:
-            raise self.error(name, f"expected a non-empty string, got {value!r}")
+            raise self.error(name, f"expected a non-empty string, got {short_repr(value)}")
         return value
 
     def number(
@@ -57,8 +88,8 @@ class Table:
     ) -> float:
         value = self._get(name, default, default is None)
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise self.error(name, f"expected a number, got {value!r}")
-        value = float(value)
+            raise self.error(name, f"expected a number, got {short_repr(value)}")
+        value = _float(self, name, value)
         if not math.isfinite(value):
             raise self.error(name, f"expected a finite number, got {value!r}")
         if positive and value <= 0:
@@ -76,30 +107,32 @@ class Table:
             or len(value) != length
             or any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in value)
         ):
-            raise self.error(name, f"expected a list of {length} numbers, got {value!r}")
-        out = tuple(float(v) for v in value)
+            raise self.error(name, f"expected a list of {length} numbers, got {short_repr(value)}")
+        out = tuple(_float(self, name, v) for v in value)
         if not all(math.isfinite(v) for v in out):
-            raise self.error(name, f"expected finite numbers, got {value!r}")
+            raise self.error(name, f"expected finite numbers, got {short_repr(value)}")
         if unit:
             norm = math.sqrt(sum(v * v for v in out))
             if norm < 1e-9:
-                raise self.error(name, f"expected a non-zero axis, got {value!r}")
+                raise self.error(name, f"expected a non-zero axis, got {short_repr(value)}")
             out = tuple(v / norm for v in out)
         return out
 
     def numbers(self, name: str, default: Sequence[float] | None = None) -> tuple[float, ...]:
         value = self._get(name, default, default is None)
         if not isinstance(value, (list, tuple)) or any(
-            isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)
-            for v in value
+            isinstance(v, bool) or not isinstance(v, (int, float)) for v in value
         ):
-            raise self.error(name, f"expected a list of finite numbers, got {value!r}")
-        return tuple(float(v) for v in value)
+            raise self.error(name, f"expected a list of finite numbers, got {short_repr(value)}")
+        out = tuple(_float(self, name, v) for v in value)
+        if not all(math.isfinite(v) for v in out):
+            raise self.error(name, f"expected a list of finite numbers, got {short_repr(value)}")
+        return out
 
     def strings(self, name: str, default: Sequence[str] | None = None) -> tuple[str, ...]:
         value = self._get(name, default, default is None)
         if not isinstance(value, (list, tuple)) or not all(isinstance(v, str) and v for v in value):
-            raise self.error(name, f"expected a list of strings, got {value!r}")
+            raise self.error(name, f"expected a list of strings, got {short_repr(value)}")
         return tuple(value)
 
     def table(self, name: str, required: bool = True) -> Table | None:
@@ -113,11 +146,13 @@ class Table:
         if isinstance(value, Mapping):
             value = [value]
         if not isinstance(value, list):
-            raise self.error(name, f"expected an array of tables ([[{name}]]), got {value!r}")
+            raise self.error(name, f"expected an array of tables ([[{name}]]), got {short_repr(value)}")
         return [Table(v, self.file, f"{self.key(name)}[{i}]") for i, v in enumerate(value)]
 
     def done(self) -> None:
         """Raise on the first key that nothing read: unknown keys are errors."""
         unknown = sorted(set(self.data) - self._read)
         if unknown:
-            raise self.error(unknown[0], f"unknown key; valid keys: {format_choices(self._read)}")
+            close = difflib.get_close_matches(unknown[0], sorted(self._read), n=1, cutoff=0.6)
+            hint = f" (did you mean '{close[0]}'?)" if close else ""
+            raise self.error(unknown[0], f"unknown key{hint}; valid keys: {format_choices(self._read)}")

@@ -61,7 +61,7 @@ class ReplayWorld:
         self.world = dart.simulation.World()
         self.world.setGravity(np.zeros(3))
         spec = scene.robot
-        self.arm: DartArm = load_scene_arm(spec)
+        self.arm: DartArm = load_scene_arm(spec, file=str(scene.file))
         self.world.addSkeleton(self.arm.skeleton)
         self._keep: list[object] = [self.arm.skeleton]  # dartpy lifetimes: keep skeletons alive
         self.bodies: dict[str, object] = {}

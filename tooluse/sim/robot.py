@@ -30,7 +30,7 @@ from pathlib import Path
 import dartpy as dart
 import numpy as np
 
-from tooluse.errors import InputError, UnknownName
+from tooluse.errors import InputError, SceneError, UnknownName
 from tooluse.sim.urdf_visuals import without_visuals
 
 __all__ = ["RobotModelError", "DartArm", "load_arm", "load_scene_arm"]
@@ -475,14 +475,59 @@ def load_arm(
     return DartArm(skeleton, base_link, tip_link, locked_joints, source=str(path))
 
 
-def load_scene_arm(spec, visuals: bool = True) -> DartArm:  # type: ignore[no-untyped-def]
-    """The arm a scene's ``[robot]`` section describes (a :class:`~tooluse.scene.RobotSpec`)."""
-    return load_arm(
-        spec.urdf,
-        spec.pose.matrix(),
-        base_link=spec.base_link,
-        tip_link=spec.tip_link,
-        package_dirs=dict(spec.package_dirs),
-        locked_joints=spec.locked_joints,
-        visuals=visuals,
-    )
+def load_scene_arm(spec, visuals: bool = True, file: str = "") -> DartArm:  # type: ignore[no-untyped-def]
+    """The arm a scene's ``[robot]`` section describes (a :class:`~tooluse.scene.RobotSpec`).
+
+    With ``file`` (the scene file), an unusable URDF, tip or base link, locked joint or
+    home configuration is a :class:`~tooluse.errors.SceneError` naming ``robot.urdf``,
+    ``robot.tip_link``, ``robot.base_link``, ``robot.lock`` or ``robot.home``.
+    """
+    try:
+        arm = load_arm(
+            spec.urdf,
+            spec.pose.matrix(),
+            base_link=spec.base_link,
+            tip_link=spec.tip_link,
+            package_dirs=dict(spec.package_dirs),
+            locked_joints=spec.locked_joints,
+            visuals=visuals,
+        )
+    except (UnknownName, RobotModelError) as exc:
+        if not file:
+            raise
+        raise SceneError(file, _robot_key(spec, exc), str(exc)) from None
+    if file:
+        check_home(arm, spec.home_deg, file)
+    return arm
+
+
+def _robot_key(spec, exc: Exception) -> str:  # type: ignore[no-untyped-def]
+    """Which ``[robot]`` key a load error of ``load_arm`` is about."""
+    if isinstance(exc, UnknownName):
+        if exc.kind == "joint":
+            return "robot.lock"
+        return "robot.base_link" if exc.name == spec.base_link and spec.base_link != spec.tip_link else "robot.tip_link"
+    text = str(exc)
+    if "tip link" in text or "no movable joint" in text or "dofs" in text:
+        return "robot.tip_link"
+    return "robot.urdf"
+
+
+HOME_TOLERANCE = 1e-9  # rad: a home angle this far outside a limit is on it (degree round-off)
+
+
+def check_home(arm: DartArm, home_deg: Sequence[float], file: str) -> None:
+    """``robot.home``: one angle per movable joint, each inside the joint's limits."""
+    if len(home_deg) != arm.n_dofs:
+        raise SceneError(
+            file, "robot.home",
+            f"expected {arm.n_dofs} joint angles ({', '.join(arm.joint_names)}), got {len(home_deg)}",
+        )
+    home = np.radians(np.asarray(home_deg, dtype=float))
+    for name, q, lo, hi in zip(arm.joint_names, home, arm.lower, arm.upper):
+        if not lo - HOME_TOLERANCE <= q <= hi + HOME_TOLERANCE:
+            raise SceneError(
+                file, "robot.home",
+                f"joint '{name}' at {math.degrees(q):.6g} deg is outside its limits "
+                f"[{math.degrees(lo):.6g}, {math.degrees(hi):.6g}] deg",
+            )

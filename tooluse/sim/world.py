@@ -61,7 +61,7 @@ class SimWorld:
         self.world.setTimeStep(scene.execution.dt / PHYSICS_SUBSTEPS if self.physics else scene.execution.dt)
         self._time_step = self.world.getTimeStep()
         spec = scene.robot
-        self.arm: DartArm = load_scene_arm(spec, visuals=False)  # simulated, never drawn
+        self.arm: DartArm = load_scene_arm(spec, visuals=False, file=str(scene.file))  # simulated, never drawn
         self.world.addSkeleton(self.arm.skeleton)
         self._keep: list[object] = []  # every skeleton/constraint stays alive (dartpy lifetimes)
         self.bodies: dict[str, object] = {}
@@ -115,12 +115,7 @@ class SimWorld:
         self.screw_joints = self.screws.joints  # screw -> its ScrewJoint
         self.time = 0.0
         self.obstacles: dict[str, np.ndarray] = {}  # name -> centre, added by faults
-        home = np.radians(np.array(spec.home_deg))
-        if home.shape != (self.arm.n_dofs,):
-            raise ToolUseError(
-                f"{scene.file}: robot.home: expected {self.arm.n_dofs} joint angles "
-                f"({', '.join(self.arm.joint_names)}), got {len(home)}"
-            )
+        home = np.radians(np.array(spec.home_deg))  # checked by load_scene_arm
         self.arm.set_positions(home)
         if self.physics:
             for name in [s.name for s in scene.screws] + [t.name for t in scene.tools]:

@@ -158,8 +158,9 @@ def report_graph(report: Mapping[str, Any], task: Any,
 def scene_task_builder(scene: Any, goal: str | None = None) -> Callable[[Iterable[Atom]], Any]:
     """``facts -> Task``: the scene's domain, objects and goal, grounded from ``facts``."""
     from tooluse import planning
+    from tooluse.planning.api import read_text
 
-    domain = planning.parse_domain(scene.domain.read_text(encoding="utf-8"), str(scene.domain))
+    domain = planning.parse_domain(read_text(str(scene.domain)), str(scene.domain))
     goal_formula = planning.parse_goal(goal if goal is not None else scene.goal, domain, scene.pddl_objects())
 
     def build(facts: Iterable[Atom]) -> Any:

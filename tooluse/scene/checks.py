@@ -1,0 +1,239 @@
+"""Load-time checks of a scene's meaning: names, fit of screws in holes, overlaps at the start.
+
+The schema (:mod:`tooluse.scene.schema`) checks each key alone; these checks
+look at several together and refuse a scene that cannot be what it says:
+
+- names: a PDDL name (a letter, then letters, digits, ``-``, ``_``; at most
+  :data:`MAX_NAME` characters), unique without regard to case (PDDL folds
+  case), ``table`` reserved;
+- fit: a screw fits a hole when its radius is at most the hole's and its
+  length at most the hole's depth; a hole's ``seated_depth`` is at most the
+  screw's length (the head cannot sink into the block); every screw fits some
+  hole, and each ``(screwed S H)`` of the scene's goal names a fitting pair;
+  ``execution.insert_depth`` is shallower than every hole's ``seated_depth``;
+- overlap at the start: screws, tools, blocks and the table, as oriented
+  boxes around their shapes, may touch but not interpenetrate by more than
+  :data:`OVERLAP_TOLERANCE` (a screw standing in its hole does not count).
+
+Each failure is a :class:`~tooluse.errors.SceneError` naming the file and key
+(docs/scene-checks.md).
+"""
+
+from __future__ import annotations
+
+import re
+from typing import NamedTuple
+
+import numpy as np
+
+from tooluse.errors import SceneError
+from tooluse.scene.model import TABLE_PLACE, Scene
+
+__all__ = ["check_scene", "MAX_NAME", "OVERLAP_TOLERANCE", "FIT_TOLERANCE"]
+
+MAX_NAME = 64
+NAME = re.compile(r"[A-Za-z][A-Za-z0-9_-]*")
+OVERLAP_TOLERANCE = 1e-3  # m: deeper interpenetration at the start is an error
+FIT_TOLERANCE = 1e-9  # m: round-off allowed in radius / length comparisons
+SEAT_TOLERANCE = 0.5e-3  # m: as perception.SEATED_TOL
+_GOAL_SCREWED = re.compile(r"\(\s*screwed\s+([^\s()]+)\s+([^\s()]+)\s*\)", re.IGNORECASE)
+
+
+def check_scene(scene: Scene, file: str) -> None:
+    """Every check of this module; the first failure raises."""
+    check_names(scene, file)
+    check_fit(scene, file)
+    check_overlaps(scene, file)
+
+
+# ----------------------------------------------------------------------- names
+def check_names(scene: Scene, file: str) -> None:
+    keyed = [(f"screw[{i}].name", s.name, "screw") for i, s in enumerate(scene.screws)]
+    keyed += [(f"block[{i}].name", b.name, "block") for i, b in enumerate(scene.blocks)]
+    keyed += [
+        (f"block[{i}].hole[{j}].name", h.name, "hole")
+        for i, b in enumerate(scene.blocks)
+        for j, h in enumerate(b.holes)
+    ]
+    keyed += [(f"tool[{i}].name", t.name, "tool") for i, t in enumerate(scene.tools)]
+    keyed += [(f"place[{i}].name", p.name, "place") for i, p in enumerate(scene.places)]
+    seen: dict[str, tuple[str, str]] = {TABLE_PLACE: (TABLE_PLACE, "the table (a reserved name)")}
+    for key, name, kind in keyed:
+        if len(name) > MAX_NAME or not NAME.fullmatch(name):
+            shown = name if len(name) <= MAX_NAME else name[:MAX_NAME] + "..."
+            raise SceneError(
+                file, key,
+                f"invalid name {shown!r}: a name starts with an ASCII letter and has only "
+                f"letters, digits, '-' and '_' (at most {MAX_NAME} characters)",
+            )
+        folded = name.lower()
+        if folded in seen:
+            other, what = seen[folded]
+            same = "" if other == name else f" '{other}' (names are case-insensitive in PDDL)"
+            raise SceneError(file, key, f"name '{name}' is already used by {_a(what)}{same}")
+        seen[folded] = (name, kind)
+    for i, tool in enumerate(scene.tools):
+        for kind in tool.fits:
+            if len(kind) > MAX_NAME or not NAME.fullmatch(kind):
+                raise SceneError(file, f"tool[{i}].fits", f"invalid drive name {kind[:MAX_NAME]!r}")
+    for i, screw in enumerate(scene.screws):
+        if len(screw.drive) > MAX_NAME or not NAME.fullmatch(screw.drive):
+            raise SceneError(file, f"screw[{i}].drive", f"invalid drive name {screw.drive[:MAX_NAME]!r}")
+
+
+def _a(what: str) -> str:
+    return what if what.startswith("the ") else f"a {what}"
+
+
+# ------------------------------------------------------------------------- fit
+def _misfit(scene: Scene, s: int, h: str) -> tuple[str, str] | None:
+    """(key, reason) why screw ``s`` cannot be seated in hole ``h``; None if it can."""
+    screw, hole = scene.screws[s], scene.hole(h)
+    if screw.radius > hole.radius + FIT_TOLERANCE:
+        return (f"screw[{s}].radius", f"{screw.name} (radius {screw.radius:g} m) does not fit "
+                f"{hole.name} (radius {hole.radius:g} m)")
+    if screw.length > hole.depth + FIT_TOLERANCE:
+        return (f"screw[{s}].length", f"{screw.name} (length {screw.length:g} m) is longer than "
+                f"{hole.name} is deep ({hole.depth:g} m)")
+    if hole.seated_depth > screw.length + SEAT_TOLERANCE:
+        return (f"{_hole_key(scene, h)}.seated_depth",
+                f"{hole.seated_depth:g} m is deeper than {screw.name}'s length {screw.length:g} m "
+                "(its head would sink into the block)")
+    return None
+
+
+def _hole_key(scene: Scene, name: str) -> str:
+    for i, b in enumerate(scene.blocks):
+        for j, h in enumerate(b.holes):
+            if h.name == name:
+                return f"block[{i}].hole[{j}]"
+    return name
+
+
+def check_fit(scene: Scene, file: str) -> None:
+    holes = [h.name for h in scene.holes]
+    for i in range(len(scene.screws)):
+        reasons = [_misfit(scene, i, h) for h in holes]
+        if holes and all(reasons):
+            key, reason = next(r for r in reasons if r is not None)
+            raise SceneError(file, key, f"fits no hole of the scene: {reason}")
+    index = {s.name.lower(): i for i, s in enumerate(scene.screws)}
+    hole_names = {h.lower(): h for h in holes}
+    for screw, hole in _GOAL_SCREWED.findall(scene.goal):
+        if screw.lower() in index and hole.lower() in hole_names:
+            misfit = _misfit(scene, index[screw.lower()], hole_names[hole.lower()])
+            if misfit is not None:
+                raise SceneError(file, misfit[0], f"the goal's (screwed {screw} {hole}) cannot hold: {misfit[1]}")
+    insert = scene.execution.insert_depth
+    for name in holes:
+        hole = scene.hole(name)
+        if insert >= hole.seated_depth:
+            raise SceneError(
+                file, "execution.insert_depth",
+                f"{insert:g} m is not shallower than {name}'s seated_depth {hole.seated_depth:g} m",
+            )
+
+
+# -------------------------------------------------------------------- overlaps
+class _Box(NamedTuple):
+    """An oriented box: centre, rotation (columns are its axes), half extents."""
+
+    name: str
+    key: str
+    centre: np.ndarray
+    R: np.ndarray
+    half: np.ndarray
+
+
+def _box(name: str, key: str, T: np.ndarray, z0: float, z1: float, rx: float, ry: float) -> _Box:
+    """The box from ``z0`` to ``z1`` along a frame's z, ``rx``/``ry`` half wide."""
+    centre = T[:3, :3] @ np.array([0.0, 0.0, (z0 + z1) / 2]) + T[:3, 3]
+    return _Box(name, key, centre, T[:3, :3], np.array([rx, ry, (z1 - z0) / 2]))
+
+
+def _boxes(scene: Scene) -> list[_Box]:
+    t = scene.table
+    boxes = [_box(TABLE_PLACE, "table", t.pose.matrix() @ _shift(-t.size[2] / 2), 0, t.size[2], t.size[0] / 2, t.size[1] / 2)]
+    for i, b in enumerate(scene.blocks):
+        boxes.append(_box(b.name, f"block[{i}].xyz", b.pose.matrix() @ _shift(-b.size[2] / 2),
+                          0, b.size[2], b.size[0] / 2, b.size[1] / 2))
+    for i, s in enumerate(scene.screws):
+        T = s.pose.matrix()
+        boxes.append(_box(s.name, f"screw[{i}].xyz", T, 0, s.length, s.radius, s.radius))
+        boxes.append(_box(s.name, f"screw[{i}].xyz", T, s.length, s.length + s.head_height,
+                          s.head_radius, s.head_radius))
+    for i, tool in enumerate(scene.tools):
+        T = tool.pose.matrix()
+        L = tool.shaft_length
+        boxes.append(_box(tool.name, f"tool[{i}].xyz", T, 0, L, tool.shaft_radius, tool.shaft_radius))
+        boxes.append(_box(tool.name, f"tool[{i}].xyz", T, L, L + tool.handle_length,
+                          tool.handle_radius, tool.handle_radius))
+    return boxes
+
+
+def _shift(z: float) -> np.ndarray:
+    T = np.eye(4)
+    T[2, 3] = z
+    return T
+
+
+def penetration(a: _Box, b: _Box) -> float:
+    """How deep two oriented boxes interpenetrate (m), by the separating-axis test: the
+    smallest overlap over the 15 candidate axes (0 or less: they are apart or touch)."""
+    axes = [a.R[:, k] for k in range(3)] + [b.R[:, k] for k in range(3)]
+    axes += [np.cross(a.R[:, i], b.R[:, j]) for i in range(3) for j in range(3)]
+    d = b.centre - a.centre
+    depth = np.inf
+    for axis in axes:
+        n = float(np.linalg.norm(axis))
+        if n < 1e-9:
+            continue
+        u = axis / n
+        ra = float(np.abs(a.R.T @ u) @ a.half)
+        rb = float(np.abs(b.R.T @ u) @ b.half)
+        depth = min(depth, ra + rb - abs(float(d @ u)))
+        if depth <= 0:
+            return depth
+    return depth
+
+
+def _in_hole(scene: Scene, screw: str, block: str) -> bool:
+    """The screw stands in one of the block's holes (axis along the hole, shaft inside)."""
+    s = scene.screw(screw)
+    b = scene.block(block)
+    T_screw = s.pose.matrix()
+    for h in b.holes:
+        T_hole = b.pose.matrix() @ h.T_block_hole()
+        axis = T_hole[:3, 2]
+        rel = T_screw[:3, 3] - T_hole[:3, 3]
+        along = float(rel @ axis)
+        radial = float(np.linalg.norm(rel - along * axis))
+        if float(T_screw[:3, 2] @ -axis) > 0.999 and radial <= h.radius and -s.length <= along <= h.depth:
+            return True
+    return False
+
+
+def check_overlaps(scene: Scene, file: str) -> None:
+    boxes = _boxes(scene)
+    blocks = {b.name for b in scene.blocks}
+    screws = {s.name for s in scene.screws}
+    for i, a in enumerate(boxes):
+        for b in boxes[i + 1 :]:
+            if a.name == b.name:
+                continue
+            depth = penetration(a, b)
+            if depth <= OVERLAP_TOLERANCE:
+                continue
+            pair = {a.name, b.name}
+            if len(pair & screws) == 1 and len(pair & blocks) == 1 and _in_hole(
+                scene, *(sorted(pair & screws) + sorted(pair & blocks))
+            ):
+                continue
+            # name the object that was placed (a screw or tool), then a block, the table last
+            first, second = sorted((a, b), key=lambda x: (x.name == TABLE_PLACE, x.name in blocks))
+            where = "the table" if second.name == TABLE_PLACE else f"'{second.name}'"
+            raise SceneError(
+                file, first.key,
+                f"'{first.name}' overlaps {where} by {depth * 1000:.1f} mm at the start "
+                f"(allowed: {OVERLAP_TOLERANCE * 1000:g} mm)",
+            )
