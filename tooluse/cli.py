@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from tooluse import __version__
+from tooluse.cli_options import OneLineParser, nonnegative_int, positive_float, seed
 from tooluse.errors import InputError, ToolUseError
 
 __all__ = ["main", "build_parser"]
@@ -31,8 +32,8 @@ def _add_world_plan_args(p: argparse.ArgumentParser, time_limit: bool = True) ->
     p.add_argument("--heuristic", default="hff", choices=sorted(HEURISTICS), help="heuristic")
     p.add_argument("--config", choices=sorted(CONFIGS), help="a named planner configuration (replaces --search/--heuristic)")
     if time_limit:
-        p.add_argument("--time-limit", type=float, metavar="S", help="planner time limit in seconds (exit 4 when reached)")
-    p.add_argument("--memory-limit", type=float, metavar="MIB", help="planner memory limit in MiB (exit 4 when reached)")
+        p.add_argument("--time-limit", type=positive_float, metavar="S", help="planner time limit in seconds (exit 4 when reached)")
+    p.add_argument("--memory-limit", type=positive_float, metavar="MIB", help="planner memory limit in MiB (exit 4 when reached)")
 
 
 def _planner_limits(args: argparse.Namespace) -> dict[str, Any]:
@@ -57,7 +58,7 @@ def _add_video_args(p: argparse.ArgumentParser) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="tooluse", description=__doc__.splitlines()[0])
+    parser = OneLineParser(prog="tooluse", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"tooluse {__version__}")
     parser.add_argument("-v", "--verbose", action="count", default=0, help="more log output")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -87,13 +88,13 @@ def build_parser() -> argparse.ArgumentParser:
         help="inject a fault before the N-th action (repeatable): displace@N:OBJ:DX,DY,DZ|random, "
         "drop@N, move-block@N:BLOCK:DX,DY,DZ, slip@N:METRES, block@N:PLACE",
     )
-    p.add_argument("--max-replans", type=int, default=3, metavar="K", help="replans allowed (default 3)")
+    p.add_argument("--max-replans", type=nonnegative_int, default=3, metavar="K", help="replans allowed (default 3)")
     p.add_argument(
         "--physics",
         action="store_true",
         help="execute in DART dynamics (gravity, weld grasps, screw joint with friction, contacts)",
     )
-    p.add_argument("--seed", type=int, help="seed for random faults (default: the scene's execution.seed)")
+    p.add_argument("--seed", type=seed, help="seed for random faults (default: the scene's execution.seed)")
     _add_world_plan_args(p)
     p.add_argument("--video", action="store_true", help="also write an animation of the run (OUT/run.gif)")
     p.add_argument("--video-format", choices=["gif", "mp4"], default="gif", help="mp4 needs ffmpeg on PATH")
@@ -401,7 +402,11 @@ def _interrupt_on_sigterm() -> None:
 def main(argv: list[str] | None = None) -> int:
     _interrupt_on_sigterm()
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except InputError as exc:  # OneLineParser: one line, exit 2
+        print(f"tooluse: error: {exc}", file=sys.stderr)
+        return exc.exit_code
     logging.basicConfig(
         level=logging.WARNING - 10 * min(args.verbose, 2),
         format="%(levelname)s %(name)s: %(message)s",

@@ -185,8 +185,18 @@ class _Execution:
             self.pending.remove(fault)
             applied, what = apply_fault(self.world, fault, self.rng)
             log.warning("fault before step %d: %s", executed + 1, what)
-            self.report.faults.append({**applied.to_dict(), "sim_time_s": self.world.time, "effect": what})
+            self.report.faults.append(
+                {**applied.to_dict(), "applied": True, "sim_time_s": self.world.time, "effect": what}
+            )
         return bool(due)
+
+    def report_unapplied_faults(self, executed: int) -> None:
+        """Faults due after the last executed action: a warning each, and in the report."""
+        for fault in self.pending:
+            what = f"not applied: the run executed {executed} action(s), the fault was due before action {fault.at}"
+            log.warning("fault %s %s", fault.spec, what)
+            self.report.faults.append({**fault.to_dict(), "applied": False, "effect": what})
+        self.pending = []
 
     def run(self) -> None:
         report = self.report
@@ -290,6 +300,8 @@ def run_scene(
         report.error_type, report.exit_code = type(exc).__name__, 1
         raise
     finally:
+        if run is not None:
+            run.report_unapplied_faults(len(report.steps))
         _finish(report, run, scene, out, wall0)
 
 

@@ -14,6 +14,9 @@ replans):
 ================================  ==============================================
 
 An object pushed or dropped off the table lands on the floor, out of reach.
+Offsets are at most ``MAX_OFFSET_M`` long and slips at most ``MAX_SLIP_M``. A fault
+whose N is beyond the actions the run executes is never applied: the run logs a
+warning and the report lists it under ``faults`` with ``"applied": false``.
 """
 
 from __future__ import annotations
@@ -26,15 +29,20 @@ import numpy as np
 from tooluse.errors import InputError, format_choices
 from tooluse.scene import Scene
 
-__all__ = ["Fault", "FAULT_KINDS", "parse_fault", "apply_fault", "RANDOM_OFFSET_M"]
+__all__ = ["Fault", "FAULT_KINDS", "parse_fault", "apply_fault", "RANDOM_OFFSET_M", "MAX_OFFSET_M",
+           "MAX_SLIP_M"]
 
 FAULT_KINDS = ("displace", "drop", "move-block", "slip", "block")
 RANDOM_OFFSET_M = 0.06  # m: largest horizontal offset of a random displacement
+MAX_OFFSET_M = 1.0  # m: longest displace / move-block offset (beyond it the table ends)
+MAX_SLIP_M = 0.1  # m: longest slip of a held object
+MAX_SPEC = 200  # characters of a fault spec an error line quotes
 
 
 class FaultSpecError(InputError):
     def __init__(self, spec: str, message: str) -> None:
-        super().__init__(f"--fault '{spec}': {message}")
+        shown = spec if len(spec) <= MAX_SPEC else spec[: MAX_SPEC - 3] + "..."
+        super().__init__(f"--fault '{shown}': {message}")
 
 
 @dataclass(frozen=True)
@@ -61,9 +69,11 @@ def _vector(spec: str, text: str) -> tuple[float, float, float]:
     try:
         values = tuple(float(v) for v in text.split(","))
     except ValueError:
-        raise FaultSpecError(spec, f"expected DX,DY,DZ in metres, got '{text}'") from None
+        raise FaultSpecError(spec, f"expected DX,DY,DZ in metres, got '{text[:60]}'") from None
     if len(values) != 3 or not all(math.isfinite(v) for v in values):
-        raise FaultSpecError(spec, f"expected three finite numbers DX,DY,DZ, got '{text}'")
+        raise FaultSpecError(spec, f"expected three finite numbers DX,DY,DZ, got '{text[:60]}'")
+    if math.hypot(*values) > MAX_OFFSET_M:
+        raise FaultSpecError(spec, f"offset {math.hypot(*values):.4g} m is longer than {MAX_OFFSET_M:g} m")
     return values  # type: ignore[return-value]
 
 
@@ -72,8 +82,8 @@ def parse_fault(spec: str, scene: Scene) -> Fault:
     head, *args = spec.split(":")
     kind, sep, at_text = head.partition("@")
     if kind not in FAULT_KINDS:
-        raise FaultSpecError(spec, f"unknown fault kind '{kind}'; valid choices: {format_choices(FAULT_KINDS)}")
-    if not sep or not at_text.isdigit() or int(at_text) < 1:
+        raise FaultSpecError(spec, f"unknown fault kind '{kind[:60]}'; valid choices: {format_choices(FAULT_KINDS)}")
+    if not sep or not (at_text.isascii() and at_text.isdigit()) or len(at_text) > 9 or int(at_text) < 1:
         raise FaultSpecError(spec, "expected KIND@N with N >= 1, the action before which it happens")
     at = int(at_text)
     loose = [s.name for s in scene.screws] + [t.name for t in scene.tools]
@@ -82,26 +92,26 @@ def parse_fault(spec: str, scene: Scene) -> Fault:
         raise FaultSpecError(spec, f"'{kind}' takes {want} argument(s) after '@N', got {len(args)}")
     if kind == "displace":
         if args[0] not in loose:
-            raise FaultSpecError(spec, f"unknown object '{args[0]}'; valid choices: {format_choices(loose)}")
+            raise FaultSpecError(spec, f"unknown object '{args[0][:60]}'; valid choices: {format_choices(loose)}")
         offset = None if args[1] == "random" else _vector(spec, args[1])
         return Fault(kind, at, args[0], offset, spec=spec)
     if kind == "move-block":
         blocks = [b.name for b in scene.blocks]
         if args[0] not in blocks:
-            raise FaultSpecError(spec, f"unknown block '{args[0]}'; valid choices: {format_choices(blocks)}")
+            raise FaultSpecError(spec, f"unknown block '{args[0][:60]}'; valid choices: {format_choices(blocks)}")
         return Fault(kind, at, args[0], _vector(spec, args[1]), spec=spec)
     if kind == "slip":
         try:
             distance = float(args[0])
         except ValueError:
-            raise FaultSpecError(spec, f"expected a distance in metres, got '{args[0]}'") from None
-        if not math.isfinite(distance) or abs(distance) > 0.1:
-            raise FaultSpecError(spec, f"slip distance must be finite and at most 0.1 m, got {args[0]}")
+            raise FaultSpecError(spec, f"expected a distance in metres, got '{args[0][:60]}'") from None
+        if not math.isfinite(distance) or abs(distance) > MAX_SLIP_M:
+            raise FaultSpecError(spec, f"slip distance must be finite and at most {MAX_SLIP_M:g} m, got {args[0][:60]}")
         return Fault(kind, at, None, None, distance, spec=spec)
     if kind == "block":
         places = [p.name for p in scene.places]
         if args[0] not in places:
-            raise FaultSpecError(spec, f"unknown place '{args[0]}'; valid choices: {format_choices(places)}")
+            raise FaultSpecError(spec, f"unknown place '{args[0][:60]}'; valid choices: {format_choices(places)}")
         return Fault(kind, at, args[0], spec=spec)
     return Fault(kind, at, spec=spec)
 

@@ -21,6 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
+from tooluse.bounds import MAX_RUN_STEPS
+from tooluse.errors import LimitReached
 from tooluse.execution.atomic import write_atomically
 
 __all__ = ["Recorder", "quaternions_wxyz"]
@@ -76,6 +78,8 @@ class Recorder:
             w.object_poses(self.object_names),
             depths,
         ))
+        if len(self._rows) == MAX_RUN_STEPS:  # (the row is kept: the report ends with it)
+            raise LimitReached(f"a run may take at most {MAX_RUN_STEPS} control steps (tooluse.bounds)")
 
     @property
     def last_time(self) -> float:

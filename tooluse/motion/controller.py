@@ -20,6 +20,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from tooluse.bounds import MAX_MOTION_STEPS
 from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.limits import max_feasible_fraction, range_normalized_weights
 from tooluse.motion.model import KinematicModel
@@ -60,6 +61,9 @@ class ResolvedRateParams:
     """Damping ``λ`` at an exact singularity."""
     max_settle_steps: int = 600
     """Steps allowed after the path's end to get within tolerance (else UnreachablePose)."""
+    max_motion_steps: int = MAX_MOTION_STEPS
+    """Most control steps one motion may take, its whole budget included: a motion whose
+    budget is larger is refused before its first step (UnreachablePose)."""
     max_time_factor: float = 4.0
     """The path phase may take up to this many times the path's nominal duration
     when joint speed limits slow the reference down (else UnreachablePose)."""
@@ -107,10 +111,16 @@ class ResolvedRateParams:
                 f"ResolvedRateParams: feedback_gain * dt = {self.feedback_gain * self.dt:g} "
                 "must be < 1 (the discrete loop would overshoot)"
             )
-        steps = self.max_settle_steps
-        if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
+        for name in ("max_settle_steps", "max_motion_steps"):
+            steps = getattr(self, name)
+            if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
+                raise MotionInputError(
+                    f"ResolvedRateParams.{name}: expected a positive int, got {steps!r}"
+                )
+        if self.max_motion_steps <= self.max_settle_steps:
             raise MotionInputError(
-                f"ResolvedRateParams.max_settle_steps: expected a positive int, got {steps!r}"
+                f"ResolvedRateParams.max_motion_steps: expected more than max_settle_steps "
+                f"({self.max_settle_steps}), got {self.max_motion_steps}"
             )
         if self.weights is not None:
             w = tuple(float(x) for x in self.weights)

@@ -55,7 +55,7 @@ from tooluse.motion.joint_reference import JointReference
 from tooluse.motion.limits import _range_scale, check_joint_positions, step_within_range
 from tooluse.motion.model import KinematicModel
 from tooluse.motion.paths import CartesianPath, pose_entries
-from tooluse.motion.result import MotionResult
+from tooluse.motion.result import MotionResult, too_long
 from tooluse.motion.saturation import fast_qdot, limited_qdot
 from tooluse.motion.sigma_bound import SigmaBound
 
@@ -164,6 +164,10 @@ def follow_path(
     # the reference's top rows as floats: no 4x4 array per step (any path: pose_entries)
     entries = getattr(path, "pose_entries", None) or partial(pose_entries, path)
     path_budget = math.ceil(params.max_time_factor * duration / dt)
+    if path_budget + max_settle > params.max_motion_steps:
+        if stop_when is None:  # (a motion that may stop early is cut at the bound instead)
+            raise too_long(model.frame_name, path_budget + max_settle, params.max_motion_steps)
+        path_budget = params.max_motion_steps - max_settle
     T_end = np.asarray(path.pose(duration), dtype=float)
     end_entries = pose_entries(path, duration)
     saturate = params.saturate_limits

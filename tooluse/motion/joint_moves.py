@@ -27,7 +27,7 @@ from tooluse.motion.limits import (
     scale_to_velocity_limits,
 )
 from tooluse.motion.model import KinematicModel
-from tooluse.motion.result import MotionResult
+from tooluse.motion.result import MotionResult, too_long
 
 __all__ = ["PLAN_VELOCITY_FRACTION", "move_joints", "quintic", "quintic_duration"]
 
@@ -89,6 +89,8 @@ def move_joints(
     dt, gain, jtol = params.dt, params.feedback_gain, params.joint_tolerance
     duration = quintic_duration(delta, c.vmax, dt)
     budget = round(duration / dt) + params.max_settle_steps
+    if budget > params.max_motion_steps:
+        raise too_long(model.frame_name, budget, params.max_motion_steps)
     forward = model.forward
     forward_ref = forward if reference is None else reference.forward
     T_goal = np.asarray(forward_ref(goal), dtype=float)

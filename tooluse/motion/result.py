@@ -7,7 +7,17 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["MotionResult"]
+from tooluse.errors import MotionError
+
+__all__ = ["MotionResult", "too_long"]
+
+
+def too_long(frame: str, steps: int, limit: int) -> MotionError:
+    """The error of a motion whose step budget exceeds ``max_motion_steps`` (raised before it starts)."""
+    return MotionError(
+        f"motion of frame '{frame}' would take up to {steps} control steps; the limit is {limit} "
+        "(slower speeds or a finer dt than the bound allows)"
+    )
 
 
 class MotionResult(NamedTuple):

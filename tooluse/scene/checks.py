@@ -13,7 +13,11 @@ look at several together and refuse a scene that cannot be what it says:
   ``execution.insert_depth`` is shallower than every hole's ``seated_depth``;
 - overlap at the start: screws, tools, blocks and the table, as oriented
   boxes around their shapes, may touch but not interpenetrate by more than
-  :data:`OVERLAP_TOLERANCE` (a screw standing in its hole does not count).
+  :data:`OVERLAP_TOLERANCE` (a screw standing in its hole does not count);
+- step bounds: with ``execution.dt`` and the speeds, the longest straight line
+  across the table (plus lift and approach), a half turn and a wrist stroke must
+  each fit in :data:`~tooluse.bounds.MAX_MOTION_STEPS` control steps, and driving
+  every screw home in half of :data:`~tooluse.bounds.MAX_RUN_STEPS`.
 
 Each failure is a :class:`~tooluse.errors.SceneError` naming the file and key
 (docs/scene-checks.md).
@@ -21,13 +25,15 @@ Each failure is a :class:`~tooluse.errors.SceneError` naming the file and key
 
 from __future__ import annotations
 
+import math
 import re
 from typing import NamedTuple
 
 import numpy as np
 
+from tooluse.bounds import MAX_MOTION_STEPS, MAX_RUN_STEPS
 from tooluse.errors import SceneError
-from tooluse.scene.model import TABLE_PLACE, Scene
+from tooluse.scene.model import TABLE_PLACE, ExecutionSpec, Scene
 
 __all__ = ["check_scene", "MAX_NAME", "OVERLAP_TOLERANCE", "FIT_TOLERANCE"]
 
@@ -44,6 +50,7 @@ def check_scene(scene: Scene, file: str) -> None:
     check_names(scene, file)
     check_fit(scene, file)
     check_overlaps(scene, file)
+    check_step_bounds(scene, file)
 
 
 # ----------------------------------------------------------------------- names
@@ -237,3 +244,47 @@ def check_overlaps(scene: Scene, file: str) -> None:
                 f"'{first.name}' overlaps {where} by {depth * 1000:.1f} mm at the start "
                 f"(allowed: {OVERLAP_TOLERANCE * 1000:g} mm)",
             )
+
+
+# ----------------------------------------------------------------- step bounds
+MAX_MOVE_LENGTH = 5.0  # m: longest lift_height / approach_distance
+TIME_FACTOR, SETTLE_STEPS = 4.0, 600  # as ResolvedRateParams.max_time_factor / max_settle_steps
+
+
+def check_step_bounds(scene: Scene, file: str) -> None:
+    """Refuse a dt and speeds whose motions would exceed the step bounds (naming the key)."""
+    ex, default = scene.execution, ExecutionSpec()
+    for key in ("lift_height", "approach_distance"):
+        if getattr(ex, key) > MAX_MOVE_LENGTH:
+            raise SceneError(file, f"execution.{key}", f"{getattr(ex, key):g} m is longer than {MAX_MOVE_LENGTH:g} m")
+    t = scene.table
+    across = math.hypot(t.size[0], t.size[1]) + ex.lift_height + ex.approach_distance
+    moves = (("linear_speed", across, "m"), ("angular_speed", math.pi, "rad"), ("drive_speed", 2 * math.pi, "rad"))
+    for key, length, unit in moves:
+        speed = getattr(ex, key)
+        steps = math.ceil(TIME_FACTOR * length / (speed * ex.dt)) + SETTLE_STEPS
+        if steps > MAX_MOTION_STEPS:
+            raise _bound_error(file, ex, default, key, f"a motion of {length:.3g} {unit}", steps, MAX_MOTION_STEPS)
+    total, first = 0.0, -1  # first: the screw whose drive crosses the bound
+    for i, screw in enumerate(scene.screws):
+        depth = max((h.seated_depth for h in scene.holes if _misfit(scene, i, h.name) is None), default=0.0)
+        total += depth / screw.pitch * 2 * math.pi / (ex.drive_speed * ex.dt)
+        if total > MAX_RUN_STEPS / 2 and first < 0:
+            first = i
+    if first >= 0:
+        steps, limit = math.ceil(total), MAX_RUN_STEPS // 2
+        if ex.drive_speed * ex.dt >= default.drive_speed * default.dt:
+            raise SceneError(file, f"screw[{first}].pitch", f"{scene.screws[first].pitch:g} m per turn: driving "
+                             f"the screws home would take {steps} control steps; the limit is {limit}")
+        raise _bound_error(file, ex, default, "drive_speed", "driving the screws home", steps, limit)
+
+
+def _bound_error(file: str, ex: ExecutionSpec, default: ExecutionSpec, key: str, what: str,
+                 steps: int, limit: int) -> SceneError:
+    """Name the key that departs most from its default: ``dt`` or the speed ``key``."""
+    blame = "dt" if default.dt / ex.dt > getattr(default, key) / getattr(ex, key) else key
+    return SceneError(
+        file, f"execution.{blame}",
+        f"with dt {ex.dt:g} s and {key} {getattr(ex, key):g}, {what} would take "
+        f"up to {steps} control steps; the limit is {limit} (tooluse.bounds)",
+    )

@@ -4,6 +4,11 @@ A missing ``)`` is only visible at the end of the file; to point at the place
 where the author forgot it, the reader looks inside the unclosed lists for a
 section keyword (``(:action``, ``(:predicates`` ...) that appears deeper than a
 section may, and reports ``expected ')' but found '(:action'`` there.
+
+Lists may nest at most :data:`MAX_DEPTH` deep (real domains nest about 10
+deep); a deeper ``(`` is a :class:`PDDLSyntaxError` at its position, so no
+later reader (parser, normalizer, grounding: all recursive) can exhaust the
+Python stack on 500 nested ``(and`` or 10⁵ unclosed parentheses.
 """
 
 from __future__ import annotations
@@ -14,7 +19,9 @@ from tooluse.errors import PDDLSyntaxError
 
 from .lexer import Token, end_position, tokenize
 
-__all__ = ["SList", "SExpr", "read_sexprs", "SECTION_KEYWORDS"]
+__all__ = ["SList", "SExpr", "read_sexprs", "SECTION_KEYWORDS", "MAX_DEPTH"]
+
+MAX_DEPTH = 100  # deepest nesting of parentheses accepted
 
 #: Keywords that open a top-level section of a domain or a problem.
 SECTION_KEYWORDS = frozenset(
@@ -87,6 +94,11 @@ def read_sexprs(text: str, filename: str) -> list[SExpr]:
         if kind == "name":
             current.append(token)
         elif kind == "(":
+            if len(stack) >= MAX_DEPTH:
+                raise PDDLSyntaxError(
+                    filename, token.line, token.column,
+                    f"parentheses nested deeper than {MAX_DEPTH} levels",
+                )
             current = []
             stack.append((token, current))
         else:
