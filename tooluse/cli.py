@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from tooluse import __version__
-from tooluse.cli_options import OneLineParser, nonnegative_int, positive_float, seed
+from tooluse.cli_options import OneLineParser, error_line, nonnegative_int, positive_float, seed
 from tooluse.errors import InputError, ToolUseError
 
 __all__ = ["main", "build_parser"]
@@ -414,7 +414,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return COMMANDS[args.command](args)
     except ToolUseError as exc:
-        print(f"tooluse: error: {exc}", file=sys.stderr)
+        print(f"tooluse: error: {error_line(str(exc))}", file=sys.stderr)
         return exc.exit_code
     except KeyboardInterrupt:
         print("tooluse: interrupted", file=sys.stderr)

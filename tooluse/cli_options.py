@@ -16,9 +16,10 @@ from typing import NoReturn
 
 from tooluse.errors import InputError
 
-__all__ = ["OneLineParser", "UsageError", "cut", "positive_float", "nonnegative_int", "seed"]
+__all__ = ["OneLineParser", "UsageError", "cut", "error_line", "positive_float", "nonnegative_int", "seed"]
 
 MAX_ECHO = 60  # characters of a bad value an error line quotes
+MAX_LINE = 1000  # characters of a whole error line
 MAX_SEED = 2**63 - 1
 MAX_COUNT = 10_000
 
@@ -32,7 +33,14 @@ def cut(text: str, limit: int = MAX_ECHO) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
-_QUOTED = re.compile(r"'([^']{%d})[^']+'" % (MAX_ECHO - 3))
+_QUOTED = re.compile(r"'([^'\s]{%d})[^'\s]+'" % (MAX_ECHO - 3))  # a long quoted token
+
+
+def error_line(message: str) -> str:
+    """An error message as the one line the CLI prints: quoted values cut to
+    :data:`MAX_ECHO` characters, line breaks folded, the whole at most :data:`MAX_LINE`."""
+    text = _QUOTED.sub(r"'\1...'", " ".join(message.split()))
+    return cut(text, MAX_LINE)
 
 
 class OneLineParser(argparse.ArgumentParser):
@@ -40,9 +48,8 @@ class OneLineParser(argparse.ArgumentParser):
 
     def error(self, message: str) -> NoReturn:
         message = re.sub(r"^argument ([^:]+): ", r"\1: ", message)
-        message = _QUOTED.sub(r"'\1...'", message)
         command = self.prog.split(" ", 1)[1] if " " in self.prog else ""
-        raise UsageError(f"{command}: {message}" if command else message)
+        raise UsageError(error_line(f"{command}: {message}" if command else message))
 
 
 def positive_float(text: str) -> float:

@@ -8,7 +8,8 @@ from collections.abc import Iterable, Mapping
 from tooluse.errors import UnknownName, format_choices
 
 from .exceptions import ProblemDefinitionError
-from .pddl.ast import EQUALITY, And, Atom, AtomFormula, Domain, Formula, Not, Problem, format_atom
+from .pddl.ast import (EQUALITY, And, Atom, AtomFormula, Domain, Exists, Forall, Formula, Not, Or, Problem,
+                       format_atom)
 
 __all__ = ["make_problem"]
 
@@ -47,11 +48,21 @@ def _check_atom(domain: Domain, objects: Mapping[str, str], atom: Atom, where: s
 
 
 def _check_goal(domain: Domain, objects: Mapping[str, str], goal: Formula) -> None:
-    if isinstance(goal, And):
+    """Check a goal's atoms against the objects; quantified variables (``forall``,
+    ``exists``) are checked as objects of their declared type within their scope."""
+    if isinstance(goal, (And, Or)):
         for part in goal.parts:
             _check_goal(domain, objects, part)
     elif isinstance(goal, Not):
         _check_goal(domain, objects, goal.arg)
+    elif isinstance(goal, (Forall, Exists)):
+        scope = dict(objects)
+        for param in goal.params:
+            if not param.types or param.types[0] not in domain.types:
+                raise UnknownName("type", param.types[0] if param.types else "?", domain.types,
+                                  where=f"goal variable {param.name}")
+            scope[param.name] = param.types[0]
+        _check_goal(domain, scope, goal.body)
     elif isinstance(goal, AtomFormula):
         if goal.predicate == EQUALITY:
             for arg in goal.args:
@@ -60,7 +71,11 @@ def _check_goal(domain: Domain, objects: Mapping[str, str], goal: Formula) -> No
         else:
             _check_atom(domain, objects, (goal.predicate, *goal.args), "goal")
     else:
-        raise ProblemDefinitionError(f"unsupported goal formula {goal!r}")
+        text = goal.to_pddl() if hasattr(goal, "to_pddl") else type(goal).__name__
+        raise ProblemDefinitionError(
+            f"unsupported goal formula {text[:60]!r}: a goal may use and, or, not, forall, exists "
+            "and atoms"
+        )
 
 
 def make_problem(domain: Domain, name: str, objects: Mapping[str, str], init: Iterable[Atom],
