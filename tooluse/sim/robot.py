@@ -462,10 +462,14 @@ def load_arm(
     loader.setOptions(options)
     text = None if visuals else without_visuals(path.read_text(encoding="utf-8", errors="replace"))
     with _captured_stderr() as messages:
-        if text is None:
-            skeleton = loader.parseSkeleton(str(path.resolve()))
-        else:  # relative mesh paths resolve against the file's own URI
-            skeleton = loader.parseSkeletonString(text, dart.common.Uri(str(path.resolve())))
+        try:
+            if text is None:
+                skeleton = loader.parseSkeleton(str(path.resolve()))
+            else:  # relative mesh paths resolve against the file's own URI
+                skeleton = loader.parseSkeletonString(text, dart.common.Uri(str(path.resolve())))
+        except RuntimeError as exc:  # e.g. an empty file: "Failed reading data from a resource"
+            messages.append(str(exc))
+            skeleton = None
     for line in messages:
         _LOG.debug("%s: dart: %s", path, line)
     if skeleton is None:

@@ -30,7 +30,7 @@ import math
 import dartpy as dart
 import numpy as np
 
-from tooluse.errors import CollisionError, ToolUseError, UnknownName
+from tooluse.errors import CollisionError, SceneError, ToolUseError, UnknownName
 from tooluse.perception import Snapshot
 from tooluse.scene import Scene
 from tooluse.sim.arm_parts import base_body_names, hand_body_names
@@ -117,9 +117,20 @@ class SimWorld:
         self.obstacles: dict[str, np.ndarray] = {}  # name -> centre, added by faults
         home = np.radians(np.array(spec.home_deg))  # checked by load_scene_arm
         self.arm.set_positions(home)
+        self._check_home_clear()
         if self.physics:
             for name in [s.name for s in scene.screws] + [t.name for t in scene.tools]:
                 self._hold_in_place(name)
+
+    def _check_home_clear(self) -> None:
+        """At home the arm touches nothing (bad input: a SceneError naming ``robot.home``)."""
+        contacts = self.collisions_now()
+        if contacts:
+            c = max(contacts, key=lambda c: c.depth)
+            raise SceneError(
+                str(self.scene.file), "robot.home",
+                f"at home the arm's '{c.body_a}' touches '{c.body_b}' (depth {c.depth * 1000:.1f} mm)",
+            )
 
     # ----------------------------------------------------------------- building
     def _add_pair(self, pair, name: str) -> None:  # type: ignore[no-untyped-def]

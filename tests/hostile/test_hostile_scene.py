@@ -1,0 +1,127 @@
+"""Hostile scene files: each class of issue 17 (sections 3-6) refused at load, naming file and key."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+from tests.helpers import DEMO_DOMAIN, DEMO_URDF, write_scene
+from tests.hostile.conftest import assert_refused
+
+HOME = "home = [0.0, 15.0, 0.0, 95.0, 0.0, 70.0, 0.0]"
+TOOL_AT = "xyz = [0.40, -0.20, 0.001]    # the tip"
+SCREW_AT = "xyz = [0.40, 0.20, 0.001]     # the tip"
+URDF = f'urdf = "{DEMO_URDF.as_posix()}"'
+
+# (id, replacements, key the error names, another part of the message)
+CASES = [
+    # section 3: steps that would not end
+    ("dt-tiny", [("dt = 0.005", "dt = 1e-7")], "execution.dt", "control steps"),
+    ("linear-speed-tiny", [("linear_speed = 0.15", "linear_speed = 1e-7")], "execution.linear_speed", "limit"),
+    ("angular-speed-tiny", [("angular_speed = 0.8", "angular_speed = 1e-7")], "execution.angular_speed", "limit"),
+    ("drive-speed-tiny", [("drive_speed = 1.0 ", "drive_speed = 1e-6 ")], "execution.drive_speed", "limit"),
+    ("pitch-tiny", [("pitch = 0.005 ", "pitch = 1e-7 ")], "screw[0].pitch", "control steps"),
+    ("lift-huge", [("lift_height = 0.20", "lift_height = 1e6")], "execution.lift_height", "longer"),
+    # section 4: numbers tomllib or float() cannot take
+    ("int-401-digits", [("mass = 0.4", "mass = " + "9" * 401)], "block.mass", "digits"),
+    ("int-5001-digits", [("mass = 0.4", "mass = " + "9" * 5001)], "block.mass", "digits"),
+    ("int-350-digits", [("mass = 0.4", "mass = " + "9" * 350)], "block[0].mass", "too large for a float"),
+    ("deep-array", [('name = "screwdriver"', "x = " + "[" * 100_000 + "]" * 100_000)], "x", "nested deeper"),
+    ("deep-table", [('name = "screwdriver"', "x = " + "{a = " * 100_000 + "1" + "}" * 100_000)], "x",
+     "nested deeper"),
+    # section 5
+    ("home-short", [(HOME, "home = [0.0, 15.0, 0.0, 95.0, 0.0, 70.0]")], "robot.home", "expected 7 joint angles"),
+    ("home-outside-limits", [(HOME, "home = [0.0, 15.0, 0.0, 95.0, 0.0, 70.0, 900.0]")], "robot.home",
+     "outside its limits"),
+    ("lock-unknown", [('tip_link = "tcp"', 'tip_link = "tcp"\nlock = ["nojoint"]')], "robot.lock", "nojoint"),
+    ("tip-unknown", [('tip_link = "tcp"', 'tip_link = "nolink"')], "robot.tip_link", "nolink"),
+    ("name-space", [('name = "spot1"', 'name = "spot 1"')], "place[1].name", "invalid name"),
+    ("name-paren", [('name = "spot1"', 'name = "spot(1"')], "place[1].name", "invalid name"),
+    ("name-semicolon", [('name = "spot1"', 'name = "spot;1"')], "place[1].name", "invalid name"),
+    ("name-non-ascii", [('name = "spot1"', 'name = "spöt1"')], "place[1].name", "invalid name"),
+    ("name-huge", [('name = "spot1"', 'name = "' + "s" * 1_000_0 + '"')], "place[1].name", "at most 64"),
+    # section 6: physically impossible scenes
+    ("screw-wider-than-hole", [("radius = 0.002\nhead_radius", "radius = 0.003\nhead_radius")],
+     "screw[0].radius", "does not fit"),
+    ("screw-longer-than-hole", [("length = 0.016 ", "length = 0.05 ")], "screw[0].length", "longer than"),
+    ("insert-deeper-than-hole", [("insert_depth = 0.002", "insert_depth = 0.04")], "execution.insert_depth",
+     "seated_depth"),
+    ("seated-below-head", [("seated_depth = 0.016", "seated_depth = 0.025")],
+     "block[0].hole[0].seated_depth", "head would sink"),
+    ("tool-inside-block", [(TOOL_AT, "xyz = [0.45, 0.0, 0.001]    # the tip")], "tool[0].xyz", "block1"),
+    ("screw-inside-table", [(SCREW_AT, "xyz = [0.40, 0.20, -0.010]     # the tip")], "screw[0].xyz",
+     "overlaps the table"),
+    ("screw-inside-tool", [(SCREW_AT, "xyz = [0.40, -0.20, 0.001]     # the tip")], "screw[0].xyz", "driver1"),
+    ("arm-at-home-in-tool", [(TOOL_AT, "xyz = [0.388, 0.0, 0.22]    # the tip")], "robot.home", "driver1"),
+    ("case-clash", [('name = "spot1"', 'name = "TRAY1"')], "place[1].name", "case-insensitive"),
+    ("reserved-table", [('name = "spot1"', 'name = "Table"')], "place[1].name", "reserved"),
+    ("package-escape",
+     [(URDF, f'urdf = "package://pkg/../../../etc/passwd"\npackage_dirs = {{ pkg = "{DEMO_URDF.parent}" }}')],
+     "robot.urdf", "leaves its package folder"),
+    # issue 16 section 4: a misspelled key
+    ("misspelled-required", [("length = 0.016 ", "lenght = 0.016 ")], "screw[0].length",
+     "did you mean 'length'"),
+    ("misspelled-optional", [("mass = 0.4", "mas = 0.4")], "block[0].mas", "did you mean 'mass'"),
+]
+
+
+@pytest.mark.parametrize("replacements, key, needle", [c[1:] for c in CASES], ids=[c[0] for c in CASES])
+def test_scene_refused_at_load(cli, tmp_path: Path, replacements, key: str, needle: str) -> None:
+    path = write_scene(tmp_path, *replacements)
+    line = assert_refused(cli("check", path), 2, f"{path}: {key}:", needle)
+    assert line  # and `plan` agrees with `check`
+    assert_refused(cli("plan", path), 2, f"{path}: {key}:")
+
+
+def test_binary_domain_is_one_line(cli, tmp_path: Path) -> None:
+    binary = tmp_path / "domain.pddl"
+    binary.write_bytes(bytes(range(256)) * 4)
+    path = write_scene(tmp_path, (f'domain = "{DEMO_DOMAIN.as_posix()}"', f'domain = "{binary}"'))
+    assert_refused(cli("plan", path), 2, f"{path}: domain:", "not UTF-8")
+
+
+@pytest.mark.parametrize("target", ["/dev/zero", "dir"])
+def test_scene_that_is_no_regular_file(cli, tmp_path: Path, target: str) -> None:
+    path = tmp_path if target == "dir" else Path(target)
+    assert_refused(cli("check", path), 2, f"{path}: <file>:", "not a regular file")
+
+
+def test_scene_too_large_is_read_with_a_bound(cli, tmp_path: Path) -> None:
+    path = tmp_path / "big.toml"
+    with open(path, "wb") as f:
+        f.truncate(50 * 1024 * 1024)  # sparse: 50 MB of zeros
+    assert_refused(cli("check", path), 2, f"{path}: <file>:", "the limit is")
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs FIFOs")
+def test_fifo_scene_does_not_block(tmp_path: Path) -> None:
+    """A FIFO with no writer: opened without blocking and refused (a subprocess, so a hang times out)."""
+    import subprocess
+    import sys
+
+    fifo = tmp_path / "scene.toml"
+    os.mkfifo(fifo)
+    proc = subprocess.run([sys.executable, "-m", "tooluse", "plan", str(fifo)], capture_output=True,
+                          text=True, timeout=60)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.strip().splitlines() == [f"tooluse: error: {fifo}: <file>: cannot read scene file: "
+                                                "not a regular file (a FIFO)"]
+
+
+def test_both_shipped_scenes_still_load(cli) -> None:
+    from tests.helpers import ROOT
+
+    for scene in sorted((ROOT / "worlds").glob("*.toml")):
+        outcome = cli("check", scene)
+        assert outcome.code == 0, outcome.stderr
+        assert outcome.stderr == ""
+
+
+@pytest.mark.parametrize("content", ['<robot name="x"><link name="a"/><joint', ""], ids=["truncated", "empty"])
+def test_broken_urdf_names_robot_urdf(cli, tmp_path: Path, content: str) -> None:
+    urdf = tmp_path / "arm.urdf"
+    urdf.write_text(content)
+    path = write_scene(tmp_path, (URDF, f'urdf = "{urdf}"'))
+    assert_refused(cli("check", path), 2, f"{path}: robot.urdf:", "could not load")
