@@ -125,3 +125,26 @@ def test_broken_urdf_names_robot_urdf(cli, tmp_path: Path, content: str) -> None
     urdf.write_text(content)
     path = write_scene(tmp_path, (URDF, f'urdf = "{urdf}"'))
     assert_refused(cli("check", path), 2, f"{path}: robot.urdf:", "could not load")
+
+
+SECOND_HOLE = """  seated_depth = 0.016        # tip depth at which the head sits on the block
+
+  [[block.hole]]
+  name = "hole2"
+  xyz = [0.02, 0.02, 0.025]
+  radius = 0.001
+  depth = 0.03
+  seated_depth = 0.016
+"""
+
+
+def test_a_screw_that_fits_one_hole_of_two_loads_and_the_goal_picks_the_pair(cli, tmp_path: Path) -> None:
+    path = write_scene(tmp_path, ("  seated_depth = 0.016        # tip depth at which the head sits on the block\n",
+                                  SECOND_HOLE))
+    assert cli("check", path).code == 0
+    assert_refused(cli("plan", path, "--goal", "(screwed screw1 hole2)"), 2, "--goal:", "does not fit hole2",
+                   f"{path}: screw[0].radius")
+    wrong = write_scene(tmp_path, ("  seated_depth = 0.016        # tip depth at which the head sits on the block\n",
+                                   SECOND_HOLE), ("(screwed screw1 hole1)", "(screwed screw1 hole2)"),
+                        name="wrong.toml")
+    assert_refused(cli("check", wrong), 2, f"{wrong}: screw[0].radius:", "the goal's (screwed screw1 hole2)")

@@ -26,7 +26,8 @@ from pathlib import Path
 import numpy as np
 
 from tooluse import planning
-from tooluse.errors import CollisionError, ExecutionError, MotionError, NoPlanFound, ToolUseError, UnknownName
+from tooluse.errors import (CollisionError, ExecutionError, InputError, MotionError, NoPlanFound, ToolUseError,
+                            UnknownName)
 from tooluse.execution.faults import Fault, apply_fault
 from tooluse.execution.metrics import final_metrics
 from tooluse.execution.monitor import check_rest, expected_after, fact_diff
@@ -36,6 +37,7 @@ from tooluse.motion import ResolvedRateParams
 from tooluse.planning.api import read_text
 from tooluse.perception import perceive
 from tooluse.scene import Scene
+from tooluse.scene.checks import goal_misfit
 from tooluse.sim import SimWorld
 from tooluse.skills import SKILLS, MotionStats, SkillContext
 from tooluse.skills.grasping import object_frames
@@ -92,6 +94,9 @@ class _Planner:
         self.domain = planning.parse_domain(read_text(str(scene.domain)), str(scene.domain))
         self.goal_text = goal if goal is not None else scene.goal
         source = "--goal" if goal is not None else f"{scene.file}: goal"
+        misfit = goal_misfit(scene, self.goal_text) if goal is not None else None  # (the scene's: at load)
+        if misfit is not None:
+            raise InputError(f"--goal: {misfit[1]} ({scene.file}: {misfit[0]})")
         self.goal = planning.parse_goal(self.goal_text, self.domain, scene.pddl_objects(), source=source)
 
     def plan(self, facts: frozenset[Atom]) -> PlannedTask:

@@ -35,7 +35,7 @@ from tooluse.bounds import MAX_MOTION_STEPS, MAX_RUN_STEPS
 from tooluse.errors import SceneError
 from tooluse.scene.model import TABLE_PLACE, ExecutionSpec, Scene
 
-__all__ = ["check_scene", "MAX_NAME", "OVERLAP_TOLERANCE", "FIT_TOLERANCE"]
+__all__ = ["check_scene", "goal_misfit", "MAX_NAME", "OVERLAP_TOLERANCE", "FIT_TOLERANCE"]
 
 MAX_NAME = 64
 NAME = re.compile(r"[A-Za-z][A-Za-z0-9_-]*")
@@ -117,6 +117,19 @@ def _hole_key(scene: Scene, name: str) -> str:
     return name
 
 
+def goal_misfit(scene: Scene, goal: str) -> tuple[str, str] | None:
+    """(key, message) for the first ``(screwed S H)`` of ``goal`` whose screw cannot be
+    seated in its hole; None if there is none (names are compared without case)."""
+    index = {s.name.lower(): i for i, s in enumerate(scene.screws)}
+    holes = {h.name.lower(): h.name for h in scene.holes}
+    for screw, hole in _GOAL_SCREWED.findall(goal):
+        if screw.lower() in index and hole.lower() in holes:
+            misfit = _misfit(scene, index[screw.lower()], holes[hole.lower()])
+            if misfit is not None:
+                return misfit[0], f"the goal's (screwed {screw} {hole}) cannot hold: {misfit[1]}"
+    return None
+
+
 def check_fit(scene: Scene, file: str) -> None:
     holes = [h.name for h in scene.holes]
     for i in range(len(scene.screws)):
@@ -124,13 +137,9 @@ def check_fit(scene: Scene, file: str) -> None:
         if holes and all(reasons):
             key, reason = next(r for r in reasons if r is not None)
             raise SceneError(file, key, f"fits no hole of the scene: {reason}")
-    index = {s.name.lower(): i for i, s in enumerate(scene.screws)}
-    hole_names = {h.lower(): h for h in holes}
-    for screw, hole in _GOAL_SCREWED.findall(scene.goal):
-        if screw.lower() in index and hole.lower() in hole_names:
-            misfit = _misfit(scene, index[screw.lower()], hole_names[hole.lower()])
-            if misfit is not None:
-                raise SceneError(file, misfit[0], f"the goal's (screwed {screw} {hole}) cannot hold: {misfit[1]}")
+    misfit = goal_misfit(scene, scene.goal)
+    if misfit is not None:
+        raise SceneError(file, misfit[0], misfit[1])
     insert = scene.execution.insert_depth
     for name in holes:
         hole = scene.hole(name)
