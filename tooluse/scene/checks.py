@@ -17,7 +17,7 @@ look at several together and refuse a scene that cannot be what it says:
 - step bounds: with ``execution.dt`` and the speeds, the longest straight line
   across the table (plus lift and approach), a half turn and a wrist stroke must
   each fit in :data:`~tooluse.bounds.MAX_MOTION_STEPS` control steps, and driving
-  every screw home in half of :data:`~tooluse.bounds.MAX_RUN_STEPS`.
+  any one screw home in half of :data:`~tooluse.bounds.MAX_RUN_STEPS`.
 
 Each failure is a :class:`~tooluse.errors.SceneError` naming the file and key
 (docs/scene-checks.md).
@@ -233,26 +233,31 @@ def check_overlaps(scene: Scene, file: str) -> None:
     boxes = _boxes(scene)
     blocks = {b.name for b in scene.blocks}
     screws = {s.name for s in scene.screws}
-    for i, a in enumerate(boxes):
-        for b in boxes[i + 1 :]:
-            if a.name == b.name:
-                continue
-            depth = penetration(a, b)
-            if depth <= OVERLAP_TOLERANCE:
-                continue
-            pair = {a.name, b.name}
-            if len(pair & screws) == 1 and len(pair & blocks) == 1 and _in_hole(
-                scene, *(sorted(pair & screws) + sorted(pair & blocks))
-            ):
-                continue
-            # name the object that was placed (a screw or tool), then a block, the table last
-            first, second = sorted((a, b), key=lambda x: (x.name == TABLE_PLACE, x.name in blocks))
-            where = "the table" if second.name == TABLE_PLACE else f"'{second.name}'"
-            raise SceneError(
-                file, first.key,
-                f"'{first.name}' overlaps {where} by {depth * 1000:.1f} mm at the start "
-                f"(allowed: {OVERLAP_TOLERANCE * 1000:g} mm)",
-            )
+    # broad phase: world-axis bounding boxes that overlap by more than the tolerance
+    centres = np.array([b.centre for b in boxes])
+    reach = np.array([np.abs(b.R) @ b.half for b in boxes])
+    gap = np.abs(centres[:, None, :] - centres[None, :, :]) - (reach[:, None, :] + reach[None, :, :])
+    candidates = np.argwhere(np.triu(np.all(gap < -OVERLAP_TOLERANCE, axis=2), k=1))
+    for i, j in candidates.tolist():
+        a, b = boxes[i], boxes[j]
+        if a.name == b.name:
+            continue
+        depth = penetration(a, b)
+        if depth <= OVERLAP_TOLERANCE:
+            continue
+        pair = {a.name, b.name}
+        if len(pair & screws) == 1 and len(pair & blocks) == 1 and _in_hole(
+            scene, *(sorted(pair & screws) + sorted(pair & blocks))
+        ):
+            continue
+        # name the object that was placed (a screw or tool), then a block, the table last
+        first, second = sorted((a, b), key=lambda x: (x.name == TABLE_PLACE, x.name in blocks))
+        where = "the table" if second.name == TABLE_PLACE else f"'{second.name}'"
+        raise SceneError(
+            file, first.key,
+            f"'{first.name}' overlaps {where} by {depth * 1000:.1f} mm at the start "
+            f"(allowed: {OVERLAP_TOLERANCE * 1000:g} mm)",
+        )
 
 
 # ----------------------------------------------------------------- step bounds
@@ -274,18 +279,16 @@ def check_step_bounds(scene: Scene, file: str) -> None:
         steps = math.ceil(TIME_FACTOR * length / (speed * ex.dt)) + SETTLE_STEPS
         if steps > MAX_MOTION_STEPS:
             raise _bound_error(file, ex, default, key, f"a motion of {length:.3g} {unit}", steps, MAX_MOTION_STEPS)
-    total, first = 0.0, -1  # first: the screw whose drive crosses the bound
+    limit = MAX_RUN_STEPS // 2  # driving one screw home may take half a run
     for i, screw in enumerate(scene.screws):
         depth = max((h.seated_depth for h in scene.holes if _misfit(scene, i, h.name) is None), default=0.0)
-        total += depth / screw.pitch * 2 * math.pi / (ex.drive_speed * ex.dt)
-        if total > MAX_RUN_STEPS / 2 and first < 0:
-            first = i
-    if first >= 0:
-        steps, limit = math.ceil(total), MAX_RUN_STEPS // 2
+        steps = math.ceil(depth / screw.pitch * 2 * math.pi / (ex.drive_speed * ex.dt))
+        if steps <= limit:
+            continue
         if ex.drive_speed * ex.dt >= default.drive_speed * default.dt:
-            raise SceneError(file, f"screw[{first}].pitch", f"{scene.screws[first].pitch:g} m per turn: driving "
-                             f"the screws home would take {steps} control steps; the limit is {limit}")
-        raise _bound_error(file, ex, default, "drive_speed", "driving the screws home", steps, limit)
+            raise SceneError(file, f"screw[{i}].pitch", f"{screw.pitch:g} m per turn: driving {screw.name} "
+                             f"home would take {steps} control steps; the limit is {limit}")
+        raise _bound_error(file, ex, default, "drive_speed", f"driving {screw.name} home", steps, limit)
 
 
 def _bound_error(file: str, ex: ExecutionSpec, default: ExecutionSpec, key: str, what: str,
