@@ -25,8 +25,8 @@ CASES = [
     ("pitch-tiny", [("pitch = 0.005 ", "pitch = 1e-7 ")], "screw[0].pitch", "control steps"),
     ("lift-huge", [("lift_height = 0.20", "lift_height = 1e6")], "execution.lift_height", "longer"),
     # section 4: numbers tomllib or float() cannot take
-    ("int-401-digits", [("mass = 0.4", "mass = " + "9" * 401)], "block.mass", "digits"),
-    ("int-5001-digits", [("mass = 0.4", "mass = " + "9" * 5001)], "block.mass", "digits"),
+    ("int-401-digits", [("mass = 0.4", "mass = " + "9" * 401)], "block[0].mass", "digits"),
+    ("int-5001-digits", [("mass = 0.4", "mass = " + "9" * 5001)], "block[0].mass", "digits"),
     ("int-350-digits", [("mass = 0.4", "mass = " + "9" * 350)], "block[0].mass", "too large for a float"),
     ("deep-array", [('name = "screwdriver"', "x = " + "[" * 100_000 + "]" * 100_000)], "x", "nested deeper"),
     ("deep-table", [('name = "screwdriver"', "x = " + "{a = " * 100_000 + "1" + "}" * 100_000)], "x",
@@ -148,3 +148,8 @@ def test_a_screw_that_fits_one_hole_of_two_loads_and_the_goal_picks_the_pair(cli
                                    SECOND_HOLE), ("(screwed screw1 hole1)", "(screwed screw1 hole2)"),
                         name="wrong.toml")
     assert_refused(cli("check", wrong), 2, f"{wrong}: screw[0].radius:", "the goal's (screwed screw1 hole2)")
+
+
+def test_long_number_in_a_nested_array_of_tables_names_its_index(cli, tmp_path: Path) -> None:
+    path = write_scene(tmp_path, ("depth = 0.03", "depth = " + "9" * 500))
+    assert_refused(cli("check", path), 2, f"{path}: block[0].hole[0].depth: line ", "more than 400 digits")

@@ -52,11 +52,24 @@ def check_toml_text(text: str, file: str) -> None:
 
 
 def _key_at(text: str, pos: int) -> str:
-    """``table.key`` for the value at ``pos``: the last header and key before it."""
+    """``table.key`` for the value at ``pos`` (``block[1].mass``): the last header and key
+    before it, arrays of tables (``[[block]]``) counted as the loader numbers them."""
     before = text[:pos]
     keys = list(_KEY.finditer(before))
-    headers = list(_HEADER.finditer(before))
     key = keys[-1].group(1).strip() if keys else "<toml>"
-    if headers and (not keys or headers[-1].start() < keys[-1].start()):
-        return f"{headers[-1].group(1).strip()}.{key}" if keys else headers[-1].group(1).strip()
-    return key
+    counts: dict[str, int] = {}
+    path = ""
+    for header in _HEADER.finditer(before):
+        if keys and header.start() > keys[-1].start():
+            break
+        name = header.group(1).strip()
+        if header.group().lstrip().startswith("[["):
+            counts[name] = counts.get(name, -1) + 1
+            for sub in [k for k in counts if k.startswith(name + ".")]:
+                del counts[sub]  # a new [[block]]: its [[block.hole]] count restarts
+        parts = name.split(".")
+        path = ".".join(
+            f"{part}[{counts['.'.join(parts[: i + 1])]}]" if ".".join(parts[: i + 1]) in counts else part
+            for i, part in enumerate(parts)
+        )
+    return f"{path}.{key}" if path and keys else (path or key)
