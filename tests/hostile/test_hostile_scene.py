@@ -37,6 +37,7 @@ CASES = [
      "outside its limits"),
     ("lock-unknown", [('tip_link = "tcp"', 'tip_link = "tcp"\nlock = ["nojoint"]')], "robot.lock", "nojoint"),
     ("tip-unknown", [('tip_link = "tcp"', 'tip_link = "nolink"')], "robot.tip_link", "nolink"),
+    ("scene-name-space", [('name = "screwdriver"', 'name = "my scene"')], "name", "invalid scene name"),
     ("name-space", [('name = "spot1"', 'name = "spot 1"')], "place[1].name", "invalid name"),
     ("name-paren", [('name = "spot1"', 'name = "spot(1"')], "place[1].name", "invalid name"),
     ("name-semicolon", [('name = "spot1"', 'name = "spot;1"')], "place[1].name", "invalid name"),
@@ -153,3 +154,9 @@ def test_a_screw_that_fits_one_hole_of_two_loads_and_the_goal_picks_the_pair(cli
 def test_long_number_in_a_nested_array_of_tables_names_its_index(cli, tmp_path: Path) -> None:
     path = write_scene(tmp_path, ("depth = 0.03", "depth = " + "9" * 500))
     assert_refused(cli("check", path), 2, f"{path}: block[0].hole[0].depth: line ", "more than 400 digits")
+
+
+def test_a_file_stem_that_is_no_pddl_name_still_names_the_problem(cli, tmp_path: Path) -> None:
+    path = write_scene(tmp_path, ('name = "screwdriver"\n', ""), name="2nd try.toml")
+    outcome = cli("plan", path, "--json")
+    assert outcome.code == 0, outcome.stderr

@@ -35,7 +35,7 @@ from tooluse.bounds import MAX_MOTION_STEPS, MAX_RUN_STEPS
 from tooluse.errors import SceneError
 from tooluse.scene.model import TABLE_PLACE, ExecutionSpec, Scene
 
-__all__ = ["check_scene", "goal_misfit", "MAX_NAME", "OVERLAP_TOLERANCE", "FIT_TOLERANCE"]
+__all__ = ["check_scene", "goal_misfit", "problem_name_from", "MAX_NAME", "OVERLAP_TOLERANCE", "FIT_TOLERANCE"]
 
 MAX_NAME = 64
 NAME = re.compile(r"[A-Za-z][A-Za-z0-9_-]*")
@@ -54,7 +54,16 @@ def check_scene(scene: Scene, file: str) -> None:
 
 
 # ----------------------------------------------------------------------- names
+def problem_name_from(stem: str) -> str:
+    """A scene's default name (its file's stem) made a PDDL name: ``2nd try`` -> ``s-2nd-try``."""
+    name = re.sub(r"[^A-Za-z0-9_-]+", "-", stem.encode("ascii", "replace").decode())[:MAX_NAME] or "scene"
+    return name if name[0].isalpha() else f"s-{name}"[:MAX_NAME]
+
+
 def check_names(scene: Scene, file: str) -> None:
+    if len(scene.name) > MAX_NAME or not NAME.fullmatch(scene.name):
+        raise SceneError(file, "name", f"invalid scene name {scene.name[:MAX_NAME]!r}: it names the PDDL "
+                         f"problem, so it starts with an ASCII letter and has only letters, digits, '-' and '_'")
     keyed = [(f"screw[{i}].name", s.name, "screw") for i, s in enumerate(scene.screws)]
     keyed += [(f"block[{i}].name", b.name, "block") for i, b in enumerate(scene.blocks)]
     keyed += [

@@ -26,7 +26,7 @@ from tooluse.scene.model import (
     TableSpec,
     ToolSpec,
 )
-from tooluse.scene.checks import check_scene
+from tooluse.scene.checks import check_scene, problem_name_from
 from tooluse.scene.packages import PACKAGE_SCHEME, find_package_dir
 from tooluse.scene.schema import MAX_ECHO, Table
 from tooluse.scene.toml_guard import check_toml_text
@@ -217,7 +217,7 @@ def load_scene(path: str | Path) -> Scene:
         raise top.error("domain", f"cannot read PDDL domain {domain}: {exc.reason}") from None
     scene = Scene(
         file=path,
-        name=top.string("name", path.stem),
+        name=top.string("name") if top.has("name") else problem_name_from(path.stem),
         domain=domain,
         goal=top.string("goal"),
         robot=robot,
