@@ -379,7 +379,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
     if result.valid:
         print(f"{args.plan}: valid plan, {len(steps)} steps")
         return 0
-    print(f"{args.plan}: invalid plan: {result.reason}")
+    print(error_line(f"{args.plan}: invalid plan: {result.reason}"))
     return 1
 
 

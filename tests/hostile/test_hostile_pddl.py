@@ -91,3 +91,22 @@ def test_long_goal_token_is_cut(cli) -> None:
     line = assert_refused(cli("plan", DEMO_SCENE, "--goal", f"(screwed screw1 {'h' * 1_000_000})"), 2,
                           "--goal:1:17:", "unknown object")
     assert len(line) < 400
+
+
+def test_deep_plan_file(cli, tmp_path: Path) -> None:
+    problem = tmp_path / "p.pddl"
+    problem.write_text(PROBLEM.format(goal="(handempty)"))
+    plan = tmp_path / "deep.plan"
+    plan.write_text("(" * 100_000)
+    assert_refused(cli("validate", DEMO_DOMAIN, problem, plan), 2, f"{plan}:1:{MAX_DEPTH + 1}:")
+
+
+def test_invalid_plan_with_a_huge_step_is_one_short_line(cli, tmp_path: Path) -> None:
+    problem = tmp_path / "p.pddl"
+    problem.write_text(PROBLEM.format(goal="(handempty)"))
+    plan = tmp_path / "long.plan"
+    plan.write_text(f"(pick {'x' * 1_000_000} tray1)\n")
+    outcome = cli("validate", DEMO_DOMAIN, problem, plan)
+    assert outcome.code == 1
+    [line] = outcome.stdout.splitlines()
+    assert line.startswith(f"{plan}: invalid plan:") and len(line) <= 1000
