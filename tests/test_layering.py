@@ -15,6 +15,9 @@ PACKAGE = Path(__file__).resolve().parents[1] / "tooluse"
 FORBIDDEN = {
     "tooluse.errors": ["numpy", "dartpy", "scipy", "tooluse.planning", "tooluse.sim"],
     "tooluse.machine": ["numpy", "dartpy", "scipy", "tooluse.planning", "tooluse.sim"],
+    # shared by every layer, like tooluse.errors: standard library only
+    "tooluse.bounds": ["numpy", "dartpy", "scipy", "tooluse.planning", "tooluse.sim", "tooluse.motion"],
+    "tooluse.input_files": ["numpy", "dartpy", "scipy", "tooluse.planning", "tooluse.sim", "tooluse.scene"],
     "tooluse.planning": ["numpy", "scipy", "dartpy", "networkx", "tooluse.sim", "tooluse.motion"],
     "tooluse.geometry": ["dartpy", "tooluse.sim", "tooluse.motion", "tooluse.planning", "matplotlib"],
     "tooluse.motion": ["dartpy", "tooluse.sim", "tooluse.planning", "tooluse.skills", "matplotlib"],

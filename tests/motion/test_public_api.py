@@ -19,7 +19,7 @@ def test_motion_imports_only_numpy_geometry_errors() -> None:
         "import sys, tooluse.motion\n"
         "bad = sorted(m for m in sys.modules if m.split('.')[0] in "
         "('dartpy', 'matplotlib', 'networkx', 'scipy') or (m.startswith('tooluse.') and not "
-        "(m.startswith(('tooluse.motion', 'tooluse.geometry')) or m == 'tooluse.errors')))\n"
+        "(m.startswith(('tooluse.motion', 'tooluse.geometry')) or m in ('tooluse.errors', 'tooluse.bounds'))))\n"
         "print(','.join(bad))\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

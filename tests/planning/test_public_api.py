@@ -83,7 +83,8 @@ def test_planning_imports_only_the_standard_library():
     modules = [m for m in json.loads(proc.stdout) if m not in at_startup]
     stdlib = set(sys.stdlib_module_names)
     foreign = [m for m in modules if m.split(".")[0] not in stdlib
-               and not (m.startswith("tooluse.planning") or m in ("tooluse", "tooluse.errors"))
+               and not (m.startswith("tooluse.planning")
+                        or m in ("tooluse", "tooluse.errors", "tooluse.input_files"))
                and not m.startswith("_")]
     assert foreign == []
 
