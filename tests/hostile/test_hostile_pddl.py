@@ -110,3 +110,21 @@ def test_invalid_plan_with_a_huge_step_is_one_short_line(cli, tmp_path: Path) ->
     assert outcome.code == 1
     [line] = outcome.stdout.splitlines()
     assert line.startswith(f"{plan}: invalid plan:") and len(line) <= 1000
+
+
+COST_DOMAIN = """(define (domain d) (:requirements :strips :action-costs)
+ (:predicates (p) (q)) (:functions (total-cost) - number)
+ (:action a :parameters () :precondition (p) :effect (and (q) (increase (total-cost) {cost}))))"""
+COST_PROBLEM = "(define (problem x) (:domain d) (:init (p) (= (total-cost) {init})) (:goal (q)))"
+
+
+@pytest.mark.parametrize("cost, init, where", [
+    ("9" * 401, "0", "domain"), ("9" * 5001, "0", "domain"), ("nan", "0", "domain"),
+    ("1", "9" * 401, "problem"), ("1", "inf", "problem"),
+], ids=["cost-401-digits", "cost-5001-digits", "cost-nan", "init-401-digits", "init-inf"])
+def test_numbers_beyond_a_float(cli, tmp_path: Path, cost: str, init: str, where: str) -> None:
+    files = {"domain": tmp_path / "d.pddl", "problem": tmp_path / "p.pddl"}
+    files["domain"].write_text(COST_DOMAIN.format(cost=cost))
+    files["problem"].write_text(COST_PROBLEM.format(init=init))
+    assert_refused(cli("plan", "--domain", files["domain"], "--problem", files["problem"]), 2,
+                   f"{files[where]}:", "finite number")

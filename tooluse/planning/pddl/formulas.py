@@ -11,6 +11,8 @@ Constructs of a requirement we do not support raise a
 
 from __future__ import annotations
 
+import math
+
 from collections.abc import Mapping
 from ..values import frozen
 from typing import Literal
@@ -199,6 +201,8 @@ def _cost_value(lst: SList, scope: Scope) -> Increase:
         except ValueError:
             raise scope.fail(value, f"expected a number or a function term as the cost but "
                                     f"found '{value.text}'") from None
+        if not math.isfinite(number):
+            raise scope.fail(value, f"an action cost must be a finite number, got {value.text[:60]}")
         if number < 0:
             raise scope.fail(value, f"an action cost must not be negative, got {value.text}")
         return Increase(number, scope.loc(lst))

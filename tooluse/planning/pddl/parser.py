@@ -10,6 +10,8 @@ requirement it needs.
 
 from __future__ import annotations
 
+import math
+
 from ..lazylog import get_logger
 from ..values import replace
 
@@ -262,7 +264,9 @@ def _numeric_init(file: str, item: SList, scope: Scope) -> tuple[tuple[str, ...]
     try:
         number = float(value.text)
     except ValueError:
-        raise sem(file, value, f"expected a number but found '{value.text}'") from None
+        raise sem(file, value, f"expected a number but found '{value.text[:60]}'") from None
+    if not math.isfinite(number):
+        raise sem(file, value, f"expected a finite number but found '{value.text[:60]}'")
     return (fname, *args), number
 
 
