@@ -44,6 +44,13 @@ CASES = [
     ("name-non-ascii", [('name = "spot1"', 'name = "spöt1"')], "place[1].name", "invalid name"),
     ("name-huge", [('name = "spot1"', 'name = "' + "s" * 1_000_0 + '"')], "place[1].name", "at most 64"),
     # section 6: physically impossible scenes
+    ("coordinate-huge", [(SCREW_AT, "xyz = [1e300, 0.20, 0.001]     # the tip")], "screw[0].xyz", "outside"),
+    ("robot-far-away", [("xyz = [0.0, 0.0, 0.0]\nrpy", "xyz = [1e300, 0.0, 0.0]\nrpy")], "robot.xyz", "outside"),
+    ("radius-1e-300", [("radius = 0.002\nhead_radius = 0.0045\nhead_height = 0.004",
+                        "radius = 1e-300\nhead_radius = 2e-300\nhead_height = 1e-300")], "screw[0].radius",
+     "outside"),
+    ("table-1e300", [("size = [1.0, 1.2, 0.04]", "size = [1e300, 1.2, 0.04]")], "table.size", "outside"),
+    ("mass-1e300", [("mass = 0.4", "mass = 1e300")], "block[0].mass", "outside"),
     ("screw-wider-than-hole", [("radius = 0.002\nhead_radius", "radius = 0.003\nhead_radius")],
      "screw[0].radius", "does not fit"),
     ("screw-longer-than-hole", [("length = 0.016 ", "length = 0.05 ")], "screw[0].length", "longer than"),

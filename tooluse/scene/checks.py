@@ -3,6 +3,10 @@
 The schema (:mod:`tooluse.scene.schema`) checks each key alone; these checks
 look at several together and refuse a scene that cannot be what it says:
 
+- extents: every coordinate within :data:`MAX_COORD` of the world origin, every
+  size, length and radius in [:data:`MIN_SIZE`, :data:`MAX_SIZE`], every mass in
+  [:data:`MIN_MASS`, :data:`MAX_MASS`] (beyond them the simulation overflows or
+  divides by zero);
 - names: a PDDL name (a letter, then letters, digits, ``-``, ``_``; at most
   :data:`MAX_NAME` characters), unique without regard to case (PDDL folds
   case), ``table`` reserved;
@@ -47,10 +51,57 @@ _GOAL_SCREWED = re.compile(r"\(\s*screwed\s+([^\s()]+)\s+([^\s()]+)\s*\)", re.IG
 
 def check_scene(scene: Scene, file: str) -> None:
     """Every check of this module; the first failure raises."""
+    check_extents(scene, file)
     check_names(scene, file)
     check_fit(scene, file)
     check_overlaps(scene, file)
     check_step_bounds(scene, file)
+
+
+# --------------------------------------------------------------------- extents
+MAX_COORD = 100.0  # m: farthest coordinate from the world origin
+MIN_SIZE, MAX_SIZE = 1e-4, 100.0  # m: sizes, lengths and radii
+MIN_MASS, MAX_MASS = 1e-6, 1e4  # kg
+_SIZES = {
+    "screw": ("length", "radius", "head_radius", "head_height"),
+    "block": ("size",),
+    "tool": ("shaft_length", "shaft_radius", "handle_length", "handle_radius"),
+    "place": ("size",),
+}
+
+
+def _values(scene: Scene) -> list[tuple[str, str, tuple[float, ...]]]:
+    """(kind, key, values) of every coordinate ("xyz"), size ("size") and mass ("mass")."""
+    out = [("xyz", "robot.xyz", scene.robot.pose.xyz), ("xyz", "table.xyz", scene.table.pose.xyz),
+           ("size", "table.size", scene.table.size)]
+    groups = (("screw", scene.screws), ("block", scene.blocks), ("tool", scene.tools), ("place", scene.places))
+    for kind, items in groups:
+        for i, item in enumerate(items):
+            key = f"{kind}[{i}]"
+            out.append(("xyz", f"{key}.xyz", item.center if kind == "place" else item.pose.xyz))
+            out += [("size", f"{key}.{name}", _tuple(getattr(item, name))) for name in _SIZES[kind]]
+            if kind != "place":
+                out.append(("mass", f"{key}.mass", (item.mass,)))
+            if kind == "tool":
+                out += [("xyz", f"{key}.grip_xyz", item.grip.xyz), ("xyz", f"{key}.tip_xyz", item.tip.xyz)]
+            if kind == "block":
+                for j, h in enumerate(item.holes):
+                    out += [("xyz", f"{key}.hole[{j}].xyz", h.xyz)]
+                    out += [("size", f"{key}.hole[{j}].{n}", (getattr(h, n),)) for n in ("radius", "depth", "seated_depth")]
+    return out
+
+
+def _tuple(value: float | tuple[float, ...]) -> tuple[float, ...]:
+    return value if isinstance(value, tuple) else (value,)
+
+
+def check_extents(scene: Scene, file: str) -> None:
+    ranges = {"xyz": (-MAX_COORD, MAX_COORD, "m"), "size": (MIN_SIZE, MAX_SIZE, "m"), "mass": (MIN_MASS, MAX_MASS, "kg")}
+    for kind, key, values in _values(scene):
+        low, high, unit = ranges[kind]
+        for v in values:
+            if not low <= v <= high:
+                raise SceneError(file, key, f"{v:g} {unit} is outside [{low:g}, {high:g}] {unit}")
 
 
 # ----------------------------------------------------------------------- names
