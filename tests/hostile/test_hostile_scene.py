@@ -167,3 +167,11 @@ def test_a_file_stem_that_is_no_pddl_name_still_names_the_problem(cli, tmp_path:
     path = write_scene(tmp_path, ('name = "screwdriver"\n', ""), name="2nd try.toml")
     outcome = cli("plan", path, "--json")
     assert outcome.code == 0, outcome.stderr
+
+
+def test_an_axis_of_huge_components_is_normalised_without_overflow(tmp_path: Path) -> None:
+    from tooluse.scene import load_scene
+
+    path = write_scene(tmp_path, ("axis = [0.0, 0.0, -1.0]     # into", "axis = [1e308, -1e308, 0.0]     # into"))
+    axis = load_scene(path).hole("hole1").axis
+    assert axis == pytest.approx((2**-0.5, -(2**-0.5), 0.0))

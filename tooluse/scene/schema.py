@@ -112,6 +112,8 @@ class Table:
         if not all(math.isfinite(v) for v in out):
             raise self.error(name, f"expected finite numbers, got {short_repr(value)}")
         if unit:
+            scale = max(abs(v) for v in out)  # (first scaled: [1e308, 1e308, 0] must not overflow)
+            out = tuple(v / scale for v in out) if scale > 1.0 else out
             norm = math.sqrt(sum(v * v for v in out))
             if norm < 1e-9:
                 raise self.error(name, f"expected a non-zero axis, got {short_repr(value)}")
