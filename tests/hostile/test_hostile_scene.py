@@ -35,6 +35,8 @@ CASES = [
     ("home-short", [(HOME, "home = [0.0, 15.0, 0.0, 95.0, 0.0, 70.0]")], "robot.home", "expected 7 joint angles"),
     ("home-outside-limits", [(HOME, "home = [0.0, 15.0, 0.0, 95.0, 0.0, 70.0, 900.0]")], "robot.home",
      "outside its limits"),
+    ("ratchet-margin-over-range", [("ratchet_margin = 0.15", "ratchet_margin = 10")], "execution.ratchet_margin",
+     "leaves no drive stroke"),
     ("lock-unknown", [('tip_link = "tcp"', 'tip_link = "tcp"\nlock = ["nojoint"]')], "robot.lock", "nojoint"),
     ("tip-unknown", [('tip_link = "tcp"', 'tip_link = "nolink"')], "robot.tip_link", "nolink"),
     ("scene-name-space", [('name = "screwdriver"', 'name = "my scene"')], "name", "invalid scene name"),

@@ -50,6 +50,8 @@ GRAVITY = 9.81  # m/s², physics mode
 PHYSICS_SUBSTEPS = 2  # DART steps per control step in physics mode (contacts want dt ≤ 2.5 ms)
 
 
+MIN_STROKE = 0.1  # rad: the shortest drive stroke execution.ratchet_margin may leave
+
 class SimWorld:
     """Builds and steps the DART world of a scene; owns grasps and screw joints."""
 
@@ -116,11 +118,24 @@ class SimWorld:
         self.time = 0.0
         self.obstacles: dict[str, np.ndarray] = {}  # name -> centre, added by faults
         home = np.radians(np.array(spec.home_deg))  # checked by load_scene_arm
+        self._check_ratchet_margin()
         self.arm.set_positions(home)
         self._check_home_clear()
         if self.physics:
             for name in [s.name for s in scene.screws] + [t.name for t in scene.tools]:
                 self._hold_in_place(name)
+
+    def _check_ratchet_margin(self) -> None:
+        """A drive stroke turns the last joint over its range less twice the margin: that must
+        leave at least MIN_STROKE (bad input: a SceneError naming ``execution.ratchet_margin``)."""
+        margin = self.scene.execution.ratchet_margin
+        lo, hi = float(self.arm.lower[-1]), float(self.arm.upper[-1])
+        if hi - lo - 2 * margin < MIN_STROKE:
+            raise SceneError(
+                str(self.scene.file), "execution.ratchet_margin",
+                f"{margin:g} rad leaves no drive stroke: the last joint '{self.arm.joint_names[-1]}' "
+                f"spans {hi - lo:.4g} rad; use at most {max((hi - lo - MIN_STROKE) / 2, 0):.4g} rad",
+            )
 
     def _check_home_clear(self) -> None:
         """At home the arm touches nothing (bad input: a SceneError naming ``robot.home``)."""
