@@ -33,7 +33,9 @@ path end and, if a joint range blocked a step, that joint) when that takes more
 than ``max_settle_steps``, when the reference stalls (σ < 1 %) for
 ``max_settle_steps`` consecutive steps, or when the path phase exceeds
 ``max_time_factor`` times the path's duration. So the loop is bounded by
-``ceil(max_time_factor · duration / dt) + max_settle_steps`` steps.
+``ceil(max_time_factor · duration / dt) + max_settle_steps`` steps, and by
+``max_motion_steps``: a longer budget is refused before the first step, or cut
+to the bound when ``stop_when`` may end the motion earlier.
 """
 
 from __future__ import annotations
