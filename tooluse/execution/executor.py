@@ -34,7 +34,8 @@ import numpy as np
 
 from tooluse import planning
 from tooluse.atoms import Atom
-from tooluse.errors import (CollisionError, ExecutionError, MotionError, NoPlanFound, PlanFileError, ToolUseError,
+from tooluse.errors import (CollisionError, ExecutionError, InputError, MotionError, NoPlanFound, PlanFileError,
+                            ToolUseError,
                             UnknownName)
 from tooluse.execution.faults import Fault, apply_fault
 from tooluse.execution.metrics import final_metrics
@@ -42,9 +43,10 @@ from tooluse.execution.monitor import check_rest, expected_after, fact_diff
 from tooluse.execution.recorder import Recorder
 from tooluse.execution.report import RunReport, StepReport, object_poses
 from tooluse.motion import ResolvedRateParams
-from tooluse.perception import perceive
 from tooluse.planning.api import read_text
+from tooluse.perception import perceive
 from tooluse.scene import Scene
+from tooluse.scene.checks import goal_misfit
 from tooluse.sim import SimWorld
 from tooluse.skills import SKILLS, MotionStats, SkillContext
 
@@ -98,9 +100,12 @@ class _Planner:
     def __init__(self, scene: Scene, goal: str | None, search: str, heuristic: str, **limits: object) -> None:
         self.scene, self.search, self.heuristic = scene, search, heuristic
         self.limits: dict[str, Any] = {k: v for k, v in limits.items() if v is not None}
-        self.domain = planning.parse_domain(scene.domain.read_text(encoding="utf-8"), str(scene.domain))
+        self.domain = planning.parse_domain(read_text(str(scene.domain)), str(scene.domain))
         self.goal_text = goal if goal is not None else scene.goal
         source = "--goal" if goal is not None else f"{scene.file}: goal"
+        misfit = goal_misfit(scene, self.goal_text) if goal is not None else None  # (the scene's: at load)
+        if misfit is not None:
+            raise InputError(f"--goal: {misfit[1]} ({scene.file}: {misfit[0]})")
         self.goal = planning.parse_goal(self.goal_text, self.domain, scene.pddl_objects(), source=source)
 
     def _ground(self, facts: frozenset[Atom]) -> tuple[planning.Problem, planning.Task]:
@@ -205,8 +210,18 @@ class _Execution:
             self.pending.remove(fault)
             applied, what = apply_fault(self.world, fault, self.rng)
             log.warning("fault before step %d: %s", executed + 1, what)
-            self.report.faults.append({**applied.to_dict(), "sim_time_s": self.world.time, "effect": what})
+            self.report.faults.append(
+                {**applied.to_dict(), "applied": True, "sim_time_s": self.world.time, "effect": what}
+            )
         return bool(due)
+
+    def report_unapplied_faults(self, executed: int) -> None:
+        """Faults due after the last executed action: a warning each, and in the report."""
+        for fault in self.pending:
+            what = f"not applied: the run executed {executed} action(s), the fault was due before action {fault.at}"
+            log.warning("fault %s %s", fault.spec, what)
+            self.report.faults.append({**fault.to_dict(), "applied": False, "effect": what})
+        self.pending = []
 
     def run(self) -> None:
         report = self.report
@@ -314,6 +329,8 @@ def run_scene(
         report.error_type, report.exit_code = type(exc).__name__, 1
         raise
     finally:
+        if run is not None:
+            run.report_unapplied_faults(len(report.steps))
         _finish(report, run, scene, out, wall0)
 
 

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from tooluse.bounds import MAX_MOTION_STEPS
 from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.limits import max_feasible_fraction, range_normalized_weights
 from tooluse.motion.model import KinematicModel
@@ -68,6 +69,9 @@ class ResolvedRateParams:
     """Damping ``λ`` at an exact singularity."""
     max_settle_steps: int = 600
     """Steps allowed after the path's end to get within tolerance (else UnreachablePose)."""
+    max_motion_steps: int = MAX_MOTION_STEPS
+    """Most control steps one motion may take, its whole budget included: a motion whose
+    budget is larger is refused before its first step (UnreachablePose)."""
     max_time_factor: float = 4.0
     """The path phase may take up to this many times the path's nominal duration
     when joint speed limits slow the reference down (else UnreachablePose)."""
@@ -92,13 +96,18 @@ class ResolvedRateParams:
                 "orientation_tolerance", "damping_sigma_min", "joint_tolerance",
             ),
             non_negative=("feedback_gain", "nullspace_gain", "max_damping"),
-            ints={"max_settle_steps": 1},
+            ints={"max_settle_steps": 1, "max_motion_steps": 1},
         )
         check_number(type(self).__name__, "max_time_factor", self.max_time_factor, 1.0, strict=False)
         if self.feedback_gain * self.dt >= 1.0:
             raise MotionInputError(
                 f"ResolvedRateParams: feedback_gain * dt = {self.feedback_gain * self.dt:g} "
                 "must be < 1 (the discrete loop would overshoot)"
+            )
+        if self.max_motion_steps <= self.max_settle_steps:
+            raise MotionInputError(
+                f"ResolvedRateParams.max_motion_steps: expected more than max_settle_steps "
+                f"({self.max_settle_steps}), got {self.max_motion_steps}"
             )
         if self.weights is not None:
             w = tuple(float(x) for x in self.weights)

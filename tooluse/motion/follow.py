@@ -39,7 +39,9 @@ path end and, if a joint range blocked a step, that joint) when that takes more
 than ``max_settle_steps``, when the reference stalls (σ < 1 %) for
 ``max_settle_steps`` consecutive steps, or when the path phase exceeds
 ``max_time_factor`` times the path's duration. So the loop is bounded by
-``ceil(max_time_factor · duration / dt) + max_settle_steps`` steps.
+``ceil(max_time_factor · duration / dt) + max_settle_steps`` steps, and by
+``max_motion_steps``: a longer budget is refused before the first step, or cut
+to the bound when ``stop_when`` may end the motion earlier.
 """
 
 from __future__ import annotations
@@ -67,7 +69,7 @@ from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.limits import check_joint_positions
 from tooluse.motion.model import KinematicModel
 from tooluse.motion.paths import CartesianPath
-from tooluse.motion.result import MotionResult
+from tooluse.motion.result import MotionResult, too_long
 from tooluse.motion.saturation import fast_qdot, limited_qdot
 from tooluse.motion.sigma_bound import SigmaBound
 from tooluse.motion.trackers import CenteringTracker, GoalTracker, PathTracker, PostureTracker
@@ -260,6 +262,10 @@ def track(
     feedforward, nullspace = tracker.feedforward, tracker.nullspace
     path_step, settle_step = solver.path_step, solver.settle_step
     path_budget = math.ceil(params.max_time_factor * duration / dt)
+    if path_budget + max_settle > params.max_motion_steps:
+        if stop_when is None:  # (a motion that may stop early is cut at the bound instead)
+            raise too_long(model.frame_name, path_budget + max_settle, params.max_motion_steps)
+        path_budget = params.max_motion_steps - max_settle
     tau = max_dev = 0.0  # tau: the reference (path) time; advances by sigma * dt
     blocked: str | None = None
     settle_start, stalled, step = -1, 0, 0  # stalled: consecutive path steps hardly advancing

@@ -15,11 +15,11 @@ from typing import Any
 import dartpy as dart
 import numpy as np
 
-from tooluse.errors import ToolUseError
+from tooluse.errors import SceneError
 from tooluse.scene import Scene
 from tooluse.sim.arm_parts import base_body_names
 from tooluse.sim.bodies import build_block, build_screw, build_table, build_tool
-from tooluse.sim.collision import CollisionMonitor
+from tooluse.sim.collision import CollisionMonitor, Contact
 from tooluse.sim.kinematic_copy import KinematicCopy
 from tooluse.sim.arm_loading import load_scene_arm
 from tooluse.sim.robot import DartArm
@@ -51,7 +51,7 @@ def build_world(scene: Scene, physics: bool) -> WorldParts:
     world = dart.simulation.World()
     world.setGravity(np.array([0.0, 0.0, -GRAVITY if physics else 0.0]))
     world.setTimeStep(scene.execution.dt / PHYSICS_SUBSTEPS if physics else scene.execution.dt)
-    arm = load_scene_arm(scene.robot, visuals=False)  # simulated, never drawn
+    arm = load_scene_arm(scene.robot, visuals=False, file=str(scene.file))  # simulated, never drawn
     world.addSkeleton(arm.skeleton)
     parts = WorldParts(world, arm)
     table_skel, table_bn = build_table(scene.table)
@@ -92,11 +92,33 @@ def _pair(pair: tuple[Any, Any], name: str) -> tuple[Any, str, Any]:
 
 
 def home_positions(scene: Scene, arm: DartArm) -> np.ndarray:
-    """The scene's ``robot.home`` joint angles (rad), checked against the arm."""
-    home = np.radians(np.array(scene.robot.home_deg))
-    if home.shape != (arm.n_dofs,):
-        raise ToolUseError(
-            f"{scene.file}: robot.home: expected {arm.n_dofs} joint angles "
-            f"({', '.join(arm.joint_names)}), got {len(home)}"
+    """The scene's ``robot.home`` joint angles (rad); ``load_scene_arm`` checked them against
+    the arm, and the drive stroke ``execution.ratchet_margin`` leaves is checked here."""
+    check_ratchet_margin(scene, arm)
+    return np.radians(np.array(scene.robot.home_deg))
+
+
+MIN_STROKE = 0.1  # rad: the shortest drive stroke execution.ratchet_margin may leave
+
+
+def check_ratchet_margin(scene: Scene, arm: DartArm) -> None:
+    """A drive stroke turns the last joint over its range less twice the margin: that must
+    leave at least MIN_STROKE (bad input: a SceneError naming ``execution.ratchet_margin``)."""
+    margin = scene.execution.ratchet_margin
+    lo, hi = float(arm.lower[-1]), float(arm.upper[-1])
+    if hi - lo - 2 * margin < MIN_STROKE:
+        raise SceneError(
+            str(scene.file), "execution.ratchet_margin",
+            f"{margin:g} rad leaves no drive stroke: the last joint '{arm.joint_names[-1]}' "
+            f"spans {hi - lo:.4g} rad; use at most {max((hi - lo - MIN_STROKE) / 2, 0):.4g} rad",
         )
-    return home
+
+
+def check_home_clear(scene: Scene, contacts: list[Contact]) -> None:
+    """At home the arm touches nothing (bad input: a SceneError naming ``robot.home``)."""
+    if contacts:
+        c = max(contacts, key=lambda c: c.depth)
+        raise SceneError(
+            str(scene.file), "robot.home",
+            f"at home the arm's '{c.body_a}' touches '{c.body_b}' (depth {c.depth * 1000:.1f} mm)",
+        )

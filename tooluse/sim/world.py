@@ -15,7 +15,7 @@ from tooluse.errors import CollisionError, ToolUseError, UnknownName
 from tooluse.scene import Scene
 from tooluse.sim.arm_parts import hand_body_names
 from tooluse.sim.bodies import build_obstacle, iso, stop_skeleton, translate_fixed
-from tooluse.sim.building import build_checks, build_world, home_positions
+from tooluse.sim.building import build_checks, build_world, check_home_clear, home_positions
 from tooluse.sim.collision import HAND, Contact, expand_hand
 from tooluse.sim.coupling import Couplings
 from tooluse.sim.grasp import Grasp
@@ -48,6 +48,7 @@ class SimWorld:
         self.places = PlaceHolds(scene, self.T_world, self.bodies, self.seated_in, solver, keep, self.physics)
         self.time, self.obstacles = 0.0, dict[str, np.ndarray]()  # obstacles: name -> centre (edits)
         self.arm.set_positions(home_positions(scene, self.arm))
+        check_home_clear(scene, self.collisions.check())
         self._stepper = (PhysicsStepper(self.world, self.arm, self.collisions) if self.physics
                          else KinematicStepper(self.world, self.arm, self.collisions, self.hand, self.couplings))
         for name in [s.name for s in scene.screws] + [t.name for t in scene.tools]:
