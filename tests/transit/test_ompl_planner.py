@@ -15,9 +15,18 @@ N = 7
 LO, HI = -np.full(N, 3.0), np.full(N, 3.0)
 
 
-def wall(q: np.ndarray) -> bool:
+def wall(q: np.ndarray, margin: float = 0.0) -> bool:
     """A slab |q0| < 0.5 that only a detour through |q1| > 2.5 gets around."""
-    return not (abs(q[0]) < 0.5 and abs(q[1]) < 2.5)
+    return not (abs(q[0]) < 0.5 + margin and abs(q[1]) < 2.5 + margin)
+
+
+RESOLUTION = 0.02
+
+
+def padded_wall(q: np.ndarray) -> bool:
+    """The wall grown by the edge resolution: a path whose checked states (at most
+    RESOLUTION apart per joint) avoid it cannot touch the wall between them."""
+    return wall(q, RESOLUTION)
 
 
 def segments_valid(w: np.ndarray, is_valid, step: float = 0.005) -> bool:
@@ -32,10 +41,10 @@ def test_goes_around_a_wall_and_ends_on_the_goal() -> None:
     start, goal = np.full(N, -1.5), np.full(N, 1.5)
     start[1] = goal[1] = 0.0
     assert not segments_valid(np.vstack([start, goal]), wall)  # the straight way is blocked
-    plan = plan_transit(start, [goal], LO, HI, wall, time_limit=5.0)
+    plan = plan_transit(start, [goal], LO, HI, padded_wall, time_limit=5.0, resolution=RESOLUTION)
     assert plan.planner == "OMPL RRTConnect"
     assert np.array_equal(plan.waypoints[0], start) and np.array_equal(plan.waypoints[-1], goal)
-    assert segments_valid(plan.waypoints, wall)
+    assert segments_valid(plan.waypoints, wall, step=0.001)
     assert np.all(np.abs(plan.waypoints[1:-1, 1]).max() > 2.5)  # it really went around
     assert plan.length <= plan.raw_length + 1e-9
     assert plan.length == pytest.approx(path_length(plan.waypoints))

@@ -7,8 +7,12 @@ pose) can be given; the planner connects to whichever it reaches first.
 
 Edges are checked at ``resolution`` radians: OMPL's motion validator checks
 states ``longest valid segment fraction × maximum extent`` apart in the L2
-norm, and we set that fraction so no joint moves more than ``resolution``
-between two checked states.
+norm, and we set that fraction so consecutive checked states are at most
+``resolution`` apart in the L2 norm (so no joint moves more than that between
+them); the straight-segment shortcut checks on the same spacing. A body point at
+most ``r_j`` from joint ``j``'s axis then moves at most ``resolution/2 · ‖r‖₂``
+between a checked state and the nearest unchecked one: pad the validity check by
+that much (or more) to make the whole path, not only its checked states, free.
 
 OMPL's Python objects form reference cycles with the validity callable; left to
 the interpreter's shutdown they make nanobind print "leaked instance" lines on
@@ -71,7 +75,7 @@ def path_length(waypoints: ArrayLike) -> float:
 
 
 def _segment_free(a: NDArray[np.float64], b: NDArray[np.float64], is_valid: IsValid, resolution: float) -> bool:
-    steps = max(1, int(np.ceil(float(np.max(np.abs(b - a))) / resolution)))
+    steps = max(1, int(np.ceil(float(np.linalg.norm(b - a)) / resolution)))
     return all(is_valid(a + (b - a) * (k / steps)) for k in range(1, steps + 1))
 
 
