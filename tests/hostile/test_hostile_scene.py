@@ -177,3 +177,13 @@ def test_an_axis_of_huge_components_is_normalised_without_overflow(tmp_path: Pat
     path = write_scene(tmp_path, ("axis = [0.0, 0.0, -1.0]     # into", "axis = [1e308, -1e308, 0.0]     # into"))
     axis = load_scene(path).hole("hole1").axis
     assert axis == pytest.approx((2**-0.5, -(2**-0.5), 0.0))
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs FIFOs")
+@pytest.mark.parametrize("key", ["domain", "urdf"])
+def test_fifo_domain_or_urdf_is_refused_without_opening_it(cli, tmp_path: Path, key: str) -> None:
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)
+    old = f'domain = "{DEMO_DOMAIN.as_posix()}"' if key == "domain" else URDF
+    path = write_scene(tmp_path, (old, f'{key} = "{fifo}"'))
+    assert_refused(cli("check", path), 2, f"{path}: {'robot.' if key == 'urdf' else ''}{key}:", "not a regular file")

@@ -69,7 +69,8 @@ def _robot(t: Table, base_dir: Path) -> RobotSpec:
     else:
         urdf = (base_dir / text).resolve()
     if not urdf.is_file():
-        raise t.error("urdf", f"robot model file not found: {urdf}")
+        what = "not a regular file" if urdf.exists() else "robot model file not found"
+        raise t.error("urdf", f"{what}: {urdf}")
     package_dirs = tuple(sorted(dirs.items()))
     spec = RobotSpec(
         urdf=urdf,
@@ -209,7 +210,7 @@ def load_scene(path: str | Path) -> Scene:
     table = TableSpec(pose=_pose(table_t), size=_size(table_t))  # type: ignore[arg-type]
     table_t.done()  # type: ignore[union-attr]
     domain = (base_dir / top.string("domain", "../domain/tooluse.pddl")).resolve()
-    if not domain.is_file():
+    if not domain.exists():
         raise top.error("domain", f"PDDL domain file not found: {domain}")
     try:
         read_text_bounded(domain, MAX_DOMAIN_BYTES)
