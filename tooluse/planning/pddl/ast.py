@@ -225,7 +225,8 @@ class Domain:
     def _ancestors(self) -> dict[str, tuple[str, ...]]:
         result: dict[str, tuple[str, ...]] = {}
         for name in self.types:
-            chain, current = [], name
+            chain: list[str] = []
+            current: str | None = name
             while current is not None and current not in chain:
                 chain.append(current)
                 current = self.types.get(current)
