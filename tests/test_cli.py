@@ -161,11 +161,12 @@ def test_interrupted_run_leaves_a_partial_valid_report(tmp_path, sig) -> None:
             break
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=120)
-    assert proc.returncode == 130, err
+    assert proc.returncode == 128 + sig, err  # 130 for SIGINT, 143 for SIGTERM
     assert "Traceback" not in err
     report = json.loads((out / "report.json").read_text())
     assert report["success"] is False
-    assert report["error"] == "interrupted"
+    assert report["exit_code"] == 128 + sig
+    assert report["error"] == f"interrupted by {signal.Signals(sig).name}"
     assert 2 <= len(report["steps"]) <= 4
     assert report["steps"][0]["ok"] is True
     traj = np.load(out / "trajectory.npz")

@@ -10,7 +10,6 @@ from __future__ import annotations
 import argparse
 import json
 import logging
-import signal
 import sys
 import time
 from pathlib import Path
@@ -18,6 +17,8 @@ from typing import Any
 
 from tooluse import __version__
 from tooluse.errors import InputError, ToolUseError
+from tooluse.files import check_output_file, write_text
+from tooluse.interrupts import install as install_interrupt_handlers
 
 __all__ = ["main", "build_parser"]
 
@@ -77,7 +78,10 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("run", help="plan and execute in DART, write a report")
     p.add_argument("world", help="scene file (TOML)")
     p.add_argument("--goal", help="goal formula; default: the scene's")
-    p.add_argument("--out", metavar="DIR", help="output folder (default runs/<timestamp>)")
+    p.add_argument("--out", metavar="DIR", help="output folder (default: a new runs/<YYYYmmdd-HHMMSS>); "
+                   "only its last folder is created")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace an earlier run in --out (without it, a folder holding one is refused)")
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.add_argument(
         "--fault",
@@ -137,10 +141,7 @@ def _emit(data: dict[str, Any]) -> None:
 def cmd_plan(args: argparse.Namespace) -> int:
     from tooluse import planning
 
-    if args.graph:
-        from tooluse.viz.plan_graph import check_graph_path
-
-        check_graph_path(args.graph)  # fail before planning
+    _check_plan_outputs(args)  # fail before planning
     if args.domain or args.problem:
         if not (args.domain and args.problem) or args.world:
             raise InputError("plain PDDL mode needs both --domain and --problem, and no scene file")
@@ -154,7 +155,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
             _draw_graph(task, result.actions, args.graph)
         text = planning.write_plan(result.actions)
         if args.output:
-            Path(args.output).write_text(text, encoding="utf-8")
+            write_text(args.output, text)
         if args.json:
             _emit({"plan": [op.name for op in result.actions], "cost": result.cost, "stats": result.summary()})
         elif not args.output:
@@ -171,9 +172,9 @@ def cmd_plan(args: argparse.Namespace) -> int:
     if args.graph:
         _draw_graph(planned.task, planned.plan.actions, args.graph)
     if args.problem_out:
-        Path(args.problem_out).write_text(planning.write_problem(planned.problem), encoding="utf-8")
+        write_text(args.problem_out, planning.write_problem(planned.problem))
     if args.output:
-        Path(args.output).write_text(planning.write_plan(planned.plan.actions), encoding="utf-8")
+        write_text(args.output, planning.write_plan(planned.plan.actions))
     if args.json:
         _emit(
             {
@@ -185,9 +186,20 @@ def cmd_plan(args: argparse.Namespace) -> int:
                 "stats": planned.plan.summary(),
             }
         )
-    else:
+    elif not args.output:
         sys.stdout.write(planning.write_plan(planned.plan.actions))
     return 0
+
+
+def _check_plan_outputs(args: argparse.Namespace) -> None:
+    """-o, --problem-out and --graph name files in existing, writable folders (exit 2 otherwise)."""
+    if args.graph:
+        from tooluse.viz.plan_graph import check_graph_path
+
+        check_graph_path(args.graph)
+    for option, path in (("-o", args.output), ("--problem-out", args.problem_out), ("--graph", args.graph)):
+        if path:
+            check_output_file(path, option)
 
 
 def _plan_progress() -> Any:
@@ -228,19 +240,26 @@ def _video_options(args: argparse.Namespace) -> Any:
     return RenderOptions(fps=args.fps, size=parse_size(args.size), speed=args.speed)
 
 
-def _video_request(args: argparse.Namespace, out: Path) -> tuple[Path, Any] | None:
-    """``run --video``: (file, options), checked before the run starts; None without --video."""
+def _video_request(args: argparse.Namespace, scene: Any) -> Any:
+    """``run --video``: the function that writes OUT/run.gif before the report (options checked
+    now, before the run); None without --video."""
     if not args.video:
         return None
     from tooluse.viz.render import check_video_path
 
     options = _video_options(args)
-    path = check_video_path(out / f"run.{args.video_format}")
-    return path, options
+    name = check_video_path(f"run.{args.video_format}").name
+
+    def video(out: Path, arrays: dict[str, Any]) -> str:
+        from tooluse.viz import RunData
+
+        _render(RunData(out, {}, arrays), out / name, options, scene=scene, quiet=args.json)
+        return name
+
+    return video
 
 
-def _render(run_dir: Path, out: Path, options: Any, scene: Any = None, quiet: bool = False) -> None:
-    from tooluse.viz import load_run
+def _render(run: Any, out: Path, options: Any, scene: Any = None, quiet: bool = False) -> None:
     from tooluse.viz.render import render_run
 
     shown = [0]
@@ -250,21 +269,11 @@ def _render(run_dir: Path, out: Path, options: Any, scene: Any = None, quiet: bo
             shown[0] = i * 10 // n
             print(f"render: frame {i}/{n}", file=sys.stderr, flush=True)
 
-    result = render_run(load_run(run_dir), out, scene=scene, options=options, progress=progress)
+    result = render_run(run, out, scene=scene, options=options, progress=progress)
     if not quiet:
         print(f"video: {result.path} ({result.frames} frames, {result.size[0]}x{result.size[1]}, "
               f"{result.fps:g} fps, {result.speed:.3g}x real time; rendered in {result.wall_time_s:.1f} s)",
               file=sys.stderr)
-
-
-def _video_after_failed_run(video: tuple[Path, Any] | None, out: Path, scene: Any, quiet: bool) -> None:
-    """The animation of a failed run shows where it failed; it never hides the run's error."""
-    if video is None or not (out / "trajectory.npz").is_file():
-        return
-    try:
-        _render(out, video[0], video[1], scene=scene, quiet=quiet)
-    except ToolUseError as exc:
-        print(f"tooluse: no video: {exc}", file=sys.stderr)
 
 
 def cmd_render(args: argparse.Namespace) -> int:
@@ -275,14 +284,17 @@ def cmd_render(args: argparse.Namespace) -> int:
     options = _video_options(args)
     run_dir = Path(args.run_dir)
     out = check_video_path(Path(args.out) if args.out else run_dir / "run.gif")
+    if args.out:
+        check_output_file(out, "--out")
     if args.graph:
-        check_graph_path(args.graph)
+        check_output_file(check_graph_path(args.graph), "--graph")
     run = load_run(run_dir)
+    check_output_file(out, "--out")
     scene = run.load_scene(args.scene)
     if args.graph:
         draw_plan_graph(run_graph(run, scene), args.graph, title=f"{run_dir}: plan and replans (causal links)")
         print(f"graph: {args.graph}", file=sys.stderr)
-    _render(run_dir, out, options, scene=scene)
+    _render(run, out, options, scene=scene)
     return 0
 
 
@@ -299,6 +311,7 @@ def cmd_view(args: argparse.Namespace) -> int:
 
 def cmd_run(args: argparse.Namespace) -> int:
     from tooluse.execution import RunOptions, parse_fault, run_scene
+    from tooluse.execution.outputs import RunFolder
     from tooluse.scene import load_scene
 
     scene = load_scene(args.world)
@@ -315,21 +328,22 @@ def cmd_run(args: argparse.Namespace) -> int:
         time_limit=args.time_limit,
         memory_limit=args.memory_limit,
     )
-    out = Path(args.out) if args.out else Path("runs") / time.strftime("%Y%m%d-%H%M%S")
-    video = _video_request(args, out)
+    folder = RunFolder(args.out, overwrite=args.overwrite)
+    folder.check()  # exit 2 before the run; the folder is made when the run starts
+    video = _video_request(args, scene)
 
     def progress(i: int, n: int, action: str, sim_time: float) -> None:
         if not args.json:
             print(f"[{i}/{n}] {action}  (sim t = {sim_time:.2f} s)", file=sys.stderr, flush=True)
 
+    _RUN_FOLDERS.append(folder)  # main() takes the exit code from its report, once written
     try:
-        report = run_scene(scene, args.goal, out, progress=progress, options=options)
+        report = run_scene(scene, args.goal, folder, progress=progress, options=options, video=video)
     except (ToolUseError, KeyboardInterrupt):
-        print(f"tooluse: report written to {out / 'report.json'}", file=sys.stderr)
-        _video_after_failed_run(video, out, scene, args.json)
+        _say_report(folder)
         raise
-    if video is not None:
-        _render(out, video[0], video[1], scene=scene, quiet=args.json)
+    _say_report(folder, where=False)  # the summary below says where
+    out = folder.path
     if args.json:
         _emit(report.to_dict())
     else:
@@ -343,7 +357,42 @@ def cmd_run(args: argparse.Namespace) -> int:
             f"joint-limit violations {m.joint_limit_violations}"
         )
         print(f"report: {out / 'report.json'}  trajectory: {out / 'trajectory.npz'}  summary: {out / 'summary.png'}")
-    return 0 if report.success else 1
+    return report.exit_code
+
+
+#: The run folders of this process (one, for `run`): once a report is written, it decides the exit code.
+_RUN_FOLDERS: list[Any] = []
+
+
+def _say_report(folder: Any, where: bool = True) -> None:
+    """Once per run, on stderr: the report's notes and where it is, or that none was written."""
+    if getattr(folder, "_said", False):
+        return
+    folder._said = True
+    if folder.report is not None:
+        for note in folder.report.notes:
+            print(f"tooluse: note: {note}", file=sys.stderr)
+        if where:
+            print(f"tooluse: report written to {folder.path / 'report.json'}", file=sys.stderr)
+    elif folder.started:
+        print(f"tooluse: no report written in {folder.path}", file=sys.stderr)
+
+
+def _interrupted(exc: KeyboardInterrupt) -> int:
+    """Exit code after an interrupt: the report's if one was written, else 128 + the signal."""
+    from tooluse.interrupts import exit_code
+
+    for folder in _RUN_FOLDERS:
+        _say_report(folder)
+        report = folder.report
+        if report is not None:
+            if report.error_type != "Interrupted" and report.error:
+                print(f"tooluse: error: {report.error}", file=sys.stderr)
+            elif report.error_type == "Interrupted":
+                print(f"tooluse: {report.error}", file=sys.stderr)
+            return int(report.exit_code)
+    print(f"tooluse: interrupted by {exc}" if str(exc) else "tooluse: interrupted", file=sys.stderr)
+    return exit_code(exc)
 
 
 def cmd_check(args: argparse.Namespace) -> int:
@@ -386,20 +435,19 @@ COMMANDS = {"plan": cmd_plan, "run": cmd_run, "check": cmd_check, "validate": cm
             "render": cmd_render, "view": cmd_view}
 
 
-def _interrupt_on_sigterm() -> None:
-    """SIGTERM behaves like Ctrl-C, so a run still writes its report."""
-
-    def handler(signum: int, frame: object) -> None:
-        raise KeyboardInterrupt(f"signal {signum}")
-
-    try:
-        signal.signal(signal.SIGTERM, handler)
-    except ValueError:  # not the main thread (e.g. called from a test runner thread)
-        pass
-
-
 def main(argv: list[str] | None = None) -> int:
-    _interrupt_on_sigterm()
+    """The ``tooluse`` command. SIGINT, SIGTERM and SIGHUP end it with a report (for ``run``)
+    and exit code 128 + the signal, or the report's code if it was written before the signal."""
+    disarm = install_interrupt_handlers()
+    try:
+        code = _main(argv)
+    except KeyboardInterrupt as exc:  # this handler cannot be interrupted: only the first signal raises
+        code = _interrupted(exc)
+    disarm()
+    return code
+
+
+def _main(argv: list[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     logging.basicConfig(
@@ -411,9 +459,6 @@ def main(argv: list[str] | None = None) -> int:
     except ToolUseError as exc:
         print(f"tooluse: error: {exc}", file=sys.stderr)
         return exc.exit_code
-    except KeyboardInterrupt:
-        print("tooluse: interrupted", file=sys.stderr)
-        return 130
     except BrokenPipeError:  # stdout closed early (e.g. piped into head)
         sys.stderr.close()
         return 141

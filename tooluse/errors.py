@@ -13,7 +13,12 @@ Exit codes (documented in the README):
 2     bad input (scene file, goal, PDDL, plan file, arguments)
 3     no plan exists for the goal
 4     a resource limit was reached (time, memory, steps)
+129   interrupted by SIGHUP; 130 by SIGINT (Ctrl-C); 143 by SIGTERM
 ====  ==========================================================
+
+An output that cannot be written (disk full, permissions, a read-only file
+system) is an :class:`OutputError`, exit code 1; an output path that is
+unusable before any work starts is an :class:`InputError`, exit code 2.
 
 This module imports nothing from tooluse and nothing outside the standard
 library, so every layer may use it.
@@ -21,6 +26,7 @@ library, so every layer may use it.
 
 from __future__ import annotations
 
+import signal
 from collections.abc import Iterable
 
 __all__ = [
@@ -39,6 +45,8 @@ __all__ = [
     "JointLimitViolation",
     "CollisionError",
     "ExecutionError",
+    "OutputError",
+    "Interrupted",
     "format_choices",
 ]
 
@@ -159,3 +167,24 @@ class ExecutionError(ToolUseError):
     def __init__(self, action: str, message: str) -> None:
         self.action = action
         super().__init__(f"action {action} failed: {message}")
+
+
+class OutputError(ToolUseError):
+    """An output file could not be written (disk full, permissions, read-only file system)."""
+
+    def __init__(self, path: str, reason: object) -> None:
+        self.path, self.reason = path, reason
+        super().__init__(f"{path}: cannot write: {reason}")
+
+
+class Interrupted(KeyboardInterrupt):
+    """A signal (SIGINT, SIGTERM, SIGHUP) stopped the work; exit code 128 + the signal's number."""
+
+    def __init__(self, signum: int) -> None:
+        self.signum = signum
+        self.exit_code = 128 + signum
+        try:
+            name = signal.Signals(signum).name
+        except ValueError:
+            name = f"signal {signum}"
+        super().__init__(name)

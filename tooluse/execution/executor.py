@@ -26,12 +26,23 @@ from pathlib import Path
 import numpy as np
 
 from tooluse import planning
-from tooluse.errors import CollisionError, ExecutionError, MotionError, NoPlanFound, ToolUseError, UnknownName
+from tooluse.errors import (
+    CollisionError,
+    ExecutionError,
+    Interrupted,
+    MotionError,
+    NoPlanFound,
+    ToolUseError,
+    UnknownName,
+)
 from tooluse.execution.faults import Fault, apply_fault
 from tooluse.execution.metrics import final_metrics
 from tooluse.execution.monitor import check_rest, expected_after, fact_diff
+from tooluse.execution.outputs import RunFolder
 from tooluse.execution.recorder import Recorder
 from tooluse.execution.report import RunReport, StepReport, object_poses
+from tooluse.interrupts import Deferred
+from tooluse.interrupts import exit_code as interrupt_exit_code
 from tooluse.motion import ResolvedRateParams
 from tooluse.perception import perceive
 from tooluse.scene import Scene
@@ -254,19 +265,22 @@ class _Execution:
 def run_scene(
     scene: Scene,
     goal: str | None = None,
-    out_dir: str | Path | None = None,
+    out_dir: str | Path | RunFolder | None = None,
     progress: Callable[[int, int, str, float], None] | None = None,
     options: RunOptions = RunOptions(),
+    video: Callable[[Path, dict[str, np.ndarray]], str] | None = None,
 ) -> RunReport:
-    """Plan and execute; write report.json, trajectory.npz and summary.png to ``out_dir``.
+    """Plan and execute; write trajectory.npz, summary.png and, last, report.json to ``out_dir``.
 
-    The report is written also when planning or execution fails or the run is
-    interrupted, with the error and everything done up to then; the error is
-    then re-raised.
+    ``out_dir`` is a folder (created if only its last component is missing) or a
+    :class:`RunFolder`, which tells the caller afterwards where it went and whether the
+    report was written. The report is written also when planning or execution fails or
+    the run is interrupted, with the error and everything done up to then; the error is
+    then re-raised. Signals wait while the folder is made and while the outputs are
+    written (:class:`tooluse.interrupts.Deferred`). ``video(folder, arrays)`` writes an
+    animation before the report and returns its file name; an interrupt ends only it.
     """
-    out = Path(out_dir) if out_dir is not None else None
-    if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
+    folder = out_dir if isinstance(out_dir, RunFolder) else RunFolder(out_dir) if out_dir is not None else None
     report = RunReport(scene=str(scene.file), goal=goal if goal is not None else scene.goal)
     report.options = {"max_replans": options.max_replans, "physics": options.physics,
                       "search": options.search, "heuristic": options.heuristic, "config": options.config,
@@ -274,6 +288,9 @@ def run_scene(
     run: _Execution | None = None
     wall0 = time.perf_counter()
     try:
+        if folder is not None:
+            with Deferred():  # made, locked and cleared in one piece: a signal waits for it
+                folder.open()
         run = _Execution(scene, goal, options, report, progress)
         run.run()
         return report
@@ -281,40 +298,66 @@ def run_scene(
         report.error, report.error_type, report.exit_code = str(exc), type(exc).__name__, exc.exit_code
         exc.report = report  # type: ignore[attr-defined]  # what was done, for callers
         raise
-    except KeyboardInterrupt:
-        report.error, report.error_type, report.exit_code = "interrupted", "KeyboardInterrupt", 130
+    except KeyboardInterrupt as exc:
+        report.error = f"interrupted by {exc}" if isinstance(exc, Interrupted) else "interrupted"
+        report.error_type, report.exit_code = "Interrupted", interrupt_exit_code(exc)
         raise
     except BaseException as exc:
         report.error = f"{type(exc).__name__}: {exc}"
         report.error_type, report.exit_code = type(exc).__name__, 1
         raise
     finally:
-        _finish(report, run, scene, out, wall0)
+        _finish(report, run, scene, folder, wall0, video)
 
 
-def _finish(report: RunReport, run: _Execution | None, scene: Scene, out: Path | None, wall0: float) -> None:
-    """Fill the end-of-run fields and write the outputs (atomically), whatever happened."""
+def _finish(report: RunReport, run: _Execution | None, scene: Scene, folder: RunFolder | None, wall0: float,
+            video: Callable[[Path, dict[str, np.ndarray]], str] | None) -> None:
+    """Fill the end-of-run fields and write the outputs, whatever happened; signals wait meanwhile.
+
+    A signal that came just before the deferral took hold (it raised here, before anything
+    was written) marks the run interrupted; the outputs are written all the same, then it
+    propagates."""
+    late: KeyboardInterrupt | None = None
+    for _ in range(3):  # every signal after the first one is only counted, so this ends
+        try:
+            with Deferred() as signals:
+                arrays = _collect(report, run, wall0)
+                if folder is not None and folder.started:
+                    interrupted = report.error_type == "Interrupted"
+                    folder.save(report, run.recorder if run is not None else None, arrays,
+                                title=f"{scene.name}: {report.goal}", signals=signals,
+                                video=None if interrupted else video)
+            break
+        except KeyboardInterrupt as exc:
+            if folder is None or not folder.started or folder.report is not None:
+                raise  # nothing to write, or it is written: the interrupt came after
+            late = exc
+            if report.error_type != "Interrupted":
+                report.success = False
+                report.error, report.error_type = "interrupted", "Interrupted"
+                report.exit_code = interrupt_exit_code(exc)
+    if late is not None:
+        raise late
+
+
+def _collect(report: RunReport, run: _Execution | None, wall0: float) -> dict[str, np.ndarray] | None:
+    """The end-of-run fields of the report and the trajectory arrays (None before execution)."""
     report.wall_time_s = time.perf_counter() - wall0
+    if run is None:
+        return None
+    world = run.world
+    report.sim_time_s = world.time
     arrays = None
-    if run is not None:
-        world = run.world
-        report.sim_time_s = world.time
+    try:
         report.final_facts = sorted(planning.format_atom(a) for a in run.perceive())
         report.objects = object_poses(world)
         if run.recorder is not None and run.recorder.last_time < world.time:
             run.recorder.record()  # the step an interrupt or error cut off before its record
         arrays = run.recorder.arrays() if run.recorder is not None else None
         final_metrics(report.metrics, world, arrays)
-        if world.time > 0 and report.wall_time_s > 0:
-            report.metrics.real_time_factor = world.time / report.wall_time_s
-    if out is None:
-        return
-    report.write(out / "report.json")
-    if run is not None and run.recorder is not None and arrays is not None:
-        run.recorder.save(out / "trajectory.npz", arrays)
-        try:
-            from tooluse.execution.plot import plot_summary
-
-            plot_summary(arrays, out / "summary.png", title=f"{scene.name}: {report.goal}")
-        except Exception as exc:  # a plot must never hide the run's outcome
-            log.warning("summary.png not written: %s", exc)
+    except Exception as exc:  # the report must be written whatever state the world is in
+        log.warning("end-of-run state incomplete: %s", exc)
+        report.notes.append(f"end-of-run state incomplete: {type(exc).__name__}: {exc}")
+    if world.time > 0 and report.wall_time_s > 0:
+        report.metrics.real_time_factor = world.time / report.wall_time_s
+    return arrays

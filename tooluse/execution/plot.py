@@ -9,6 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
+from tooluse.files import atomic_path
+
 __all__ = ["plot_summary"]
 
 
@@ -62,8 +64,8 @@ def plot_summary(traj: dict[str, np.ndarray], path: str | Path, title: str = "")
         ax.legend(fontsize=7)
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
-    path = Path(path)
-    tmp = path.with_name("." + path.name + ".tmp.png")
-    fig.savefig(tmp)
-    plt.close(fig)
-    tmp.replace(path)
+    try:
+        with atomic_path(path) as tmp:  # a unique temporary name: two writers never share one
+            fig.savefig(tmp, format="png")
+    finally:
+        plt.close(fig)

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tooluse.execution.atomic import write_atomically
+from tooluse.files import write_atomically
 
 __all__ = ["Recorder", "quaternions_wxyz"]
 

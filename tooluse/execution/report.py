@@ -8,7 +8,9 @@ motion, ``facts_missing`` / ``facts_unexpected`` against the action's expected e
 ``quaternion_wxyz``), ``metrics`` (see :mod:`tooluse.execution.metrics`),
 ``replans`` (each: ``at_step``, ``sim_time_s``, ``reason``, ``facts_missing``,
 ``facts_unexpected``, ``plan``), ``faults`` (as applied, with their ``effect``),
-``seed``, ``options``, ``error``, ``error_type``, ``exit_code``, timings, ``versions``
+``seed``, ``options``, ``error``, ``error_type``, ``exit_code`` (the process's exit code:
+it always agrees), ``files`` (the files this run wrote into its folder, ``report.json`` last),
+``notes`` (outputs not written and why), timings, ``versions``
 and ``machine`` (``cpu``, ``cpus``, ``system``: :mod:`tooluse.machine`).
 """
 
@@ -20,7 +22,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from tooluse.execution.atomic import write_atomically
+from tooluse.files import write_atomically
 from tooluse.geometry import quaternion_wxyz_from_matrix
 from tooluse.machine import machine, package_versions
 
@@ -90,6 +92,8 @@ class RunReport:
     faults: list[dict[str, Any]] = field(default_factory=list)
     seed: int | None = None
     options: dict[str, Any] = field(default_factory=dict)
+    files: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
     versions: dict[str, str] = field(default_factory=versions)
     machine: dict[str, Any] = field(default_factory=machine)
 

@@ -20,6 +20,7 @@ import networkx as nx
 import numpy as np
 
 from tooluse.errors import InputError, format_choices
+from tooluse.files import atomic_path
 
 __all__ = ["GRAPH_SUFFIXES", "Link", "causal_links", "plan_graph", "report_graph", "run_graph",
            "scene_task_builder", "draw_plan_graph", "check_graph_path"]
@@ -241,7 +242,9 @@ def draw_plan_graph(G: nx.DiGraph, path: str | Path, title: str = "") -> Path:
         ax.axis("off")
         ax.text(x_lo + 0.1, y_hi - 0.1, title or f"plan of {G.graph.get('name', '')}: causal links",
                 fontsize=9, va="top")
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
+        try:
+            with atomic_path(path) as tmp:  # the folder must exist: it is not created
+                fig.savefig(tmp, dpi=110, format=path.suffix.lower().lstrip("."))
+        finally:
+            plt.close(fig)
     return path

@@ -23,6 +23,7 @@ from typing import NamedTuple
 import numpy as np
 
 from tooluse.errors import InputError, format_choices
+from tooluse.files import atomic_path
 from tooluse.viz.run_data import RunData, frame_indices
 
 __all__ = ["RenderOptions", "RenderResult", "render_run", "check_video_path", "VIDEO_SUFFIXES", "auto_speed"]
@@ -288,7 +289,7 @@ def render_run(
     n = len(idx)
     if hasattr(writer, "blit"):
         writer.blit([bodies, trail, title, clock, marker])
-    with writer.saving(fig, str(out), dpi=100):
+    with atomic_path(out) as tmp, writer.saving(fig, str(tmp), dpi=100):  # never half a video
         for i, k in enumerate(idx):
             verts, cols = frames[i]
             bodies.set_verts(verts)
