@@ -16,7 +16,7 @@ $(STAMP): pyproject.toml
 venv: $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/tooluse run worlds/screwdriver.toml --out runs/demo
+	$(BIN)/tooluse run worlds/screwdriver.toml --out runs/demo --overwrite
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q

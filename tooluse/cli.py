@@ -386,10 +386,13 @@ def _interrupted(exc: KeyboardInterrupt) -> int:
         _say_report(folder)
         report = folder.report
         if report is not None:
-            if report.error_type != "Interrupted" and report.error:
-                print(f"tooluse: error: {report.error}", file=sys.stderr)
-            elif report.error_type == "Interrupted":
+            if report.error_type == "Interrupted":
                 print(f"tooluse: {report.error}", file=sys.stderr)
+            else:  # the signal came once the run had ended: its outcome stands
+                if report.error:
+                    print(f"tooluse: error: {report.error}", file=sys.stderr)
+                print(f"tooluse: {exc or 'interrupted'} after the run had ended; exit code {report.exit_code} "
+                      f"as in its report", file=sys.stderr)
             return int(report.exit_code)
     print(f"tooluse: interrupted by {exc}" if str(exc) else "tooluse: interrupted", file=sys.stderr)
     return exit_code(exc)

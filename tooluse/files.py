@@ -127,4 +127,7 @@ def write_text(path: str | Path, text: str) -> None:
         except OSError as exc:
             raise OutputError(str(p), os_reason(exc)) from None
         return
-    write_atomically(p, lambda f: f.write(data))
+    def write(f: IO[bytes]) -> None:
+        f.write(data)
+
+    write_atomically(p, write)

@@ -61,7 +61,7 @@ def test_player_plays_pauses_and_seeks() -> None:
 
 def test_no_display_is_one_clear_line() -> None:
     assert display_problem({}, "linux") == NO_DISPLAY_MESSAGE
-    assert display_problem({"DISPLAY": ":0"}, "linux") is None
+    assert display_problem({"DISPLAY": ":0"}, "linux", x_server_problem=lambda d: None) is None
     assert NO_DISPLAY_MESSAGE.startswith("tooluse: no display (DISPLAY is not set)")
 
 
@@ -81,3 +81,23 @@ def test_incomplete_run_dirs_name_the_file(tmp_path, demo_run_dir) -> None:  # t
     bad = type(run)(run.run_dir, {"scene": "no/such/scene.toml"}, run.traj)
     with pytest.raises(RunDirError, match="pass --scene WORLD"):
         bad.scene_path()
+
+
+def test_x_server_reachability_is_a_real_connection() -> None:
+    import socket
+
+    from tooluse.viz.viewer import x_server_unreachable
+
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as server:
+        for n in range(50, 90):  # a free port 6000 + n plays the X server of DISPLAY=127.0.0.1:n
+            try:
+                server.bind(("127.0.0.1", 6000 + n))
+                break
+            except OSError:
+                continue
+        server.listen(1)
+        assert x_server_unreachable(f"127.0.0.1:{n}.0") is None
+    assert x_server_unreachable(f"127.0.0.1:{n}") is not None  # closed again: refused
+    assert x_server_unreachable("no-colon") == "not of the form [host]:N"
+    assert display_problem({"DISPLAY": f"127.0.0.1:{n}"}, "linux").startswith(
+        "tooluse: no display (cannot connect to the X server")

@@ -66,7 +66,7 @@ class RunFolder:
         found = self.earlier_run()
         if found and not self.overwrite:
             raise InputError(
-                f"--out {self.path}: holds an earlier run ({', '.join(found)}); pass --overwrite "
+                f"--out: {self.path}: holds an earlier run ({', '.join(found)}); pass --overwrite "
                 f"to replace it, or choose another folder"
             )
 
@@ -86,7 +86,7 @@ class RunFolder:
             try:
                 self.path.mkdir(exist_ok=True)
             except OSError as exc:
-                raise InputError(f"--out {self.path}: cannot create the folder: {exc.strerror or exc}") from None
+                raise InputError(f"--out: {self.path}: cannot create the folder: {exc.strerror or exc}") from None
         self._lock()
         try:
             self._refuse_earlier()  # again, under the lock: another run may have finished meanwhile
@@ -105,7 +105,7 @@ class RunFolder:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
             os.close(fd)
-            raise InputError(f"--out {self.path}: another tooluse run is writing to this folder") from None
+            raise InputError(f"--out: {self.path}: another tooluse run is writing to this folder") from None
         except OSError as exc:  # a file system without locks: run unlocked, but say so
             log.warning("%s: cannot lock the folder (%s); two runs into it would mix", self.path, exc.strerror)
             os.close(fd)
@@ -188,8 +188,8 @@ def _make_unique(base: Path) -> Path:
         except FileExistsError:
             continue
         except OSError as exc:
-            raise InputError(f"--out {p}: cannot create the folder: {exc.strerror or exc}") from None
-    raise InputError(f"--out {base}: 999 folders of this name exist already")
+            raise InputError(f"--out: {p}: cannot create the folder: {exc.strerror or exc}") from None
+    raise InputError(f"--out: {base}: 999 folders of this name exist already")
 
 
 def _plot(arrays: dict[str, np.ndarray], path: Path, title: str) -> None:

@@ -7,6 +7,11 @@
                                 ``physics=True``), grasp welds, screw joints, dry-run collision checks
 """
 
+from tooluse.interrupts import Deferred
+
+with Deferred():  # a signal during dartpy's C initialisation would become "ImportError: initialization
+    import dartpy  # noqa: F401  # failed"; it waits the second this takes, then acts as usual
+
 from tooluse.sim.collision import CollisionMonitor, Contact
 from tooluse.sim.robot import DartArm, RobotModelError, load_arm
 from tooluse.sim.world import HAND, SimWorld

@@ -32,6 +32,7 @@ log = logging.getLogger(__name__)
 
 VIDEO_SUFFIXES = (".gif", ".mp4")
 MAX_SECONDS = 8.0  # the default speed fits a run into this many seconds of video
+MAX_FRAMES = 6000  # 10 minutes at 10 fps; every frame's polygons are held in memory
 _CIRCLE = np.linspace(0.0, 2 * np.pi, 16, endpoint=False)
 _BOX_FACES = [  # corner indices (x,y,z bits), outward normal in the box frame
     ((0, 1, 3, 2), (-1, 0, 0)), ((4, 6, 7, 5), (1, 0, 0)), ((0, 4, 5, 1), (0, -1, 0)),
@@ -229,8 +230,14 @@ def render_run(
         raise InputError(f"--size: .mp4 needs an even width and height; got {w_px}x{h_px}")
     scene = scene if scene is not None else run.load_scene()
     replay = ReplayWorld(scene)
+    run.check_matches(replay.arm.n_dofs, replay.object_names, scene.file)
     t = run.traj["time"]
     speed = options.speed if options.speed is not None else auto_speed(float(t[-1] - t[0]))
+    n_frames = float(t[-1] - t[0]) * options.fps / speed + 2
+    if n_frames > MAX_FRAMES:
+        raise InputError(f"--speed {speed:g}: the video of {float(t[-1] - t[0]):.3g} s at {options.fps:g} fps "
+                         f"would have {n_frames:.3g} frames, more than {MAX_FRAMES}; use a larger --speed "
+                         f"(at least {float(t[-1] - t[0]) * options.fps / (MAX_FRAMES - 2):.3g}) or a lower --fps")
     idx = frame_indices(t, options.fps, speed)
     cam = _Camera(options.azimuth_deg, options.elevation_deg)
 

@@ -11,13 +11,14 @@ from __future__ import annotations
 
 import json
 import zipfile
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from tooluse.errors import InputError
+from tooluse.errors import InputError, format_choices
 
 __all__ = ["RunDirError", "RunData", "load_run", "frame_indices", "quat_wxyz_to_matrix", "parse_size"]
 
@@ -25,6 +26,11 @@ REQUIRED_ARRAYS = (
     "time", "action_index", "q", "tcp_xyz", "object_xyz", "object_quat_wxyz",
     "actions", "object_names",
 )
+
+
+#: A trajectory whose arrays would need more memory than this is refused before it is read
+#: (a long real run is tens of MiB; a header can claim any shape).
+MAX_TRAJECTORY_BYTES = 2 << 30
 
 
 class RunDirError(InputError):
@@ -74,6 +80,9 @@ class RunData:
         written = self.report.get("scene")
         if not written:
             raise RunDirError(f"{self.run_dir / 'report.json'}: scene: missing; pass --scene WORLD")
+        if not isinstance(written, str):
+            raise RunDirError(f"{self.run_dir / 'report.json'}: scene: expected a file name (a string), "
+                              f"got {type(written).__name__} {_cut(written)}; pass --scene WORLD")
         p = Path(written)
         candidates = [p] if p.is_absolute() else [p, *(d / p for d in [self.run_dir, *self.run_dir.resolve().parents])]
         for c in candidates:
@@ -89,6 +98,18 @@ class RunData:
 
         return load_scene(self.scene_path(override))
 
+    def check_matches(self, n_dofs: int, scene_objects: list[str], scene_file: object = "") -> None:
+        """The trajectory fits the scene it is shown in: the arm's joint count, its objects."""
+        tp = self.run_dir / "trajectory.npz"
+        q = self.traj["q"]
+        if q.shape[1] != n_dofs:
+            raise RunDirError(f"{tp}: 'q' has {q.shape[1]} joint columns, the arm of {scene_file} has "
+                              f"{n_dofs} joints; pass the run's scene with --scene WORLD")
+        unknown = [n for n in self.object_names if n not in scene_objects]
+        if unknown:
+            raise RunDirError(f"{tp}: object_names: {_cut(', '.join(unknown))} not in {scene_file}; valid "
+                              f"choices: {format_choices(scene_objects)}; pass the run's scene with --scene WORLD")
+
 
 def load_run(run_dir: str | Path) -> RunData:
     """Read ``report.json`` and ``trajectory.npz`` of a run folder; raise RunDirError if unusable."""
@@ -100,29 +121,76 @@ def load_run(run_dir: str | Path) -> RunData:
         report = json.loads(rp.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise RunDirError(f"{rp}: file not found; is {d} the folder of a `tooluse run`?") from None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise RunDirError(f"{rp}: cannot read: {exc}") from None
+    except (OSError, UnicodeDecodeError, ValueError, RecursionError) as exc:
+        raise RunDirError(f"{rp}: cannot read: {_cut(exc)}") from None
     if not isinstance(report, dict):
         raise RunDirError(f"{rp}: expected a JSON object")
+    if not tp.is_file():
+        raise RunDirError(f"{tp}: file not found (the run stopped before executing); nothing to show")
+    traj = _read_npz(tp)
+    _check_shapes(tp, traj)
+    return RunData(d, report, traj)
+
+
+def _read_npz(tp: Path) -> dict[str, np.ndarray]:
+    """The arrays of ``trajectory.npz``, refusing (before reading them) more than MAX_TRAJECTORY_BYTES."""
     try:
+        with zipfile.ZipFile(tp) as z:
+            total = 0
+            for info in z.infolist():
+                with z.open(info) as f:
+                    fmt = np.lib.format
+                    read = fmt.read_array_header_1_0 if fmt.read_magic(f) == (1, 0) else fmt.read_array_header_2_0
+                    shape, _, dtype = read(f)
+                total += int(np.prod(shape, dtype=object)) * dtype.itemsize
+                if total > MAX_TRAJECTORY_BYTES:
+                    raise RunDirError(f"{tp}: '{info.filename}' declares {_cut(shape)} {dtype} values: the arrays "
+                                      f"would take more than {MAX_TRAJECTORY_BYTES >> 20} MiB")
         with np.load(tp, allow_pickle=False) as npz:
-            traj = {k: npz[k] for k in npz.files}
-    except FileNotFoundError:
-        raise RunDirError(
-            f"{tp}: file not found (the run stopped before executing); nothing to show"
-        ) from None
-    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
-        raise RunDirError(f"{tp}: cannot read: {exc}") from None
+            return {k: npz[k] for k in npz.files}
+    except RunDirError:
+        raise
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile, zlib.error, KeyError, TypeError) as exc:
+        raise RunDirError(f"{tp}: cannot read: {_cut(exc)}") from None
+
+
+def _check_shapes(tp: Path, traj: dict[str, np.ndarray]) -> None:
     missing = [k for k in REQUIRED_ARRAYS if k not in traj]
     if missing:
         raise RunDirError(f"{tp}: incomplete: missing arrays {', '.join(missing)}")
-    n = traj["time"].shape[0]
+    t = traj["time"]
+    if t.ndim != 1 or not np.issubdtype(t.dtype, np.number):
+        raise RunDirError(f"{tp}: 'time': expected a 1-D array of seconds, got shape {t.shape} ({t.dtype})")
+    n = t.shape[0]
     if n == 0:
         raise RunDirError(f"{tp}: incomplete: no recorded steps")
-    for k in ("action_index", "q", "tcp_xyz", "object_xyz", "object_quat_wxyz"):
-        if traj[k].shape[0] != n:
-            raise RunDirError(f"{tp}: incomplete: '{k}' has {traj[k].shape[0]} rows, 'time' has {n}")
-    return RunData(d, report, traj)
+    if not np.all(np.isfinite(t)) or np.any(np.diff(t) < 0):
+        raise RunDirError(f"{tp}: 'time': expected finite, non-decreasing seconds")
+    m = traj["object_names"].shape[0] if traj["object_names"].ndim == 1 else -1
+    expected = {  # name -> (shape with None for "any", what it holds)
+        "action_index": ((n,), "one action index per step"),
+        "q": ((n, None), "joint positions per step"),
+        "tcp_xyz": ((n, 3), "the TCP position per step"),
+        "object_xyz": ((n, m, 3), "a position per step and object in object_names"),
+        "object_quat_wxyz": ((n, m, 4), "a quaternion per step and object in object_names"),
+        "object_names": ((None,), "one name per object"),
+        "actions": ((None,), "one name per action"),
+    }
+    for k, (shape, what) in expected.items():
+        a = traj[k]
+        if a.ndim != len(shape) or any(w is not None and w != g for w, g in zip(shape, a.shape)):
+            want = "(" + ", ".join("*" if w is None else str(w) for w in shape) + ")"
+            raise RunDirError(f"{tp}: '{k}' has shape {a.shape}, expected {want} ({what}; 'time' has {n} steps)")
+    for k in ("q", "tcp_xyz", "object_xyz", "object_quat_wxyz"):
+        if not np.issubdtype(traj[k].dtype, np.number):
+            raise RunDirError(f"{tp}: '{k}': expected numbers, got {traj[k].dtype}")
+    if not np.issubdtype(traj["action_index"].dtype, np.integer):
+        raise RunDirError(f"{tp}: 'action_index': expected integers, got {traj['action_index'].dtype}")
+
+
+def _cut(value: object, limit: int = 120) -> str:
+    text = str(value)
+    return text if len(text) <= limit else text[:limit] + "..."
 
 
 def frame_indices(time: np.ndarray, fps: float, speed: float) -> np.ndarray:

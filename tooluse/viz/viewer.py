@@ -15,10 +15,12 @@ from __future__ import annotations
 
 import logging
 import os
+import socket
 import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -34,13 +36,51 @@ NO_DISPLAY_MESSAGE = (
 )
 
 
-def display_problem(environ: dict[str, str] | None = None, platform: str | None = None) -> str | None:
-    """Why no window can open here (one line), or None. OSG uses X11 on Linux and the BSDs."""
+def display_problem(environ: dict[str, str] | None = None, platform: str | None = None,
+                    x_server_problem: Callable[[str], str | None] | None = None) -> str | None:
+    """Why no window can open here (one line), or None. OSG uses X11 on Linux and the BSDs:
+    DISPLAY must be set and its X server must accept a connection (else OSG prints its
+    failures and returns as if the window had been closed)."""
     env = os.environ if environ is None else environ
     plat = sys.platform if platform is None else platform
     if plat.startswith(("win", "darwin")):
         return None
-    return None if env.get("DISPLAY") else NO_DISPLAY_MESSAGE
+    display = env.get("DISPLAY")
+    if not display:
+        return NO_DISPLAY_MESSAGE
+    problem = (x_server_problem or x_server_unreachable)(display)
+    if problem is None:
+        return None
+    return (f"tooluse: no display (cannot connect to the X server of DISPLAY={display!r}: {problem}): "
+            f"view needs a desktop; use `tooluse render RUN_DIR` for a GIF")
+
+
+def x_server_unreachable(display: str, timeout_s: float = 2.0) -> str | None:
+    """Why the X server of ``display`` (``[host]:N[.S]``) takes no connection, or None.
+
+    Local displays (no host, or ``unix``) are the socket ``/tmp/.X11-unix/XN`` (or its
+    abstract twin on Linux); others are TCP port 6000 + N on the host (SSH forwarding)."""
+    host, sep, rest = display.rpartition(":")
+    number = rest.split(".", 1)[0]
+    if not sep or not number.isdigit():
+        return "not of the form [host]:N"
+    if host in ("", "unix"):
+        path = f"/tmp/.X11-unix/X{number}"
+        targets: list[Any] = [path, "\0" + path] if sys.platform.startswith("linux") else [path]
+        family = socket.AF_UNIX
+    else:
+        family = socket.AF_INET6 if ":" in host else socket.AF_INET
+        targets = [(host.strip("[]"), 6000 + int(number))]
+    last = "no server"
+    for target in targets:
+        try:
+            with socket.socket(family, socket.SOCK_STREAM) as sock:
+                sock.settimeout(timeout_s)
+                sock.connect(target)
+                return None
+        except OSError as exc:
+            last = exc.strerror or str(exc)
+    return last
 
 
 class Player:
@@ -131,7 +171,9 @@ def view_run(run_dir: str | Path, scene_file: str | Path | None = None,
     from tooluse.sim.replay import ReplayWorld
 
     run = load_run(run_dir)
-    replay = ReplayWorld(run.load_scene(scene_file))
+    scene = run.load_scene(scene_file)
+    replay = ReplayWorld(scene)
+    run.check_matches(replay.arm.n_dofs, replay.object_names, scene.file)
     t = run.traj["time"]
     player = Player(t, speed=max(1.0, float(t[-1] - t[0]) / 20.0))
     place_marker = _timeline_bar(replay)
