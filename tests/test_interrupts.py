@@ -128,3 +128,16 @@ def test_signals_from_outside_at_any_moment(tmp_path: Path) -> None:
         report = check_outcome(done, out)
         outcomes.add("no folder" if report is None else f"report {report['exit_code']}")
     assert len(outcomes) >= 2, outcomes  # the moments spread over more than one stage
+
+
+def test_an_interrupt_during_the_video_ends_only_the_video(tmp_path: Path) -> None:
+    """--video renders before the report; Ctrl-C there drops the video, not the run's outcome."""
+    out = tmp_path / "run"
+    args = ["run", str(DEMO_SCENE), "--goal", SHORT_GOAL, "--out", str(out), "--video", "--fps", "4", "--size", "160x120"]
+    proc = subprocess.run([sys.executable, str(DRIVER), "PIL.Image:frombuffer#3=INT", "--", *args],
+                          capture_output=True, text=True, timeout=300)  # the GIF writer's 3rd frame
+    assert proc.returncode == 0, proc.stderr
+    report = check_outcome(proc, out)
+    assert report is not None and report["files"] == ALL_FILES  # no run.gif, whole or partial
+    assert report["notes"] == ["the video not written: interrupted"]
+    assert "tooluse: note: the video not written: interrupted" in proc.stderr

@@ -296,20 +296,22 @@ def render_run(
     n = len(idx)
     if hasattr(writer, "blit"):
         writer.blit([bodies, trail, title, clock, marker])
-    with atomic_path(out) as tmp, writer.saving(fig, str(tmp), dpi=100):  # never half a video
-        for i, k in enumerate(idx):
-            verts, cols = frames[i]
-            bodies.set_verts(verts)
-            bodies.set_facecolor(cols)
-            trail.set_data(tcp[: k + 1, 0], tcp[: k + 1, 1])
-            a, name = run.action_at(int(k))
-            title.set_text(f"[{a + 1}/{n_actions}] {name}" if a >= 0 else name)
-            clock.set_text(f"t = {t[k]:5.1f} s / {t[-1]:.1f} s")
-            marker.set_xdata([t[k], t[k]])
-            writer.grab_frame()
-            if progress is not None:
-                progress(i + 1, n)
-    plt.close(fig)
+    try:
+        with atomic_path(out) as tmp, writer.saving(fig, str(tmp), dpi=100):  # never half a video
+            for i, k in enumerate(idx):
+                verts, cols = frames[i]
+                bodies.set_verts(verts)
+                bodies.set_facecolor(cols)
+                trail.set_data(tcp[: k + 1, 0], tcp[: k + 1, 1])
+                a, name = run.action_at(int(k))
+                title.set_text(f"[{a + 1}/{n_actions}] {name}" if a >= 0 else name)
+                clock.set_text(f"t = {t[k]:5.1f} s / {t[-1]:.1f} s")
+                marker.set_xdata([t[k], t[k]])
+                writer.grab_frame()
+                if progress is not None:
+                    progress(i + 1, n)
+    finally:
+        plt.close(fig)
     wall = time.perf_counter() - wall0
     log.info("%s: %d frames %dx%d in %.2f s", out, n, w_px, h_px, wall)
     return RenderResult(out, n, (w_px, h_px), options.fps, speed, wall)
