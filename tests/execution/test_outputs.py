@@ -117,7 +117,9 @@ def test_default_folders_are_unique(tmp_path: Path, monkeypatch: pytest.MonkeyPa
     monkeypatch.setattr("tooluse.execution.outputs.default_run_dir", lambda: Path("runs/20260101-000000"))
     folders = [RunFolder(None) for _ in range(3)]
     for f in folders:
+        f.check()
         f.open()
+        (f.path / "report.json").write_text("{}")  # a finished run: the next one goes beside it
         f.close()
     assert [f.path.as_posix() for f in folders] == [
         "runs/20260101-000000", "runs/20260101-000000-2", "runs/20260101-000000-3"]
@@ -180,3 +182,14 @@ def test_path_checks_and_text_writes(tmp_path: Path) -> None:
     assert [p.name for p in tmp_path.iterdir()] == ["t.txt"] and (tmp_path / "t.txt").read_text() == "two\n"
     with pytest.raises(OutputError, match="cannot write"):
         write_text(Path("/proc/self/no-such-dir/x"), "x")
+
+
+def test_runs_without_out_get_a_folder_each(tmp_path: Path) -> None:
+    cmd = [sys.executable, "-m", "tooluse", "run", str(DEMO_SCENE), "--goal", "(and (holding screw1) (handempty))"]
+    procs = [subprocess.Popen(cmd, cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE) for _ in range(2)]
+    assert [p.wait(timeout=300) for p in procs] == [3, 3]  # no plan: each still gets its report
+    folders = sorted((tmp_path / "runs").iterdir())
+    assert len(folders) == 2
+    for f in folders:
+        assert [p.name for p in f.iterdir()] == ["report.json"]
+        assert json.loads((f / "report.json").read_text())["exit_code"] == 3

@@ -73,7 +73,7 @@ class RunFolder:
     def check(self) -> Path:
         """Before the run: InputError (exit 2) if the folder cannot be used; creates nothing."""
         check_output_dir(self.path, "--out", parents=self.default)
-        if self.path.is_dir():
+        if self.path.is_dir() and not self.default:  # a default name that is taken gets a suffix
             self._refuse_earlier()
         return self.path
 
@@ -89,9 +89,10 @@ class RunFolder:
                 raise InputError(f"--out: {self.path}: cannot create the folder: {exc.strerror or exc}") from None
         self._lock()
         try:
-            self._refuse_earlier()  # again, under the lock: another run may have finished meanwhile
-            if self.overwrite:
-                self._remove_earlier()
+            if not self.default:  # a new default folder is empty
+                self._refuse_earlier()  # again, under the lock: another run may have finished meanwhile
+                if self.overwrite:
+                    self._remove_earlier()
         except BaseException:
             self.close()
             raise
