@@ -3,8 +3,8 @@
     python tests/interrupt_at.py POINT=SIG [POINT=SIG ...] -- run WORLD --out DIR ...
 
 ``POINT`` is ``module:Qual.name`` (the signal is sent to this process just before the
-function is called; ``#K`` after it: on its K-th call) or ``import:MODULE`` (just before
-MODULE is first imported). ``SIG`` is INT, TERM or HUP. The signal is real (``os.kill``
+function is called; ``#K`` after it: on its K-th call), ``import:MODULE`` (just before
+MODULE is first imported) or ``atexit`` (while the interpreter shuts down, after main). ``SIG`` is INT, TERM or HUP. The signal is real (``os.kill``
 on this process), so it meets whatever handlers tooluse has installed at that moment,
 exactly as one from a user would, but at a point a test can name. The library has no
 test hook: this file wraps the named functions from outside, then calls
@@ -13,6 +13,7 @@ test hook: this file wraps the named functions from outside, then calls
 
 from __future__ import annotations
 
+import atexit
 import importlib
 import importlib.abc
 import os
@@ -23,6 +24,15 @@ from typing import Any
 
 def _send(sig: str) -> None:
     os.kill(os.getpid(), getattr(signal, f"SIG{sig}"))
+
+
+def _at_exit(sig: str) -> None:
+    """The signal as it meets a process that Python is finalizing: after the atexit handlers,
+    Python resets every signal with a Python-level handler to SIG_DFL (only SIG_IGN stays)."""
+    signum = getattr(signal, f"SIG{sig}")
+    if callable(signal.getsignal(signum)):
+        signal.signal(signum, signal.SIG_DFL)
+    _send(sig)
 
 
 class _BeforeImport(importlib.abc.MetaPathFinder):
@@ -61,7 +71,9 @@ def main() -> int:
     points, argv = sys.argv[1:split], sys.argv[split + 1:]
     for spec in points:
         point, _, sig = spec.rpartition("=")
-        if point.startswith("import:"):
+        if point == "atexit":
+            atexit.register(_at_exit, sig)  # registered before tooluse's own: runs after it
+        elif point.startswith("import:"):
             sys.meta_path.insert(0, _BeforeImport(point[len("import:"):], sig))
         else:
             _wrap(point, sig)

@@ -89,6 +89,8 @@ def test_an_interrupted_run_has_a_report_that_says_so(tmp_path: Path, point: str
     "tooluse.execution.plot:plot_summary=INT",           # drawing summary.png
     "tooluse.execution.report:RunReport.write=TERM",     # writing report.json
     "tooluse.execution.outputs:RunFolder.close=INT",     # after the report, releasing the folder
+    "tooluse.cli:_flush=TERM",                           # flushing stdout, the last thing main does
+    "atexit=TERM",                                       # while Python shuts down
 ])
 def test_a_signal_during_the_final_save_waits_and_changes_nothing(tmp_path: Path, point: str) -> None:
     out = tmp_path / "run"

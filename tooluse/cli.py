@@ -444,10 +444,18 @@ def main(argv: list[str] | None = None) -> int:
     disarm = install_interrupt_handlers()
     try:
         code = _main(argv)
+        _flush(sys.stdout)  # a pipe may block: while a signal can still end the process
     except KeyboardInterrupt as exc:  # this handler cannot be interrupted: only the first signal raises
         code = _interrupted(exc)
     disarm()
     return code
+
+
+def _flush(stream: Any) -> None:
+    try:
+        stream.flush()
+    except (BrokenPipeError, ValueError):  # closed early, or already closed
+        pass
 
 
 def _main(argv: list[str] | None) -> int:

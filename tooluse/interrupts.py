@@ -18,6 +18,7 @@ interrupt the code, and :class:`Deferred` does nothing.
 
 from __future__ import annotations
 
+import atexit
 import signal
 import threading
 from collections.abc import Callable
@@ -40,7 +41,10 @@ def _main_thread() -> bool:
 def install() -> Callable[[], None]:
     """The CLI's handlers: the first of SIGINT/SIGTERM/SIGHUP raises Interrupted, later ones are
     ignored. Returns ``disarm()``: from then on every signal is ignored (the process is ending
-    with an exit code already decided). The handlers stay for the life of the process."""
+    with an exit code already decided). The handlers stay for the life of the process, and
+    when it exits (``atexit``) the signals are set to SIG_IGN: Python would otherwise restore
+    their default action while it shuts down, and a late signal would kill the process with
+    an exit status that disagrees with the report."""
     raised: list[int] = []
 
     def disarm() -> None:
@@ -48,6 +52,7 @@ def install() -> Callable[[], None]:
 
     if not _main_thread():
         return disarm
+    atexit.register(_ignore_signals)
 
     def handler(signum: int, frame: FrameType | None) -> None:
         if raised:  # already stopping: let the save finish
@@ -58,6 +63,11 @@ def install() -> Callable[[], None]:
     for s in SIGNALS:
         signal.signal(s, handler)
     return disarm
+
+
+def _ignore_signals() -> None:
+    for s in SIGNALS:
+        signal.signal(s, signal.SIG_IGN)
 
 
 def exit_code(exc: BaseException) -> int:
