@@ -53,6 +53,8 @@ def check_output_file(path: str | Path, option: str = "") -> Path:
         raise InputError(f"{where}: folder '{parent}' {what} (it is not created)")
     if p.exists() and not os.access(p, os.W_OK):
         raise InputError(f"{where}: not writable")
+    if p.exists() and not p.is_file():
+        return p  # /dev/stdout, a FIFO: written in place (write_text), its folder does not matter
     if not _writable_dir(parent):
         raise InputError(f"{where}: folder '{parent}' is not writable")
     return p
