@@ -24,7 +24,7 @@ import numpy as np
 
 from tooluse.bounds import MAX_RUN_STEPS
 from tooluse.errors import LimitReached
-from tooluse.execution.atomic import write_atomically
+from tooluse.files import write_atomically
 
 if TYPE_CHECKING:
     from tooluse.sim import SimWorld

@@ -15,6 +15,11 @@
 - :mod:`tooluse.sim.collision`  robot-side vs world-side contact checks (:mod:`tooluse.sim.clearance`)
 """
 
+from tooluse.interrupts import Deferred
+
+with Deferred():  # a signal during dartpy's C initialisation would become "ImportError: initialization
+    import dartpy  # noqa: F401  # failed"; it waits the second this takes, then acts as usual
+
 from tooluse.sim.collision import CollisionMonitor, Contact
 from tooluse.sim.arm_loading import load_arm
 from tooluse.sim.robot import DartArm, RobotModelError

@@ -23,6 +23,7 @@ from typing import NamedTuple
 import numpy as np
 
 from tooluse.errors import InputError, format_choices
+from tooluse.files import atomic_path
 from tooluse.sim.viewer.run_data import RunData, frame_indices
 
 __all__ = ["RenderOptions", "RenderResult", "render_run", "check_video_path", "VIDEO_SUFFIXES", "auto_speed"]
@@ -31,6 +32,7 @@ log = logging.getLogger(__name__)
 
 VIDEO_SUFFIXES = (".gif", ".mp4")
 MAX_SECONDS = 8.0  # the default speed fits a run into this many seconds of video
+MAX_FRAMES = 6000  # 10 minutes at 10 fps; every frame's polygons are held in memory
 _CIRCLE = np.linspace(0.0, 2 * np.pi, 16, endpoint=False)
 _BOX_FACES = [  # corner indices (x,y,z bits), outward normal in the box frame
     ((0, 1, 3, 2), (-1, 0, 0)), ((4, 6, 7, 5), (1, 0, 0)), ((0, 4, 5, 1), (0, -1, 0)),
@@ -228,8 +230,14 @@ def render_run(
         raise InputError(f"--size: .mp4 needs an even width and height; got {w_px}x{h_px}")
     scene = scene if scene is not None else run.load_scene()
     replay = ReplayWorld(scene)
+    run.check_matches(replay.arm.n_dofs, replay.object_names, scene.file)
     t = run.traj["time"]
     speed = options.speed if options.speed is not None else auto_speed(float(t[-1] - t[0]))
+    n_frames = float(t[-1] - t[0]) * options.fps / speed + 2
+    if n_frames > MAX_FRAMES:
+        raise InputError(f"--speed {speed:g}: the video of {float(t[-1] - t[0]):.3g} s at {options.fps:g} fps "
+                         f"would have {n_frames:.3g} frames, more than {MAX_FRAMES}; use a larger --speed "
+                         f"(at least {float(t[-1] - t[0]) * options.fps / (MAX_FRAMES - 2):.3g}) or a lower --fps")
     idx = frame_indices(t, options.fps, speed)
     cam = _Camera(options.azimuth_deg, options.elevation_deg)
 
@@ -288,20 +296,22 @@ def render_run(
     n = len(idx)
     if hasattr(writer, "blit"):
         writer.blit([bodies, trail, title, clock, marker])
-    with writer.saving(fig, str(out), dpi=100):
-        for i, k in enumerate(idx):
-            verts, cols = frames[i]
-            bodies.set_verts(verts)
-            bodies.set_facecolor(cols)
-            trail.set_data(tcp[: k + 1, 0], tcp[: k + 1, 1])
-            a, name = run.action_at(int(k))
-            title.set_text(f"[{a + 1}/{n_actions}] {name}" if a >= 0 else name)
-            clock.set_text(f"t = {t[k]:5.1f} s / {t[-1]:.1f} s")
-            marker.set_xdata([t[k], t[k]])
-            writer.grab_frame()
-            if progress is not None:
-                progress(i + 1, n)
-    plt.close(fig)
+    try:
+        with atomic_path(out) as tmp, writer.saving(fig, str(tmp), dpi=100):  # never half a video
+            for i, k in enumerate(idx):
+                verts, cols = frames[i]
+                bodies.set_verts(verts)
+                bodies.set_facecolor(cols)
+                trail.set_data(tcp[: k + 1, 0], tcp[: k + 1, 1])
+                a, name = run.action_at(int(k))
+                title.set_text(f"[{a + 1}/{n_actions}] {name}" if a >= 0 else name)
+                clock.set_text(f"t = {t[k]:5.1f} s / {t[-1]:.1f} s")
+                marker.set_xdata([t[k], t[k]])
+                writer.grab_frame()
+                if progress is not None:
+                    progress(i + 1, n)
+    finally:
+        plt.close(fig)
     wall = time.perf_counter() - wall0
     log.info("%s: %d frames %dx%d in %.2f s", out, n, w_px, h_px, wall)
     return RenderResult(out, n, (w_px, h_px), options.fps, speed, wall)
