@@ -33,12 +33,14 @@ def cut(text: str, limit: int = MAX_ECHO) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
-_QUOTED = re.compile(r"'([^'\s]{%d})[^'\s]+'" % (MAX_ECHO - 3))  # a long quoted token
+#: A quoted token (a value, a path) longer than this is cut: paths stay whole, pasted data does not.
+MAX_QUOTED = 256
+_QUOTED = re.compile(r"'([^'\s]{%d})[^'\s]+'" % (MAX_QUOTED - 3))  # a long quoted token
 
 
 def error_line(message: str) -> str:
-    """An error message as the one line the CLI prints: quoted values cut to
-    :data:`MAX_ECHO` characters, line breaks folded, the whole at most :data:`MAX_LINE`."""
+    """An error message as the one line the CLI prints: quoted tokens cut to
+    :data:`MAX_QUOTED` characters, line breaks folded, the whole at most :data:`MAX_LINE`."""
     text = _QUOTED.sub(r"'\1...'", " ".join(message.split()))
     return cut(text, MAX_LINE)
 

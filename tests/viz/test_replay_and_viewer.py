@@ -86,7 +86,7 @@ def test_incomplete_run_dirs_name_the_file(tmp_path, demo_run_dir) -> None:  # t
 def test_x_server_reachability_is_a_real_connection() -> None:
     import socket
 
-    from tooluse.viz.viewer import x_server_unreachable
+    from tooluse.sim.viewer.player import x_server_unreachable
 
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as server:
         for n in range(50, 90):  # a free port 6000 + n plays the X server of DISPLAY=127.0.0.1:n
