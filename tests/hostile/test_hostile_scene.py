@@ -187,3 +187,13 @@ def test_fifo_domain_or_urdf_is_refused_without_opening_it(cli, tmp_path: Path, 
     old = f'domain = "{DEMO_DOMAIN.as_posix()}"' if key == "domain" else URDF
     path = write_scene(tmp_path, (old, f'{key} = "{fifo}"'))
     assert_refused(cli("check", path), 2, f"{path}: {'robot.' if key == 'urdf' else ''}{key}:", "not a regular file")
+
+
+@pytest.mark.parametrize("pose", [
+    "xyz = [0.45, 0.0, 0.034]     # the tip\nrpy = [0.0, 0.0, 0.0]",  # seated in hole1 at the start
+    "xyz = [0.30, 0.30, 0.0045]     # the tip\nrpy = [0.0, 90.0, 0.0]",  # lying on its head
+], ids=["seated-in-its-hole", "lying-on-the-table"])
+def test_touching_is_not_overlapping(cli, tmp_path: Path, pose: str) -> None:
+    path = write_scene(tmp_path, (SCREW_AT + "; the screw stands head up\nrpy = [0.0, 0.0, 0.0]", pose))
+    outcome = cli("check", path)
+    assert outcome.code == 0, outcome.stderr
