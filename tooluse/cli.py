@@ -356,7 +356,8 @@ def cmd_run(args: argparse.Namespace) -> int:
             f"screw depth {depth or '-'}; collisions {m.collisions}; "
             f"joint-limit violations {m.joint_limit_violations}"
         )
-        print(f"report: {out / 'report.json'}  trajectory: {out / 'trajectory.npz'}  summary: {out / 'summary.png'}")
+        labels = {"report.json": "report", "trajectory.npz": "trajectory", "summary.png": "summary"}
+        print("  ".join(f"{labels.get(name, 'video')}: {out / name}" for name in ["report.json", *report.files[:-1]]))
     return report.exit_code
 
 
