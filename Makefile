@@ -1,11 +1,14 @@
 # Two commands: `make demo` and `make test`. Both create .venv when it is missing
 # or older than pyproject.toml, and install the project into it.
+# `make test` type-checks tooluse/ (mypy, configured in pyproject.toml) and runs the whole
+# suite; `make test-fast` type-checks and runs the suite without the `slow` tests (whole
+# task runs in DART), for the inner loop.
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test venv clean
+.PHONY: demo test test-fast typecheck venv clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -18,8 +21,14 @@ venv: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/tooluse run worlds/screwdriver.toml --out runs/demo
 
-test: $(STAMP)
+typecheck: $(STAMP)
+	$(BIN)/python -m mypy
+
+test: typecheck
 	$(BIN)/python -m pytest -q
+
+test-fast: typecheck
+	$(BIN)/python -m pytest -q -m "not slow"
 
 clean:
 	rm -rf $(VENV) runs build *.egg-info

@@ -13,6 +13,7 @@ Exit codes (documented in the README):
 2     bad input (scene file, goal, PDDL, plan file, arguments)
 3     no plan exists for the goal
 4     a resource limit was reached (time, memory, steps)
+130   interrupted (Ctrl-C or SIGTERM); the report is still written
 ====  ==========================================================
 
 This module imports nothing from tooluse and nothing outside the standard
@@ -55,9 +56,14 @@ def format_choices(choices: Iterable[str], limit: int = 12) -> str:
 
 
 class ToolUseError(Exception):
-    """Base of every tooluse error."""
+    """Base of every tooluse error.
+
+    ``report``: when the error ended a run (``tooluse.run``), the run's report with
+    everything done up to the error; otherwise None.
+    """
 
     exit_code = 1
+    report: object | None = None
 
 
 class InputError(ToolUseError):

@@ -147,9 +147,9 @@ def perceive(snap: Snapshot, scene: Scene) -> frozenset[Atom]:
         inside = [p.name for p in scene.places if p.contains(T[:3, 3])]
         if not inside and scene.table_place.contains(T[:3, 3]):
             inside = [scene.table_place.name]
-        for place in inside:
-            facts.add(("at", name, place))
-            occupied_places.add(place)
+        for place_name in inside:
+            facts.add(("at", name, place_name))
+            occupied_places.add(place_name)
     for place in scene.places:
         if place.name in occupied_places:
             continue

@@ -1,6 +1,6 @@
 """A pure-numpy Schunk LWA-4D (7-DOF) implementing the KinematicModel protocol.
 
-Kinematics from /work/shared/notes/lwa4d.md (the 2015 ROS description): each
+Kinematics of the 2015 ROS description (schunk_description), as in worlds/robots/lwa4d.urdf: each
 joint is a fixed origin transform (xyz, rpy; URDF rpy = Rz(y) Ry(p) Rx(r)) then a
 rotation about its local +z; the flange is 0.0824 m beyond joint 7. An optional
 ``T_flange_frame`` moves the controlled frame (e.g. to the tip of a held tool).

@@ -226,11 +226,27 @@ def test_tokenize_matches_the_reference_lexer_on_random_text() -> None:
 def test_tokenize_matches_the_reference_lexer_on_the_benchmarks() -> None:
     from pathlib import Path
 
-    root = Path("/work/shared/benchmarks/pddl")
-    files = sorted(root.glob("*/*.pddl"))[:400] if root.is_dir() else []
-    files += sorted(Path(__file__).parent.glob("data/**/*.pddl"))
-    assert files
+    repo = Path(__file__).resolve().parents[2]
+    files = sorted(Path(__file__).parent.glob("data/**/*.pddl")) + sorted((repo / "domain").glob("*.pddl"))
+    assert len(files) >= 15
     for f in files:
-        text = f.read_text(encoding="utf-8")
+        text = f.read_bytes().decode("utf-8")  # CRLF kept: data/ferry-crlf*.pddl has them
         assert [(t.kind, t.text, t.line, t.column) for t in tokenize(text)] == \
             _reference_tokens(text), f
+
+
+def test_ipc_layout_with_crlf_tabs_form_feeds_and_mixed_case_plans() -> None:
+    from tooluse.planning import ground, plan, validate_plan
+
+    from .conftest import DATA
+
+    text = (DATA / "ferry-crlf.pddl").read_bytes().decode("utf-8")
+    assert "\r\n" in text and "\t" in text and "\f" in text
+    domain = parse_domain(text, "ferry-crlf.pddl")
+    assert domain.name == "ferry" and sorted(a.name for a in domain.actions) == ["board", "debark", "sail"]
+    problem_text = (DATA / "ferry-crlf-p1.pddl").read_bytes().decode("utf-8")
+    problem = parse_problem(problem_text, "ferry-crlf-p1.pddl", domain)
+    task = ground(domain, problem)
+    result = plan(task, search="astar", heuristic="lmcut")
+    assert len(result.actions) == 9  # c1 over, c3 back, c2 over: each board, sail, debark
+    assert validate_plan(task, [(op.schema, op.args) for op in result.actions]).valid

@@ -15,7 +15,8 @@ from tooluse.sim import DartArm, RobotModelError, load_arm
 URDF = Path(__file__).resolve().parents[2] / "worlds" / "robots" / "lwa4d.urdf"
 HALF_PI = np.pi / 2
 
-# The table of /work/shared/notes/lwa4d.md: origin xyz, origin rpy, +-limit, velocity, effort.
+# The 2015 ROS description of the LWA-4D (schunk_description): origin xyz, origin rpy, +-limit,
+# velocity, effort per joint, written out independently of worlds/robots/lwa4d.urdf.
 TABLE = [
     ((0, 0, 0), (0, 0, 0), 3.1216, 0.43633, 216.0),
     ((0, 0, 0.240), (-HALF_PI, -HALF_PI, 0), 2.12, 0.43633, 216.0),

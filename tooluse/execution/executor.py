@@ -19,8 +19,9 @@ from __future__ import annotations
 
 import logging
 import time
-from collections.abc import Callable
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
 from pathlib import Path
 
 import numpy as np
@@ -71,6 +72,8 @@ class RunOptions:
     config: str | None = None  # a planning.CONFIGS name; replaces search and heuristic
     time_limit: float | None = None  # seconds per planner call
     memory_limit: float | None = None  # MiB of peak memory per planner call
+    #: Action schema -> skill, added to (or replacing entries of) the ``SKILLS`` registry.
+    skills: Mapping[str, Callable[..., None]] = field(default_factory=lambda: MappingProxyType({}))
 
 
 def control_params(scene: Scene) -> ResolvedRateParams:
@@ -148,6 +151,7 @@ class _Execution:
         self.rng = np.random.default_rng(seed)
         report.seed = seed
         self.pending = sorted(options.faults, key=lambda f: f.at)
+        self.skills = {**SKILLS, **options.skills}
         self.replans = 0
 
     def perceive(self) -> frozenset[Atom]:
@@ -212,9 +216,9 @@ class _Execution:
                 report.success = True
                 return
             op = ops[i]
-            skill = SKILLS.get(op.schema)
+            skill = self.skills.get(op.schema)
             if skill is None:
-                raise UnknownName("skill for action", op.schema, SKILLS, where=str(self.scene.domain))
+                raise UnknownName("skill for action", op.schema, self.skills, where=str(self.scene.domain))
             if self.progress is not None:
                 self.progress(executed + 1, executed + len(ops) - i, op.name, self.world.time)
             self.recorder.begin_action(op.name)
@@ -279,7 +283,7 @@ def run_scene(
         return report
     except ToolUseError as exc:
         report.error, report.error_type, report.exit_code = str(exc), type(exc).__name__, exc.exit_code
-        exc.report = report  # type: ignore[attr-defined]  # what was done, for callers
+        exc.report = report  # what was done, for callers
         raise
     except KeyboardInterrupt:
         report.error, report.error_type, report.exit_code = "interrupted", "KeyboardInterrupt", 130

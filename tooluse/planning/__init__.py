@@ -12,6 +12,8 @@ Typical use::
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from .api import CONFIGS, Config, Plan, plan, solve_files
 from .exceptions import PDDLFileError, ProblemDefinitionError, UnknownPDDLName
 from .grounding import ground
@@ -31,6 +33,12 @@ __all__ = [
     "write_plan", "read_plan", "validate_plan", "ValidationResult", "solve_files",
     "UnknownPDDLName", "PDDLFileError", "ProblemDefinitionError",
 ]
+
+if TYPE_CHECKING:  # the lazy names below, for the type checker
+    from .goals import parse_goal
+    from .problem_builder import make_problem
+    from .problem_writer import write_problem
+    from .validate import ValidationResult, validate_plan
 
 #: Names imported on first use (PEP 562), so ``python -m tooluse.planning`` starts fast.
 _LAZY = {

@@ -3,11 +3,12 @@
 Strict: unknown keys, missing keys, wrong types, non-finite numbers, zero
 axes, non-positive sizes and pitches, duplicate names and dangling references
 are all :class:`~tooluse.errors.SceneError` naming the file and the key.
-The format is documented in the README ("Scene files").
+The format is documented in ``docs/scene-format.md``.
 """
 
 from __future__ import annotations
 
+import os
 import tomllib
 from pathlib import Path
 
@@ -36,7 +37,7 @@ MAX_OBJECTS = 500  # screws + blocks + holes + tools + places
 
 
 def _pose(t: Table, prefix: str = "") -> Pose:
-    return Pose(t.vector(prefix + "xyz", 3), t.vector(prefix + "rpy", 3, (0.0, 0.0, 0.0)))
+    return Pose(t.vector3(prefix + "xyz"), t.vector3(prefix + "rpy", (0.0, 0.0, 0.0)))
 
 
 def _robot(t: Table, base_dir: Path) -> RobotSpec:
@@ -68,7 +69,7 @@ def _robot(t: Table, base_dir: Path) -> RobotSpec:
         urdf=urdf,
         tip_link=t.string("tip_link", "tcp"),
         base_link=t.string("base_link") if t.has("base_link") else None,
-        pose=Pose(t.vector("xyz", 3, (0, 0, 0)), t.vector("rpy", 3, (0, 0, 0))),
+        pose=Pose(t.vector3("xyz", (0, 0, 0)), t.vector3("rpy", (0, 0, 0))),
         home_deg=t.numbers("home"),
         package_dirs=package_dirs,
         locked_joints=t.strings("lock", ()),
@@ -99,8 +100,8 @@ def _hole(t: Table, block: str) -> HoleSpec:
     spec = HoleSpec(
         name=t.string("name"),
         block=block,
-        xyz=t.vector("xyz", 3),
-        axis=t.vector("axis", 3, (0.0, 0.0, -1.0), unit=True),
+        xyz=t.vector3("xyz"),
+        axis=t.vector3("axis", (0.0, 0.0, -1.0), unit=True),
         radius=t.number("radius", positive=True),
         depth=t.number("depth", positive=True),
         seated_depth=t.number("seated_depth", positive=True),
@@ -138,7 +139,7 @@ def _tool(t: Table) -> ToolSpec:
         handle_radius=t.number("handle_radius", positive=True),
         mass=t.number("mass", 0.1, positive=True),
         grip=_pose(t, "grip_"),
-        tip=Pose(t.vector("tip_xyz", 3, (0, 0, 0)), t.vector("tip_rpy", 3, (180.0, 0, 0))),
+        tip=Pose(t.vector3("tip_xyz", (0, 0, 0)), t.vector3("tip_rpy", (180.0, 0, 0))),
         fits=t.strings("fits"),
     )
     t.done()
@@ -146,17 +147,17 @@ def _tool(t: Table) -> ToolSpec:
 
 
 def _size(t: Table) -> tuple[float, float, float]:
-    size = t.vector("size", 3)
+    size = t.vector3("size")
     if any(v <= 0 for v in size):
         raise t.error("size", f"expected three positive extents, got {list(size)}")
-    return size  # type: ignore[return-value]
+    return size
 
 
 def _place(t: Table) -> PlaceSpec:
     kind = t.string("kind", "spot")
     if kind not in PLACE_KINDS:
         raise t.error("kind", f"unknown place kind '{kind}'; valid choices: {format_choices(PLACE_KINDS)}")
-    spec = PlaceSpec(name=t.string("name"), kind=kind, center=t.vector("xyz", 3), size=_size(t))
+    spec = PlaceSpec(name=t.string("name"), kind=kind, center=t.vector3("xyz"), size=_size(t))
     t.done()
     return spec
 
@@ -182,7 +183,7 @@ def _execution(t: Table | None) -> ExecutionSpec:
     return spec
 
 
-def load_scene(path: str | Path) -> Scene:
+def load_scene(path: str | os.PathLike[str]) -> Scene:
     """Read and check a scene file; every problem is a SceneError naming file and key."""
     path = Path(path)
     file = str(path)
@@ -201,10 +202,10 @@ def load_scene(path: str | Path) -> Scene:
         raise SceneError(file, "<toml>", f"not valid TOML: {exc}") from None
     top = Table(data, file, "")
     base_dir = path.resolve().parent
-    robot = _robot(top.table("robot"), base_dir)  # type: ignore[arg-type]
-    table_t = top.table("table")
-    table = TableSpec(pose=_pose(table_t), size=_size(table_t))  # type: ignore[arg-type]
-    table_t.done()  # type: ignore[union-attr]
+    robot = _robot(top.required_table("robot"), base_dir)
+    table_t = top.required_table("table")
+    table = TableSpec(pose=_pose(table_t), size=_size(table_t))
+    table_t.done()
     domain = (base_dir / top.string("domain", "../domain/tooluse.pddl")).resolve()
     if not domain.is_file():
         raise top.error("domain", f"PDDL domain file not found: {domain}")

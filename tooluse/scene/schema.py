@@ -87,6 +87,13 @@ class Table:
             out = tuple(v / norm for v in out)
         return out
 
+    def vector3(
+        self, name: str, default: Sequence[float] | None = None, *, unit: bool = False
+    ) -> tuple[float, float, float]:
+        """:meth:`vector` of length 3, typed as a 3-tuple."""
+        x, y, z = self.vector(name, 3, default, unit=unit)
+        return (x, y, z)
+
     def numbers(self, name: str, default: Sequence[float] | None = None) -> tuple[float, ...]:
         value = self._get(name, default, default is None)
         if not isinstance(value, (list, tuple)) or any(
@@ -107,6 +114,12 @@ class Table:
         if value is None:
             return None
         return Table(value, self.file, self.key(name))
+
+    def required_table(self, name: str) -> Table:
+        """The sub-table ``name``; its absence is an error naming the key."""
+        table = self.table(name)
+        assert table is not None  # table(required=True) raised if it was missing
+        return table
 
     def tables(self, name: str, required: bool = False) -> list[Table]:
         value = self._get(name, [], required)

@@ -3,7 +3,7 @@
 Every shape gets visual, collision and dynamics aspects (a collision shape
 without a dynamics aspect floods stderr with ContactSurface warnings), and
 every body a full inertia tensor from its shape (``setMass`` alone would leave
-the identity moment of inertia, see ../shared/notes/dartpy.md).
+the identity moment of inertia).
 """
 
 from __future__ import annotations

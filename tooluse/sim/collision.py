@@ -5,7 +5,7 @@ side is the table, the blocks and every object not held. Contacts that a skill
 expects are *allowed* pairs of body names, declared by the skill for the span
 of one motion (see ``tooluse.skills``); every other contact is a collision.
 
-Checks use FCL (5-10 us for primitives, ../shared/notes/dartpy.md section 7),
+Checks use FCL (microseconds for primitive shapes),
 one ``collide`` call per check in the common case. Two ways to leave out the
 allowed pairs, the same answers:
 

@@ -1,9 +1,8 @@
 """Seated screws: a screw standing in its hole becomes a ScrewJoint body of the block.
 
 dartpy cannot change a joint's type, so the free screw's skeleton is removed and
-a ScrewJoint body is made on the block in its place (``../shared/notes/dartpy.md``,
-section 6): q = 0 is the pose it was seated at, rotation and advance along the
-hole axis are coupled by the screw's pitch, and the joint's range stops the tip
+a ScrewJoint body is made on the block in its place: q = 0 is the pose it was
+seated at, rotation and advance along the hole axis are coupled by the screw's pitch, and the joint's range stops the tip
 at the hole's bottom and at the entry. Kinematic mode turns it by a held tool's
 turn about the screw axis (:meth:`ScrewJoints.turn`); physics mode gives it
 Coulomb friction, so it does not back-drive.

@@ -18,7 +18,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -95,7 +95,8 @@ def _hull(p: np.ndarray) -> np.ndarray:
 
 
 def _shade(color: tuple[float, float, float], k: float) -> tuple[float, float, float]:
-    return tuple(min(1.0, c * k) for c in color)  # type: ignore[return-value]
+    r, g, b = (min(1.0, c * k) for c in color)
+    return (r, g, b)
 
 
 def _polygons(shape, cam: _Camera) -> list[tuple[float, np.ndarray, tuple[float, float, float]]]:  # type: ignore[no-untyped-def]
@@ -131,7 +132,7 @@ def _polygons(shape, cam: _Camera) -> list[tuple[float, np.ndarray, tuple[float,
     return []
 
 
-def _frame_polys(shapes, cam: _Camera) -> tuple[list[np.ndarray], list[tuple[float, ...]]]:  # type: ignore[no-untyped-def]
+def _frame_polys(shapes, cam: _Camera) -> tuple[list[np.ndarray], list[tuple[float, float, float]]]:  # type: ignore[no-untyped-def]
     items = []
     for order, s in enumerate(shapes):
         for sub, (d, verts, col) in enumerate(_polygons(s, cam)):
@@ -156,7 +157,8 @@ def _writer(path: Path, fps: float):  # type: ignore[no-untyped-def]
 
     if check_video_path(path).suffix.lower() == ".gif":
         return _make_gif_writer(animation.PillowWriter)(fps=fps)
-    return animation.FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])
+    # ffmpeg takes fractional frame rates (--fps 0.5); matplotlib's stub says int
+    return animation.FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])  # type: ignore[arg-type]
 
 
 def _make_gif_writer(base):  # type: ignore[no-untyped-def]
@@ -166,7 +168,7 @@ def _make_gif_writer(base):  # type: ignore[no-untyped-def]
     from PIL import Image
 
     class SharedPaletteGifWriter(base):  # type: ignore[misc, valid-type]
-        dynamic: list = []  # type: ignore[type-arg]
+        dynamic: list[Any] = []
         _background = None
 
         def blit(self, artists) -> None:  # type: ignore[no-untyped-def]
