@@ -103,3 +103,16 @@ def test_an_action_without_a_skill_stops_the_run_naming_it(tmp_path) -> None:  #
     assert isinstance(report, tooluse.Report)
     assert report.plan == ("(grab screw1 tray1)",) and report.error_type == "UnknownName"
     assert report.exit_code == 2
+
+
+def test_plain_pddl_planning_from_the_command_line_loads_neither_numpy_nor_dart() -> None:
+    code = (
+        "import contextlib, io\n"
+        "from tooluse.cli import main\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        "    assert main(['plan', '--domain', 'tests/planning/data/gripper.pddl',\n"
+        "                 '--problem', 'tests/planning/data/gripper-p2.pddl']) == 0"
+    )
+    loaded = _loaded_after(code)
+    assert "tooluse.planning" in loaded
+    assert not loaded & {"numpy", "dartpy", "scipy", "matplotlib", "tooluse.sim", "tooluse.execution"}

@@ -5,7 +5,7 @@ the process exit code the CLI uses, and its message is one line that names
 the offending value (file, line/column, key, name) and, where there is a
 finite set, the valid choices.
 
-Exit codes (documented in the README):
+Exit codes (documented in the README and docs/cli.md):
 
 ====  ==========================================================
 0     success

@@ -50,12 +50,14 @@ Atom = tuple[str, ...]
 
 @dataclass(frozen=True)
 class PlannedTask:
-    domain: object
-    problem: object
-    task: object
-    plan: object
-    init_facts: frozenset[Atom]
-    goal: str
+    """A plan for a scene and what it was made from (what ``tooluse.plan`` returns)."""
+
+    domain: planning.Domain
+    problem: planning.Problem  # its :init are the perceived facts
+    task: planning.Task  # the grounded task
+    plan: planning.Plan  # .actions (frozen ground operators), .cost, .stats
+    init_facts: frozenset[Atom]  # the perceived facts
+    goal: str  # the goal formula's text
     planning_time_s: float = 0.0
 
 
@@ -151,7 +153,7 @@ class _Execution:
         self.rng = np.random.default_rng(seed)
         report.seed = seed
         self.pending = sorted(options.faults, key=lambda f: f.at)
-        self.skills = {**SKILLS, **options.skills}
+        self.skills: dict[str, Callable[..., None]] = {**SKILLS, **options.skills}
         self.replans = 0
 
     def perceive(self) -> frozenset[Atom]:

@@ -1,13 +1,8 @@
 """Records the trajectory of a run, one row per control step, and writes ``trajectory.npz``.
 
-Arrays in the file (N steps, n joints, M objects, S screws):
-
-- ``time`` (N,) simulated seconds; ``action_index`` (N,) index into ``actions`` (-1 before the first)
-- ``q`` (N, n) joint positions; ``joint_names``, ``joint_lower``, ``joint_upper`` (n,)
-- ``tcp_xyz`` (N, 3), ``tcp_quat_wxyz`` (N, 4): the hand's TCP in the world
-- ``object_names`` (M,), ``object_xyz`` (N, M, 3), ``object_quat_wxyz`` (N, M, 4)
-- ``screw_names`` (S,), ``screw_depth`` (N, S): tip depth below its hole's entry once the
-  screw is seated on a screw joint (read off the joint: ``SimWorld.screw_depth``), NaN before
+The arrays in the file are listed, with their shapes, in
+:data:`tooluse.outputs.TRAJECTORY_ARRAYS` (``docs/outputs.md``; ``tests/test_outputs.py``
+checks a real file against it).
 
 :meth:`Recorder.record` runs once per control step, so it only appends references
 to what the world already has (the arm's joints and TCP pose, the object poses

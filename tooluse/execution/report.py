@@ -1,15 +1,8 @@
-"""``report.json``: what a run did, written atomically, also when it fails.
+"""``report.json``: what a run did, built up as the run goes, written atomically, also when it fails.
 
-Fields: ``success``, ``goal``, ``plan`` (action strings), ``steps`` (each:
-``action``, ``ok``, ``sim_time_s``, ``wall_time_s``, ``position_error_m``,
-``orientation_error_rad``, ``iterations``, ``ratchet_strokes``, ``error`` of a failed
-motion, ``facts_missing`` / ``facts_unexpected`` against the action's expected effects),
-``initial_facts``, ``final_facts``, ``objects`` (name -> ``position``,
-``quaternion_wxyz``), ``metrics`` (see :mod:`tooluse.execution.metrics`),
-``replans`` (each: ``at_step``, ``sim_time_s``, ``reason``, ``facts_missing``,
-``facts_unexpected``, ``plan``), ``faults`` (as applied, with their ``effect``),
-``seed``, ``options``, ``error``, ``error_type``, ``exit_code``, timings, ``versions``
-and ``machine`` (``cpu``, ``cpus``, ``system``: :mod:`tooluse.machine`).
+:class:`RunReport` is the executor's mutable builder; its fields, and what each means, are
+those of the frozen :class:`tooluse.outputs.Report` (the one description of the format,
+``docs/outputs.md``; ``tests/test_outputs.py`` checks that a real run writes exactly those).
 """
 
 from __future__ import annotations

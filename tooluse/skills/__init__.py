@@ -5,6 +5,8 @@ action ``(schema arg ...)`` to the function that performs it; its keys are
 exactly the domain's action names (a test checks this).
 """
 
+from collections.abc import Callable
+
 from tooluse.skills import (
     disengage,
     drive,
@@ -20,7 +22,8 @@ from tooluse.skills.base import MotionStats, SkillContext
 
 __all__ = ["SKILLS", "SkillContext", "MotionStats"]
 
-SKILLS = {
+#: Action schema -> skill: ``skill(ctx, *args)`` with the action's object names.
+SKILLS: dict[str, Callable[..., None]] = {
     "pick": pick.run,
     "place": place.run,
     "insert": insert.run,
