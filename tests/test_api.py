@@ -116,3 +116,12 @@ def test_plain_pddl_planning_from_the_command_line_loads_neither_numpy_nor_dart(
     loaded = _loaded_after(code)
     assert "tooluse.planning" in loaded
     assert not loaded & {"numpy", "dartpy", "scipy", "matplotlib", "tooluse.sim", "tooluse.execution"}
+
+
+@pytest.mark.parametrize("module", ["tooluse.api", "tooluse.outputs", "tooluse.errors"])
+def test_every_name_in_a_modules_all_exists(module: str) -> None:
+    import importlib
+
+    mod = importlib.import_module(module)
+    missing = [name for name in mod.__all__ if not hasattr(mod, name)]
+    assert missing == []

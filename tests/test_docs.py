@@ -74,9 +74,9 @@ def _anchors(path: Path) -> set[str]:
     return {re.sub(r"[^\w\- ]", "", h.strip().lower()).replace(" ", "-") for h in headings}
 
 
-@pytest.mark.parametrize("doc", ["README.md", *sorted(p.name for p in (ROOT / "docs").glob("*.md"))])
+@pytest.mark.parametrize("doc", ["README.md", *sorted(f"docs/{p.name}" for p in (ROOT / "docs").glob("*.md"))])
 def test_links_between_documents_resolve(doc: str) -> None:
-    path = ROOT / doc if doc == "README.md" else ROOT / "docs" / doc
+    path = ROOT / doc
     for target, anchor in re.findall(r"\]\(([^)#\s:]*)(?:#([\w-]+))?\)", path.read_text(encoding="utf-8")):
         file = (path.parent / target).resolve() if target else path
         if file.name in OTHER_HELPERS_DOCS and file.parent == ROOT / "docs" and not file.exists():
@@ -97,12 +97,16 @@ def test_the_readme_shows_the_main_commands() -> None:
     assert ("make", "demo") in shown and ("make", "test") in shown
 
 
-@pytest.mark.parametrize("words", [w for w in readme_commands() if w[0] == "tooluse"], ids=" ".join)
-def test_readme_tooluse_commands_parse(words: list[str]) -> None:
+DOCS = ["README.md", *sorted(f"docs/{p.name}" for p in (ROOT / "docs").glob("*.md"))]
+
+
+@pytest.mark.parametrize(("doc", "words"), [(d, w) for d in DOCS for w in commands(d) if w[0] == "tooluse"],
+                         ids=lambda v: " ".join(v) if isinstance(v, list) else v)
+def test_documented_tooluse_commands_parse(doc: str, words: list[str]) -> None:
     try:
         build_parser().parse_args(words[1:])
     except SystemExit as exc:
-        pytest.fail(f"README command does not parse: {' '.join(words)} (exit {exc.code})")
+        pytest.fail(f"{doc}: command does not parse: {' '.join(words)} (exit {exc.code})")
 
 
 def test_readme_cheap_commands_run_in_order(tmp_path: Path) -> None:
@@ -144,7 +148,7 @@ def _make_targets() -> set[str]:
     return set(re.findall(r"^([\w-]+):", text, re.M))
 
 
-_OTHER = [w for doc in ("README.md", "docs/benchmarks.md") for w in commands(doc) if w[0] != "tooluse"]
+_OTHER = [w for doc in DOCS for w in commands(doc) if w[0] != "tooluse"]
 
 
 @pytest.mark.parametrize("words", _OTHER, ids=" ".join)
