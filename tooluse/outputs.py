@@ -142,7 +142,8 @@ class Report:
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON form (NaN and infinities become null)."""
-        return _jsonable(self)  # type: ignore[no-any-return]
+        data: dict[str, Any] = _jsonable(self)
+        return data
 
 
 #: The arrays of ``trajectory.npz``: (name, shape, description); N control steps,
@@ -226,7 +227,8 @@ def _build(cls: type, data: Any, where: str) -> Any:
 
 def report_from_dict(data: Any, where: str = "report") -> Report:
     """A :class:`Report` from its JSON form; a bad key or value is an :class:`InputError`."""
-    return _build(Report, data, where)  # type: ignore[no-any-return]
+    report: Report = _build(Report, data, where)
+    return report
 
 
 def load_report(path: str | Path) -> Report:

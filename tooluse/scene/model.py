@@ -7,9 +7,11 @@ Frame conventions are in DEVELOPERS.md.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
+from typing import Protocol, TypeVar
 
 import numpy as np
 
@@ -243,7 +245,15 @@ class Scene:
         return _by_name(self.places, name, "place", self.file)
 
 
-def _by_name(items, name, kind, file):  # type: ignore[no-untyped-def]
+class _HasName(Protocol):
+    @property
+    def name(self) -> str: ...
+
+
+_Named = TypeVar("_Named", bound=_HasName)
+
+
+def _by_name(items: Sequence[_Named], name: str, kind: str, file: object) -> _Named:
     for item in items:
         if item.name == name:
             return item

@@ -15,7 +15,7 @@ from __future__ import annotations
 import logging
 import shutil
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, NamedTuple
@@ -80,9 +80,9 @@ class _Camera:
 
 def _hull(p: np.ndarray) -> np.ndarray:
     """Convex hull of 2-D points (monotone chain), counter-clockwise."""
-    pts = sorted(map(tuple, p))
+    pts: list[tuple[float, float]] = sorted((float(x), float(y)) for x, y in p)
 
-    def half(seq):  # type: ignore[no-untyped-def]
+    def half(seq: Iterable[tuple[float, float]]) -> list[tuple[float, float]]:
         out: list[tuple[float, float]] = []
         for q in seq:
             while len(out) >= 2 and (out[-1][0] - out[-2][0]) * (q[1] - out[-2][1]) - (
@@ -99,7 +99,7 @@ def _shade(color: tuple[float, float, float], k: float) -> tuple[float, float, f
     return (r, g, b)
 
 
-def _polygons(shape, cam: _Camera) -> list[tuple[float, np.ndarray, tuple[float, float, float]]]:  # type: ignore[no-untyped-def]
+def _polygons(shape: Any, cam: _Camera) -> list[tuple[float, np.ndarray, tuple[float, float, float]]]:
     """(depth, 2-D vertices, face colour) of one shape, in drawing order."""
     T, c = shape.T_world_shape, shape.color
     R, p = T[:3, :3], T[:3, 3]
@@ -132,7 +132,7 @@ def _polygons(shape, cam: _Camera) -> list[tuple[float, np.ndarray, tuple[float,
     return []
 
 
-def _frame_polys(shapes, cam: _Camera) -> tuple[list[np.ndarray], list[tuple[float, float, float]]]:  # type: ignore[no-untyped-def]
+def _frame_polys(shapes: Iterable[Any], cam: _Camera) -> tuple[list[np.ndarray], list[tuple[float, float, float]]]:
     items = []
     for order, s in enumerate(shapes):
         for sub, (d, verts, col) in enumerate(_polygons(s, cam)):
@@ -152,7 +152,7 @@ def check_video_path(path: str | Path) -> Path:
     return p
 
 
-def _writer(path: Path, fps: float):  # type: ignore[no-untyped-def]
+def _writer(path: Path, fps: float) -> Any:
     from matplotlib import animation
 
     if check_video_path(path).suffix.lower() == ".gif":
@@ -161,7 +161,7 @@ def _writer(path: Path, fps: float):  # type: ignore[no-untyped-def]
     return animation.FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])  # type: ignore[arg-type]
 
 
-def _make_gif_writer(base):  # type: ignore[no-untyped-def]
+def _make_gif_writer(base: Any) -> Any:
     """matplotlib's PillowWriter with one shared palette: quantizing every RGBA frame on its
     own (Pillow's default, median cut) takes 30 ms a frame; mapping to a palette made once
     from a few frames takes 1 ms, and the colours stay the same from frame to frame."""
@@ -171,13 +171,13 @@ def _make_gif_writer(base):  # type: ignore[no-untyped-def]
         dynamic: list[Any] = []
         _background = None
 
-        def blit(self, artists) -> None:  # type: ignore[no-untyped-def]
+        def blit(self, artists: Iterable[Any]) -> None:
             """Draw the figure once without ``artists``, then only them on every frame."""
             self.dynamic = list(artists)
             for a in self.dynamic:
                 a.set_animated(True)
 
-        def grab_frame(self, **savefig_kwargs) -> None:  # type: ignore[no-untyped-def]
+        def grab_frame(self, **savefig_kwargs: Any) -> None:
             if not self.dynamic:
                 return super().grab_frame(**savefig_kwargs)
             canvas = self.fig.canvas
@@ -208,7 +208,7 @@ def _make_gif_writer(base):  # type: ignore[no-untyped-def]
 def render_run(
     run: RunData,
     out: str | Path,
-    scene=None,  # type: ignore[no-untyped-def]
+    scene: Any = None,
     options: RenderOptions = RenderOptions(),
     progress: Callable[[int, int], None] | None = None,
 ) -> RenderResult:

@@ -13,11 +13,14 @@ import json
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from tooluse.errors import InputError
+
+if TYPE_CHECKING:
+    from tooluse.scene import Scene
 
 __all__ = ["RunDirError", "RunData", "load_run", "frame_indices", "quat_wxyz_to_matrix", "parse_size"]
 
@@ -84,7 +87,7 @@ class RunData:
             f"folder and the run folder's parents); pass --scene WORLD"
         )
 
-    def load_scene(self, override: str | Path | None = None):  # type: ignore[no-untyped-def]
+    def load_scene(self, override: str | Path | None = None) -> Scene:
         from tooluse.scene import load_scene
 
         return load_scene(self.scene_path(override))

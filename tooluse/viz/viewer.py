@@ -18,6 +18,7 @@ import os
 import sys
 import time
 from collections.abc import Callable
+from typing import Any
 from pathlib import Path
 
 import numpy as np
@@ -99,12 +100,12 @@ class Player:
             self.seek_fraction(int(name) / 10)
 
 
-def set_frame(replay, run: RunData, k: int) -> None:  # type: ignore[no-untyped-def]
+def set_frame(replay: Any, run: RunData, k: int) -> None:
     """Pose ``replay`` (a :class:`tooluse.sim.replay.ReplayWorld`) at trajectory row ``k``."""
     replay.set_state(run.traj["q"][k], run.object_poses(k))
 
 
-def _timeline_bar(replay):  # type: ignore[no-untyped-def]
+def _timeline_bar(replay: Any) -> Callable[[float], None]:
     """A bar along the table's front edge and a marker; returns a function placing the marker."""
     table = replay.scene.table
     cx, cy, _ = table.pose.xyz
@@ -119,7 +120,7 @@ def _timeline_bar(replay):  # type: ignore[no-untyped-def]
     def place(fraction: float) -> None:
         Tm = T.copy()
         Tm[1, 3] = y0 + fraction * (y1 - y0)  # the camera looks from +x: time runs left to right
-        marker.setTranslation(Tm[:3, 3])  # type: ignore[attr-defined]
+        marker.setTranslation(Tm[:3, 3])
 
     return place
 
