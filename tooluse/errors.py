@@ -5,7 +5,7 @@ the process exit code the CLI uses, and its message is one line that names
 the offending value (file, line/column, key, name) and, where there is a
 finite set, the valid choices.
 
-Exit codes (documented in the README):
+Exit codes (documented in the README and docs/cli.md):
 
 ====  ==========================================================
 0     success
@@ -64,9 +64,14 @@ def format_choices(choices: Iterable[str], limit: int = 12) -> str:
 
 
 class ToolUseError(Exception):
-    """Base of every tooluse error."""
+    """Base of every tooluse error.
+
+    ``report``: when the error ended a run (``tooluse.run``), the run's report with
+    everything done up to the error; otherwise None.
+    """
 
     exit_code = 1
+    report: object | None = None
 
 
 class InputError(ToolUseError):

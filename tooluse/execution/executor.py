@@ -25,8 +25,9 @@ from __future__ import annotations
 
 import logging
 import time
-from collections.abc import Callable
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
 from pathlib import Path
 from typing import Any
 
@@ -68,15 +69,14 @@ log = logging.getLogger(__name__)
 
 @dataclass(frozen=True)
 class PlannedTask:
-    """A plan with what it was made from: the PDDL problem of the perceived ``init_facts``,
-    its grounded task, and the planner's result (or a plan file's, validated)."""
+    """A plan for a scene and what it was made from (what ``tooluse.plan`` returns)."""
 
     domain: planning.Domain
-    problem: planning.Problem
-    task: planning.Task
-    plan: planning.Plan
-    init_facts: frozenset[Atom]
-    goal: str
+    problem: planning.Problem  # its :init are the perceived facts
+    task: planning.Task  # the grounded task
+    plan: planning.Plan  # .actions (frozen ground operators), .cost, .stats
+    init_facts: frozenset[Atom]  # the perceived facts
+    goal: str  # the goal formula's text
     planning_time_s: float = 0.0
 
 
@@ -94,6 +94,8 @@ class RunOptions:
     time_limit: float | None = None  # seconds per planner call
     memory_limit: float | None = None  # MiB of peak memory per planner call
     plan_file: str | Path | None = None  # an IPC plan to execute first (replans are planned)
+    #: Action schema -> skill, added to (or replacing entries of) the ``SKILLS`` registry.
+    skills: Mapping[str, Callable[..., None]] = field(default_factory=lambda: MappingProxyType({}))
 
 
 def control_params(scene: Scene) -> ResolvedRateParams:
@@ -185,6 +187,7 @@ class _Execution:
         self.rng = np.random.default_rng(seed)
         report.seed = seed
         self.pending = sorted(options.faults, key=lambda f: f.at)
+        self.skills: dict[str, Callable[..., None]] = {**SKILLS, **options.skills}
         self.replans = 0
 
     def perceive(self) -> frozenset[Atom]:
@@ -262,9 +265,9 @@ class _Execution:
                 report.success = True
                 return
             op = ops[i]
-            skill = SKILLS.get(op.schema)
+            skill = self.skills.get(op.schema)
             if skill is None:
-                raise UnknownName("skill for action", op.schema, SKILLS, where=str(self.scene.domain))
+                raise UnknownName("skill for action", op.schema, self.skills, where=str(self.scene.domain))
             if self.progress is not None:
                 self.progress(executed + 1, executed + len(ops) - i, op.name, self.world.time)
             self.recorder.begin_action(op.name)
@@ -336,7 +339,7 @@ def run_scene(
         return report
     except ToolUseError as exc:
         report.error, report.error_type, report.exit_code = str(exc), type(exc).__name__, exc.exit_code
-        exc.report = report  # type: ignore[attr-defined]  # what was done, for callers
+        exc.report = report  # what was done, for callers
         raise
     except KeyboardInterrupt as exc:
         report.error = f"interrupted by {exc}" if isinstance(exc, Interrupted) else "interrupted"

@@ -22,7 +22,7 @@ from tooluse.skills.base import MotionStats, SkillContext
 
 __all__ = ["SKILLS", "SkillContext", "MotionStats"]
 
-#: action schema -> ``run(ctx, *args)``
+#: Action schema -> skill: ``skill(ctx, *args)`` with the action's object names.
 SKILLS: dict[str, Callable[..., None]] = {
     "pick": pick.run,
     "place": place.run,

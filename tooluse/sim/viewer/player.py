@@ -139,12 +139,12 @@ class Player:
             self.seek_fraction(int(name) / 10)
 
 
-def set_frame(replay, run: RunData, k: int) -> None:
+def set_frame(replay: Any, run: RunData, k: int) -> None:
     """Pose ``replay`` (a :class:`tooluse.sim.viewer.display_world.ReplayWorld`) at trajectory row ``k``."""
     replay.set_state(run.traj["q"][k], run.object_poses(k))
 
 
-def _timeline_bar(replay):
+def _timeline_bar(replay: Any) -> Callable[[float], None]:
     """A bar along the table's front edge and a marker; returns a function placing the marker."""
     table = replay.scene.table
     cx, cy, _ = table.pose.xyz
