@@ -99,7 +99,8 @@ class FaultRecord:
     offset: tuple[float, float, float] | None = _doc("the offset applied (metres), random ones as drawn")
     distance: float = _doc("the slip distance (metres)")
     spec: str = _doc("the specification as given")
-    sim_time_s: float = _doc("simulated time at which it was applied")
+    applied: bool = _doc("false for a fault due after the run's last action (never applied)")
+    sim_time_s: float | None = _doc("simulated time at which it was applied (null: not applied)")
     effect: str = _doc("what happened, in words")
 
 
@@ -125,9 +126,10 @@ class Report:
     final_facts: tuple[str, ...] = _doc("facts perceived at the end")
     objects: Mapping[str, ObjectPose] = _doc("final pose of every screw, tool and block")
     metrics: RunMetrics = _doc("end-of-run numbers")
-    error: str | None = _doc("the error that ended the run (`interrupted` after Ctrl-C or SIGTERM), or null")
-    error_type: str | None = _doc("its class: a `ToolUseError` subclass, or `KeyboardInterrupt`")
-    exit_code: int = _doc("the command's exit code: 0, 1 failed, 2 bad input, 3 no plan, 4 limit, 130 interrupted")
+    error: str | None = _doc("the error that ended the run (`interrupted by SIGINT` and the like), or null")
+    error_type: str | None = _doc("its class: a `ToolUseError` subclass, or `Interrupted`")
+    exit_code: int = _doc("the command's exit code: 0, 1 failed, 2 bad input, 3 no plan, 4 limit, "
+                          "129/130/143 interrupted by SIGHUP/SIGINT/SIGTERM")
     planning_time_s: float = _doc("planner seconds, replans included")
     sim_time_s: float = _doc("simulated seconds")
     wall_time_s: float = _doc("wall-clock seconds of the whole run")
@@ -136,7 +138,9 @@ class Report:
     seed: int | None = _doc("the seed of random faults")
     options: Mapping[str, Any] = _doc(
         "the run's options: `max_replans`, `physics`, `search`, `heuristic`, `config`, "
-        "`time_limit`, `memory_limit`")
+        "`time_limit`, `memory_limit`, `plan_file`")
+    files: tuple[str, ...] = _doc("the files this run wrote into its folder, `report.json` last")
+    notes: tuple[str, ...] = _doc("outputs not written, and why")
     versions: Mapping[str, str] = _doc("versions of python, tooluse, dartpy, numpy, scipy, networkx")
     machine: Machine = _doc("the machine it ran on")
 

@@ -234,7 +234,7 @@ class _Execution:
         for fault in self.pending:
             what = f"not applied: the run executed {executed} action(s), the fault was due before action {fault.at}"
             log.warning("fault %s %s", fault.spec, what)
-            self.report.faults.append({**fault.to_dict(), "applied": False, "effect": what})
+            self.report.faults.append({**fault.to_dict(), "applied": False, "sim_time_s": None, "effect": what})
         self.pending = []
 
     def run(self) -> None:
