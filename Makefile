@@ -19,6 +19,7 @@ $(STAMP): pyproject.toml
 venv: $(STAMP)
 
 demo: $(STAMP)
+	mkdir -p runs
 	$(BIN)/tooluse run worlds/screwdriver.toml --out runs/demo --overwrite
 
 typecheck: $(STAMP)

@@ -32,9 +32,11 @@ def _fenced(path: Path, languages: set[str]) -> list[str]:
 
 
 def _workdir(tmp_path: Path) -> Path:
-    """A folder that looks like the repository's root (scenes, domain), for outputs."""
+    """A folder that looks like the repository's root after ``make demo`` (scenes, domain,
+    and the ``runs`` folder that ``make demo`` makes: ``--out`` creates only its last folder)."""
     for name in ("worlds", "domain", "tools", "Makefile"):
         (tmp_path / name).symlink_to(ROOT / name)
+    (tmp_path / "runs").mkdir()
     return tmp_path
 
 
@@ -113,7 +115,6 @@ def test_readme_cheap_commands_run_in_order(tmp_path: Path) -> None:
     """``plan``, ``check`` and ``validate`` run for real, in the README's order (a later
     command may read what an earlier one wrote), in a copy of the repository's layout."""
     work = _workdir(tmp_path)
-    (work / "runs").mkdir()
     cheap = [w for w in readme_commands() if w[0] == "tooluse" and w[1] in CHEAP]
     assert {w[1] for w in cheap} == CHEAP
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
@@ -121,7 +122,10 @@ def test_readme_cheap_commands_run_in_order(tmp_path: Path) -> None:
         proc = subprocess.run([sys.executable, "-m", "tooluse", *words[1:]], cwd=work,
                               capture_output=True, text=True, env=env, timeout=300)
         assert proc.returncode == 0, f"{' '.join(words)}: {proc.stderr}"
-        assert proc.stdout.strip(), " ".join(words)
+        if "-o" in words:  # the plan goes to the file instead of stdout
+            assert proc.stdout == "" and (work / words[words.index("-o") + 1]).read_text().strip()
+        else:
+            assert proc.stdout.strip(), " ".join(words)
 
 
 def test_readme_plan_output_is_what_plan_prints(tmp_path: Path) -> None:
