@@ -14,6 +14,7 @@ from pathlib import Path
 import dartpy as dart
 import numpy as np
 
+from tooluse.scene import RobotSpec
 from tooluse.sim.dart_stderr import captured_stderr
 from tooluse.sim.robot import DartArm, RobotModelError, rigid_transform
 from tooluse.sim.urdf_visuals import without_visuals
@@ -82,7 +83,7 @@ def load_arm(
     return DartArm(skeleton, base_link, tip_link, locked_joints, source=str(path))
 
 
-def load_scene_arm(spec, visuals: bool = True) -> DartArm:  # type: ignore[no-untyped-def]
+def load_scene_arm(spec: RobotSpec, visuals: bool = True) -> DartArm:
     """The arm a scene's ``[robot]`` section describes (a :class:`~tooluse.scene.RobotSpec`)."""
     return load_arm(
         spec.urdf,

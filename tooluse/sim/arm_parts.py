@@ -7,6 +7,8 @@ table, and the hand to expand ``<hand>`` in the contact pairs a skill allows.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from tooluse.sim.robot import DartArm
@@ -32,7 +34,7 @@ def hand_body_names(arm: DartArm) -> frozenset[str]:
     """The tip body and every body attached to it by fixed or locked joints (fingers)."""
     arm_joints = set(arm.joint_names)
 
-    def rigid(joint) -> bool:  # type: ignore[no-untyped-def]
+    def rigid(joint: Any) -> bool:
         return joint.getNumDofs() == 0 or joint.getName() not in arm_joints
 
     bn = arm.tip_body

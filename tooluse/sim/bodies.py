@@ -43,7 +43,7 @@ def iso(T: np.ndarray) -> dart.math.Isometry3:
     return dart.math.Isometry3(np.asarray(T, dtype=float))
 
 
-def remove_shape_nodes(bn) -> None:  # type: ignore[no-untyped-def]
+def remove_shape_nodes(bn: Any) -> None:
     """Remove every shape node of ``bn``: dartpy 6.20's ``removeAllShapeNodes()`` removes
     only about half of them per call (checked: 3 -> 1, 5 -> 2), so call it until none is left."""
     left = bn.getNumShapeNodes()
@@ -55,7 +55,7 @@ def remove_shape_nodes(bn) -> None:  # type: ignore[no-untyped-def]
         left = now
 
 
-def _shape(bn, shape, color, T_body_shape: np.ndarray | None = None):  # type: ignore[no-untyped-def]
+def _shape(bn: Any, shape: Any, color: Any, T_body_shape: np.ndarray | None = None) -> Any:
     sn = bn.createShapeNode(shape)
     sn.createVisualAspect().setColor(color)
     sn.createCollisionAspect()
@@ -65,7 +65,7 @@ def _shape(bn, shape, color, T_body_shape: np.ndarray | None = None):  # type: i
     return sn
 
 
-def _set_inertia(bn, mass: float, moment: np.ndarray, com: np.ndarray) -> None:  # type: ignore[no-untyped-def]
+def _set_inertia(bn: Any, mass: float, moment: np.ndarray, com: np.ndarray) -> None:
     inertia = dart.dynamics.Inertia()
     inertia.setMass(mass)
     inertia.setLocalCOM(np.asarray(com, dtype=float))
@@ -89,7 +89,7 @@ def _translate(z: float) -> np.ndarray:
     return T
 
 
-def _fixed_skeleton(name: str, T_world_body: np.ndarray):  # type: ignore[no-untyped-def]
+def _fixed_skeleton(name: str, T_world_body: np.ndarray) -> Any:
     skel = dart.dynamics.Skeleton(name)
     joint, bn = skel.createWeldJointAndBodyNodePair(None)
     joint.setTransformFromParentBodyNode(iso(T_world_body))
@@ -97,14 +97,14 @@ def _fixed_skeleton(name: str, T_world_body: np.ndarray):  # type: ignore[no-unt
     return skel, bn
 
 
-def build_table(spec: TableSpec):  # type: ignore[no-untyped-def]
+def build_table(spec: TableSpec) -> Any:
     skel, bn = _fixed_skeleton("table", spec.pose.matrix())
     _shape(bn, dart.dynamics.BoxShape(np.array(spec.size)), COLORS["table"])
     _set_inertia(bn, 20.0, _box_moment(20.0, spec.size), np.zeros(3))
     return skel, bn
 
 
-def build_block(spec: BlockSpec):  # type: ignore[no-untyped-def]
+def build_block(spec: BlockSpec) -> Any:
     """A block fixed to the world (screw joints are added to its body later)."""
     skel, bn = _fixed_skeleton(spec.name, spec.pose.matrix())
     _shape(bn, dart.dynamics.BoxShape(np.array(spec.size)), COLORS["block"])
@@ -112,7 +112,7 @@ def build_block(spec: BlockSpec):  # type: ignore[no-untyped-def]
     return skel, bn
 
 
-def add_screw_shapes(bn, spec: ScrewSpec) -> None:  # type: ignore[no-untyped-def]
+def add_screw_shapes(bn: Any, spec: ScrewSpec) -> None:
     """Shaft from the tip (z=0) to ``length``, head above it; inertia of both."""
     _shape(
         bn,
@@ -140,7 +140,7 @@ def add_screw_shapes(bn, spec: ScrewSpec) -> None:  # type: ignore[no-untyped-de
     _set_inertia(bn, spec.mass, moment, np.array([0.0, 0.0, com]))
 
 
-def _free_skeleton(name: str, T_world_body: np.ndarray):  # type: ignore[no-untyped-def]
+def _free_skeleton(name: str, T_world_body: np.ndarray) -> Any:
     skel = dart.dynamics.Skeleton(name)
     joint, bn = skel.createFreeJointAndBodyNodePair(None)
     bn.setName(name)
@@ -148,13 +148,13 @@ def _free_skeleton(name: str, T_world_body: np.ndarray):  # type: ignore[no-unty
     return skel, bn
 
 
-def build_screw(spec: ScrewSpec):  # type: ignore[no-untyped-def]
+def build_screw(spec: ScrewSpec) -> Any:
     skel, bn = _free_skeleton(spec.name, spec.pose.matrix())
     add_screw_shapes(bn, spec)
     return skel, bn
 
 
-def build_tool(spec: ToolSpec):  # type: ignore[no-untyped-def]
+def build_tool(spec: ToolSpec) -> Any:
     """A screwdriver: shaft from the tip (z=0) up, handle above it."""
     skel, bn = _free_skeleton(spec.name, spec.pose.matrix())
     _shape(

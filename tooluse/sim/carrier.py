@@ -16,6 +16,7 @@ the object is not held): dartpy 6.20 cannot remove a BodyNode from a skeleton.
 from __future__ import annotations
 
 import logging
+from typing import Any
 
 import dartpy as dart
 import numpy as np
@@ -35,7 +36,7 @@ class Carriers:
         self._arm = arm
         self._bodies: dict[str, dart.dynamics.BodyNode] = {}
 
-    def attach(self, name: str, body: dart.dynamics.BodyNode, T_tip_object: np.ndarray):  # type: ignore[no-untyped-def]
+    def attach(self, name: str, body: dart.dynamics.BodyNode, T_tip_object: np.ndarray) -> Any:
         """The carrier of ``name`` with copies of ``body``'s collision shapes at ``T_tip_object``.
 
         ``None`` when the arm's skeleton already has a body of that name (the

@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import logging
 import math
+from typing import Any
 
 import dartpy as dart
 import numpy as np
@@ -52,13 +53,13 @@ RESERVE = 0.001
 COOLDOWN = 10
 
 
-def _box(shape) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]
+def _box(shape: Any) -> tuple[np.ndarray, np.ndarray]:
     """The corners ``(lo, hi)`` of a shape's bounding box in its own frame."""
     box = shape.getBoundingBox()
     return np.asarray(box.getMin(), dtype=float), np.asarray(box.getMax(), dtype=float)
 
 
-def inflated(shape, m: float):  # type: ignore[no-untyped-def]
+def inflated(shape: Any, m: float) -> Any:
     """``(shape, offset)``: a shape that contains ``shape`` grown by ``m``, and the offset
     of its centre in the original shape's frame (None: no offset)."""
     if isinstance(shape, dart.dynamics.SphereShape):
@@ -71,14 +72,14 @@ def inflated(shape, m: float):  # type: ignore[no-untyped-def]
     return dart.dynamics.BoxShape(hi - lo + 2 * m), 0.5 * (lo + hi)
 
 
-def _bounding_sphere(shape_node) -> tuple[np.ndarray, float]:  # type: ignore[no-untyped-def]
+def _bounding_sphere(shape_node: Any) -> tuple[np.ndarray, float]:
     """World centre and radius of a sphere around a shape node's shape."""
     lo, hi = _box(shape_node.getShape())
     T = shape_node.getWorldTransform().matrix()
     return T[:3, :3] @ (0.5 * (lo + hi)) + T[:3, 3], 0.5 * math.dist(lo, hi)
 
 
-def reach_from_axis(bn, axis) -> float:  # type: ignore[no-untyped-def]
+def reach_from_axis(bn: Any, axis: Any) -> float:
     """How far the collision shapes of body ``bn`` reach from the line through its frame's
     origin along ``axis`` (unit, in its frame), at most (m): the farthest corner of each
     shape's bounding box (a convex distance is largest at a corner)."""
@@ -110,7 +111,7 @@ class Clearance:
     of allowed pairs covers it too (:attr:`ghost_bodies`).
     """
 
-    def __init__(self, detector, arm, margin: float = MARGIN) -> None:  # type: ignore[no-untyped-def]
+    def __init__(self, detector: Any, arm: Any, margin: float = MARGIN) -> None:
         if not margin > RESERVE:
             raise ValueError(f"clearance margin: expected more than {RESERVE} m, got {margin!r}")
         self.margin = float(margin)
@@ -121,9 +122,9 @@ class Clearance:
         self._ghost = arm.clone_skeleton()
         for i in range(self._ghost.getNumBodyNodes()):
             remove_shape_nodes(self._ghost.getBodyNode(i))
-        self._ghosts: dict[str, object] = {}  # name -> ghost body, made on demand
-        self.ghost_bodies: list = []  # type: ignore[type-arg]  # those on the robot side now
-        self._bodies: list = []  # type: ignore[type-arg]  # (robot-side body, its R_j or None)
+        self._ghosts: dict[str, Any] = {}  # name -> ghost body, made on demand
+        self.ghost_bodies: list[Any] = []  # those on the robot side now
+        self._bodies: list[Any] = []  # (robot-side body, its R_j or None)
         self._reach: np.ndarray | None = None
         self._budget = 0.0  # displacement still certified free of contact
         self._key: object = None  # the arm configuration (its bytes key) the budget is for; None: none
@@ -143,13 +144,13 @@ class Clearance:
         """The displacement (m) still certified free of contact."""
         return self._budget
 
-    def add_bodies(self, bodies) -> None:  # type: ignore[no-untyped-def]
+    def add_bodies(self, bodies: Any) -> None:
         """:meth:`add_body` for each of ``bodies``, in one pass."""
         joints = self._joint_origins()
         for bn in bodies:
             self.add_body(bn, joints)
 
-    def add_body(self, bn, joints=False) -> None:  # type: ignore[no-untyped-def]
+    def add_body(self, bn: Any, joints: Any = False) -> None:
         """Inflated copies of ``bn``'s collision shapes join the inflated robot side.
         (``joints``: :meth:`_joint_origins` at the current configuration, if known.)"""
         self.invalidate()
@@ -179,7 +180,7 @@ class Clearance:
         ghost.setCollidable(True)  # (the filter of allowed pairs ignores bodies that are not)
         self.ghost_bodies.append(ghost)
 
-    def _ghost_of(self, bn):  # type: ignore[no-untyped-def]
+    def _ghost_of(self, bn: Any) -> Any:
         """The ghost body for arm body ``bn`` (a carrier's is made at its first grasp);
         None for a body of another skeleton."""
         name = bn.getName()
@@ -198,7 +199,7 @@ class Clearance:
             ghost.getParentJoint().setTransformFromParentBodyNode(joint.getTransformFromParentBodyNode())
         return ghost
 
-    def remove_body(self, bn) -> None:  # type: ignore[no-untyped-def]
+    def remove_body(self, bn: Any) -> None:
         """``bn`` leaves the robot side."""
         self.invalidate()
         self._bodies = [(b, r) for b, r in self._bodies if b is not bn]
@@ -225,7 +226,7 @@ class Clearance:
             out[name] = (k, T[:3, :3] @ joint.getTransformFromChildBodyNode().translation() + T[:3, 3])
         return out
 
-    def _body_reach(self, bn, joints, spheres: list[tuple[np.ndarray, float]]) -> np.ndarray | None:  # type: ignore[no-untyped-def]
+    def _body_reach(self, bn: Any, joints: Any, spheres: list[tuple[np.ndarray, float]]) -> np.ndarray | None:
         """``R_j`` of one body's shapes (``spheres``: world centre and radius of each)."""
         if joints is None:
             return None

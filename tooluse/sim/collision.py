@@ -43,7 +43,7 @@ HAND = "<hand>"  # in allowed contact pairs: any body rigidly attached to the ar
 MAX_CONTACTS = 16
 
 
-def expand_hand(pairs, hand_bodies) -> frozenset[frozenset[str]]:  # type: ignore[no-untyped-def]
+def expand_hand(pairs: Any, hand_bodies: Any) -> frozenset[frozenset[str]]:
     """Allowed pairs with HAND expanded into ``hand_bodies`` (a frozenset: the checks
     recognise the same object again without comparing it)."""
     return frozenset(frozenset((x, y)) for a, b in pairs
@@ -57,7 +57,7 @@ class Contact:
     depth: float
 
 
-def contacts_in(result, robot_group) -> list[Contact]:  # type: ignore[no-untyped-def]
+def contacts_in(result: Any, robot_group: Any) -> list[Contact]:
     """Contacts with the robot-side body first (FCL does not keep the groups' order)."""
     # Keep no ShapeFrame handle beyond this function: a ShapeFrame referenced at
     # interpreter exit segfaults dartpy 6.20 (checked).
@@ -77,13 +77,13 @@ def contacts_in(result, robot_group) -> list[Contact]:  # type: ignore[no-untype
 class CollisionMonitor:
     """Robot-side vs world-side contacts; robot-side membership follows grasps."""
 
-    def __init__(self, robot_bodies: Iterable, world_bodies: Iterable, filtered: bool = False) -> None:  # type: ignore[type-arg]
+    def __init__(self, robot_bodies: Iterable[Any], world_bodies: Iterable[Any], filtered: bool = False) -> None:
         self._detector = dart.collision.FCLCollisionDetector()
         self._robot = self._detector.createCollisionGroup()
         self._world = self._detector.createCollisionGroup()
         self.filtered = bool(filtered)
-        self._robot_bodies: list = []  # type: ignore[type-arg]
-        self._world_bodies: list = []  # type: ignore[type-arg]
+        self._robot_bodies: list[Any] = []
+        self._world_bodies: list[Any] = []
         self.clearance: Clearance | None = None  # see enable_clearance
         for bn in robot_bodies:
             self._add(self._robot, self._robot_bodies, bn)
@@ -101,33 +101,33 @@ class CollisionMonitor:
         self._option_any.collisionFilter = self._filter
         self._allowed: frozenset[frozenset[str]] | None = None  # None: rebuild the blacklist
         # unfiltered: world body name -> (its own group, robot group without the excluded bodies, excluded names)
-        self._separate: dict[str, tuple[object, object, set[str]]] = {}
+        self._separate: dict[str, tuple[Any, Any, set[str]]] = {}
         self.always_allowed: set[frozenset[str]] = set()
 
     @property
-    def detector(self):  # type: ignore[no-untyped-def]
+    def detector(self) -> Any:
         """The FCL collision detector of both groups."""
         return self._detector
 
     @property
-    def robot_group(self):  # type: ignore[no-untyped-def]
+    def robot_group(self) -> Any:
         return self._robot
 
     @property
-    def world_group(self):  # type: ignore[no-untyped-def]
+    def world_group(self) -> Any:
         return self._world
 
     @property
-    def robot_bodies(self) -> tuple:  # type: ignore[type-arg]
+    def robot_bodies(self) -> tuple[Any, ...]:
         """The BodyNodes on the robot side (the arm's, and carriers or held objects)."""
         return tuple(self._robot_bodies)
 
     @property
-    def world_bodies(self) -> tuple:  # type: ignore[type-arg]
+    def world_bodies(self) -> tuple[Any, ...]:
         """The BodyNodes on the world side."""
         return tuple(self._world_bodies)
 
-    def enable_clearance(self, arm, margin: float | None = None) -> Clearance:  # type: ignore[no-untyped-def]
+    def enable_clearance(self, arm: Any, margin: float | None = None) -> Clearance:
         """Skip the checks of :meth:`check_step` that a certified clearance rules out
         (tooluse.sim.clearance; filtered monitors only). ``arm``: the DartArm whose
         robot side this is."""
@@ -139,7 +139,7 @@ class CollisionMonitor:
         return self.clearance
 
     # ------------------------------------------------------------ membership
-    def _add(self, group, bodies: list, bn) -> None:  # type: ignore[no-untyped-def,type-arg]
+    def _add(self, group: Any, bodies: list[Any], bn: Any) -> None:
         if self.filtered:
             bn.setCollidable(True)  # the filter ignores non-collidable bodies
         group.addShapeFramesOf(bn)
@@ -152,10 +152,10 @@ class CollisionMonitor:
                 self.clearance.invalidate()
 
     @staticmethod
-    def _without(bodies: list, name: str) -> list:  # type: ignore[type-arg]
+    def _without(bodies: list[Any], name: str) -> list[Any]:
         return [b for b in bodies if b.getName() != name]
 
-    def allow_always(self, bn_robot, bn_world) -> None:  # type: ignore[no-untyped-def]
+    def allow_always(self, bn_robot: Any, bn_world: Any) -> None:
         """Never check the robot body ``bn_robot`` against the world body ``bn_world``."""
         name = bn_world.getName()
         self.always_allowed.add(frozenset((bn_robot.getName(), name)))
@@ -172,10 +172,10 @@ class CollisionMonitor:
                 others.addShapeFramesOf(bn)
             self._separate[name] = (alone, others, set())
         _, others, excluded = self._separate[name]
-        others.removeShapeFramesOf(bn_robot)  # type: ignore[attr-defined]
+        others.removeShapeFramesOf(bn_robot)
         excluded.add(bn_robot.getName())
 
-    def move_to_robot_side(self, bn, carrier=None) -> None:  # type: ignore[no-untyped-def]
+    def move_to_robot_side(self, bn: Any, carrier: Any = None) -> None:
         """A grasped ``bn`` leaves the world side; it joins the robot side, or ``carrier``
         (a body of the same name that carries its shapes, tooluse.sim.carrier) does."""
         self._world.removeShapeFramesOf(bn)
@@ -185,26 +185,26 @@ class CollisionMonitor:
         self._add(self._robot, self._robot_bodies, joining)
         for _, others, excluded in self._separate.values():
             if joining.getName() not in excluded:
-                others.addShapeFramesOf(joining)  # type: ignore[attr-defined]
+                others.addShapeFramesOf(joining)
 
-    def move_to_world_side(self, bn, carrier=None) -> None:  # type: ignore[no-untyped-def]
+    def move_to_world_side(self, bn: Any, carrier: Any = None) -> None:
         """The reverse of :meth:`move_to_robot_side` with the same arguments."""
         self._remove_robot(bn if carrier is None else carrier)
         self._add(self._world, self._world_bodies, bn)
 
-    def _remove_robot(self, bn) -> None:  # type: ignore[no-untyped-def]
+    def _remove_robot(self, bn: Any) -> None:
         self._robot.removeShapeFramesOf(bn)
         if self.clearance is not None:
             self.clearance.remove_body(bn)
         self._robot_bodies = self._without(self._robot_bodies, bn.getName())
         self._allowed = None
         for _, others, _excluded in self._separate.values():
-            others.removeShapeFramesOf(bn)  # type: ignore[attr-defined]
+            others.removeShapeFramesOf(bn)
 
-    def add_world_body(self, bn) -> None:  # type: ignore[no-untyped-def]
+    def add_world_body(self, bn: Any) -> None:
         self._add(self._world, self._world_bodies, bn)
 
-    def replace_world_body(self, old, new) -> None:  # type: ignore[no-untyped-def]
+    def replace_world_body(self, old: Any, new: Any) -> None:
         self._world.removeShapeFramesOf(old)
         self.invalidate_clearance()
         self._world_bodies = [b for b in self._world_bodies if b is not old]
@@ -246,7 +246,7 @@ class CollisionMonitor:
         if self.clearance is not None:
             self.clearance.invalidate()
 
-    def check_step(self, allowed, key_before: object, key_after: object, qdot, dt: float) -> list[Contact]:  # type: ignore[no-untyped-def]
+    def check_step(self, allowed: Any, key_before: object, key_after: object, qdot: Any, dt: float) -> list[Contact]:
         """:meth:`check` after a control step of the arm from the configuration with
         bytes key ``key_before`` to ``key_after`` at joint velocity ``qdot`` for ``dt``:
         the same answer, without a check where the clearance certificate rules a
@@ -287,7 +287,7 @@ class CollisionMonitor:
                 found = contacts_in(result, self._robot)
             for alone, others, _ in self._separate.values():
                 result = dart.collision.CollisionResult()
-                if others.collide(alone, self._option, result):  # type: ignore[attr-defined]
+                if others.collide(alone, self._option, result):
                     found += contacts_in(result, others)
             if not found:
                 return []

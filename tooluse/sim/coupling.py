@@ -36,6 +36,11 @@ class Couplings:
         self.clearance: Clearance | None = None  # told how far a turned screw moved
 
     @property
+    def kinematic_welds(self) -> dict[tuple[str, str], np.ndarray]:
+        """(tool, screw) -> T_tool_screw of each coupling (the same dict for the world's life)."""
+        return self._T_tool_screw
+
+    @property
     def seated_in(self) -> dict[str, str]:
         """Seated screw -> its hole."""
         return self._screws.seated_in

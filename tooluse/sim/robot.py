@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import Any
 
 import dartpy as dart
 import numpy as np
@@ -237,7 +238,7 @@ class DartArm:
         copy.copy_frame_from(self)
         return copy
 
-    def clone_skeleton(self):  # type: ignore[no-untyped-def]
+    def clone_skeleton(self) -> Any:
         """A clone of the arm's skeleton (DART's load warnings, which clone() repeats, are dropped)."""
         with captured_stderr():
             return self.skeleton.clone()

@@ -1,8 +1,8 @@
 """The two ways a world steps: kinematic (the default) and DART dynamics (``physics=True``).
 
-A stepper integrates one control step (:meth:`advance`), reports the contacts
-no allowed pair covers (:meth:`contacts`), and can put the arm back where the
-step started (:meth:`undo`, after a collision, so a recovery can move away).
+A stepper integrates one control step and reports the contacts no allowed pair
+covers (``step``), and can put the arm back where the step started (``undo``,
+after a collision, so a recovery can move away).
 
 - :class:`KinematicStepper`: sets the arm's joints to ``q + q̇·dt`` (what DART's
   VELOCITY actuator integrates), then moves what the arm carries along the
@@ -37,11 +37,9 @@ class _Stepper:
         self._time_step = world.getTimeStep()
         self._q_before: np.ndarray = np.zeros(arm.n_dofs)  # where the last step started
 
-    def _set_time_step(self, dt: float) -> None:
-        sub = dt / self.substeps if self.substeps > 1 else dt
-        if abs(sub - self._time_step) > 1e-12:
-            self._world.setTimeStep(sub)
-            self._time_step = self._world.getTimeStep()
+    def _set_time_step(self, sub: float) -> None:
+        self._world.setTimeStep(sub)
+        self._time_step = self._world.getTimeStep()
 
     def undo(self) -> None:
         """Put the arm back where the last step started, with no velocity command."""
@@ -56,49 +54,45 @@ class KinematicStepper(_Stepper):
                  hand: Grasp, couplings: Couplings) -> None:
         super().__init__(world, arm, collisions)
         self._hand, self._couplings, self._seated_in = hand, couplings, couplings.seated_in
-        self._step: tuple[bytes, np.ndarray, float] = (b"", np.zeros(arm.n_dofs), 0.0)
+        self._welds = couplings.kinematic_welds  # (the same dict for the world's life)
 
-    def advance(self, qdot: np.ndarray, dt: float) -> np.ndarray:
-        """One step at joint velocities ``qdot``; the new joint positions (nothing but
-        this arm moves the skeleton: its last q is the measured one)."""
-        self._set_time_step(dt)
-        key_before = self._arm.applied_positions_bytes()
+    def step(self, qdot: np.ndarray, dt: float, allowed: Iterable[frozenset[str]]) -> tuple[np.ndarray, list[Contact]]:
+        """One step at joint velocities ``qdot``: the new joint positions (nothing but this
+        arm moves the skeleton: its last q is the measured one) and the contacts no allowed
+        pair covers. A hot loop: one call per control step, kept flat."""
+        if abs(dt - self._time_step) > 1e-12:
+            self._set_time_step(dt)
+        arm, hand = self._arm, self._hand
+        key_before = arm.applied_positions_bytes()
         q_before = self._q_before = np.frombuffer(key_before)
         q_new = q_before + qdot * dt  # what a VELOCITY actuator integrates
-        self._arm.set_positions(q_new)
-        self._follow()
-        self._step = (key_before, qdot, dt)
-        return q_new
-
-    def contacts(self, allowed: Iterable[frozenset[str]]) -> list[Contact]:
-        key_before, qdot, dt = self._step
-        key_after = self._arm.applied_positions_bytes()
+        arm.set_positions(q_new)
+        held = hand.held
+        T_world_held = None if held is None else hand.follow(held not in self._seated_in)
+        if self._welds:
+            self._couplings.follow(held, T_world_held)
         # (most steps: no check needed, tooluse.sim.clearance)
-        return self._collisions.check_step(allowed, key_before, key_after, qdot, dt)
+        hits = self._collisions.check_step(allowed, key_before, arm.applied_positions_bytes(), qdot, dt)
+        return q_new, hits
 
     def undo(self) -> None:
         super().undo()
-        self._follow()
-
-    def _follow(self) -> None:
-        """The held object moves with the hand (unless screwed in), coupled screws with their tool."""
         held = self._hand.held
         self._couplings.follow(held, self._hand.follow(held is not None and held not in self._seated_in))
 
 
 class PhysicsStepper(_Stepper):
-    """DART dynamics: ``PHYSICS_SUBSTEPS`` World steps per control step."""
+    """DART dynamics: ``PHYSICS_SUBSTEPS`` World steps per control step, every contact checked."""
 
     substeps = PHYSICS_SUBSTEPS
 
-    def advance(self, qdot: np.ndarray, dt: float) -> np.ndarray:
-        self._set_time_step(dt)
+    def step(self, qdot: np.ndarray, dt: float, allowed: Iterable[frozenset[str]]) -> tuple[np.ndarray, list[Contact]]:
+        sub = dt / PHYSICS_SUBSTEPS
+        if abs(sub - self._time_step) > 1e-12:
+            self._set_time_step(sub)
         self._q_before = self._arm.positions()
         for _ in range(PHYSICS_SUBSTEPS):
             self._arm.set_velocity_commands(qdot)  # World.step() clears the commands
             self._world.step()
         self._arm.invalidate_cache()  # the skeleton moved under the arm's pose cache
-        return self._arm.positions()
-
-    def contacts(self, allowed: Iterable[frozenset[str]]) -> list[Contact]:
-        return self._collisions.check(allowed)
+        return self._arm.positions(), self._collisions.check(allowed)

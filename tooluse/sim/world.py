@@ -109,9 +109,8 @@ class SimWorld:
     def step(self, qdot: np.ndarray, dt: float, allowed: Iterable[frozenset[str]] = ()) -> np.ndarray:
         """Command joint velocities for one step; return the measured joint positions. Raises
         CollisionError on a contact no allowed pair covers, the arm put back where it was."""
-        q = self._stepper.advance(qdot, dt)
+        q, hits = self._stepper.step(qdot, dt, allowed)
         self.time += dt
-        hits = self._stepper.contacts(allowed)
         if hits:
             self._stepper.undo()
             c = max(hits, key=lambda h: h.depth)
