@@ -121,8 +121,8 @@ class SimWorld:
         """Weld ``name`` to the hand where it is and control its tip; return T_tcp_object."""
         if self.held is None and name in self.seated_in:
             raise ToolUseError(f"cannot grasp '{name}': it is screwed into {self.seated_in[name]}")
-        self.places.free(name)
         T_tip_object = self.hand.take(name, self.body(name), self.T_world(name))
+        self.places.free(name)  # (physics: the hand holds it now)
         self.cache.invalidate()
         return T_tip_object
 
