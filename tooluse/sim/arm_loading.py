@@ -16,6 +16,7 @@ import dartpy as dart
 import numpy as np
 
 from tooluse.errors import SceneError, UnknownName
+from tooluse.scene import RobotSpec
 from tooluse.sim.dart_stderr import captured_stderr
 from tooluse.sim.robot import DartArm, RobotModelError, rigid_transform
 from tooluse.sim.urdf_visuals import without_visuals
@@ -88,7 +89,7 @@ def load_arm(
     return DartArm(skeleton, base_link, tip_link, locked_joints, source=str(path))
 
 
-def load_scene_arm(spec, visuals: bool = True, file: str = "") -> DartArm:  # type: ignore[no-untyped-def]
+def load_scene_arm(spec: RobotSpec, visuals: bool = True, file: str = "") -> DartArm:
     """The arm a scene's ``[robot]`` section describes (a :class:`~tooluse.scene.RobotSpec`).
 
     With ``file`` (the scene file), an unusable URDF, tip or base link, locked joint or
@@ -114,7 +115,7 @@ def load_scene_arm(spec, visuals: bool = True, file: str = "") -> DartArm:  # ty
     return arm
 
 
-def _robot_key(spec, exc: Exception) -> str:  # type: ignore[no-untyped-def]
+def _robot_key(spec: RobotSpec, exc: Exception) -> str:
     """Which ``[robot]`` key a load error of ``load_arm`` is about."""
     if isinstance(exc, UnknownName):
         if exc.kind == "joint":

@@ -110,9 +110,8 @@ class SimWorld:
     def step(self, qdot: np.ndarray, dt: float, allowed: Iterable[frozenset[str]] = ()) -> np.ndarray:
         """Command joint velocities for one step; return the measured joint positions. Raises
         CollisionError on a contact no allowed pair covers, the arm put back where it was."""
-        q = self._stepper.advance(qdot, dt)
+        q, hits = self._stepper.step(qdot, dt, allowed)
         self.time += dt
-        hits = self._stepper.contacts(allowed)
         if hits:
             self._stepper.undo()
             c = max(hits, key=lambda h: h.depth)
@@ -123,8 +122,8 @@ class SimWorld:
         """Weld ``name`` to the hand where it is and control its tip; return T_tcp_object."""
         if self.held is None and name in self.seated_in:
             raise ToolUseError(f"cannot grasp '{name}': it is screwed into {self.seated_in[name]}")
-        self.places.free(name)
         T_tip_object = self.hand.take(name, self.body(name), self.T_world(name))
+        self.places.free(name)  # (physics: the hand holds it now)
         self.cache.invalidate()
         return T_tip_object
 
