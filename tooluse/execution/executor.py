@@ -28,45 +28,29 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
 from tooluse import planning
 from tooluse.atoms import Atom
-from tooluse.errors import (CollisionError, ExecutionError, MotionError, NoPlanFound, PlanFileError, ToolUseError,
-                            UnknownName)
+from tooluse.errors import CollisionError, ExecutionError, MotionError, NoPlanFound, ToolUseError, UnknownName
 from tooluse.execution.faults import Fault, apply_fault
 from tooluse.execution.metrics import final_metrics
 from tooluse.execution.monitor import check_rest, expected_after, fact_diff
+from tooluse.execution.planner import PlannedTask, ScenePlanner
 from tooluse.execution.recorder import Recorder
 from tooluse.execution.report import RunReport, StepReport, object_poses
 from tooluse.motion import ResolvedRateParams
 from tooluse.perception import perceive
-from tooluse.planning.api import read_text
 from tooluse.scene import Scene
 from tooluse.sim import SimWorld
 from tooluse.skills import SKILLS, MotionStats, SkillContext
 from tooluse.skills.grasping import object_frames
 from tooluse.skills.motions import hold_frame
 
-__all__ = ["PlannedTask", "RunOptions", "plan_scene", "run_scene", "control_params"]
+__all__ = ["RunOptions", "plan_scene", "run_scene", "control_params"]
 
 log = logging.getLogger(__name__)
-
-
-@dataclass(frozen=True)
-class PlannedTask:
-    """A plan with what it was made from: the PDDL problem of the perceived ``init_facts``,
-    its grounded task, and the planner's result (or a plan file's, validated)."""
-
-    domain: planning.Domain
-    problem: planning.Problem
-    task: planning.Task
-    plan: planning.Plan
-    init_facts: frozenset[Atom]
-    goal: str
-    planning_time_s: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -90,50 +74,6 @@ def control_params(scene: Scene) -> ResolvedRateParams:
     return ResolvedRateParams(dt=ex.dt, linear_speed=ex.linear_speed, angular_speed=ex.angular_speed)
 
 
-class _Planner:
-    """Parses the domain and goal once; plans from any perceived set of facts.
-
-    ``limits`` are keyword arguments of :func:`tooluse.planning.plan`
-    (``config``, ``time_limit``, ``memory_limit``, ``progress``).
-    """
-
-    def __init__(self, scene: Scene, goal: str | None, search: str, heuristic: str, **limits: object) -> None:
-        self.scene, self.search, self.heuristic = scene, search, heuristic
-        self.limits: dict[str, Any] = {k: v for k, v in limits.items() if v is not None}
-        self.domain = planning.parse_domain(scene.domain.read_text(encoding="utf-8"), str(scene.domain))
-        self.goal_text = goal if goal is not None else scene.goal
-        source = "--goal" if goal is not None else f"{scene.file}: goal"
-        self.goal = planning.parse_goal(self.goal_text, self.domain, scene.pddl_objects(), source=source)
-
-    def _ground(self, facts: frozenset[Atom]) -> tuple[planning.Problem, planning.Task]:
-        objects = self.scene.pddl_objects()
-        problem = planning.make_problem(self.domain, self.scene.name, objects, facts, self.goal)
-        return problem, planning.ground(self.domain, problem)
-
-    def plan(self, facts: frozenset[Atom]) -> PlannedTask:
-        problem, task = self._ground(facts)
-        t0 = time.perf_counter()
-        plan = planning.plan(task, search=self.search, heuristic=self.heuristic, **self.limits)
-        return PlannedTask(self.domain, problem, task, plan, facts, self.goal_text, time.perf_counter() - t0)
-
-    def read(self, facts: frozenset[Atom], plan_file: str | Path) -> PlannedTask:
-        """The plan of ``plan_file``, validated from ``facts``, as operators of their task."""
-        path = str(plan_file)
-        try:
-            text = read_text(path)
-        except planning.PDDLFileError as exc:
-            raise PlanFileError(f"{path}: cannot read plan: {exc.reason}") from None
-        steps = planning.read_plan(text, path)
-        problem, task = self._ground(facts)
-        t0 = time.perf_counter()
-        result = planning.validate_plan(task, steps)
-        if not result.valid:
-            raise PlanFileError(f"{path}: {result.reason} (from the perceived state of {self.scene.file})")
-        actions = planning.operators_of(task, steps)
-        plan = planning.Plan(actions, sum(op.cost for op in actions), planning.SearchStats(), "plan file")
-        return PlannedTask(self.domain, problem, task, plan, facts, self.goal_text, time.perf_counter() - t0)
-
-
 def plan_scene(
     scene: Scene,
     goal: str | None = None,
@@ -147,7 +87,7 @@ def plan_scene(
     ``limits``: ``config``, ``time_limit``, ``memory_limit``, ``progress`` for the planner.
     """
     world = world or SimWorld(scene)
-    return _Planner(scene, goal, search, heuristic, **limits).plan(perceive(world.snapshot(), scene))
+    return ScenePlanner(scene, goal, search, heuristic, **limits).plan(perceive(world.snapshot(), scene))
 
 
 def _refresh_grasp(ctx: SkillContext) -> None:
@@ -167,7 +107,7 @@ class _Execution:
                  progress: Callable[[int, int, str, float], None] | None) -> None:
         self.scene, self.options, self.report, self.progress = scene, options, report, progress
         self.world = SimWorld(scene, physics=True) if options.physics else SimWorld(scene)
-        self.planner = _Planner(
+        self.planner = ScenePlanner(
             scene,
             goal,
             options.search,
