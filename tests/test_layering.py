@@ -20,7 +20,24 @@ FORBIDDEN = {
     "tooluse.motion": ["dartpy", "tooluse.sim", "tooluse.planning", "tooluse.skills", "matplotlib"],
     "tooluse.scene": ["dartpy", "tooluse.sim", "tooluse.planning", "matplotlib"],
     "tooluse.perception": ["dartpy", "tooluse.sim", "tooluse.planning", "matplotlib"],
+    "tooluse.batch": ["ray", "numpy", "dartpy", "tooluse.execution"],
+    # the batch layer itself loads Ray only when a batch runs on it
+    "tooluse.batch.runner": ["ray", "pyarrow", "matplotlib"],
+    "tooluse.batch.summary": ["ray", "numpy", "dartpy"],
 }
+
+
+def test_the_cli_does_not_load_ray() -> None:
+    """Building the parser (every command, batch included) and planning never import Ray."""
+    code = (
+        "import sys, tooluse.cli\n"
+        "tooluse.cli.build_parser()\n"
+        "tooluse.cli.main(['plan', 'worlds/screwdriver.toml'])\n"
+        "print(','.join(m for m in ('ray', 'pyarrow') if m in sys.modules), file=sys.stderr)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                         cwd=PACKAGE.parent)
+    assert out.stderr.strip() == ""
 
 
 @pytest.mark.parametrize("layer", sorted(FORBIDDEN))
@@ -34,10 +51,11 @@ def test_layer_imports_nothing_above_it(layer: str) -> None:
     assert out.stdout.strip() == "", f"{layer} imported {out.stdout.strip()}"
 
 
-def _imports(path: Path) -> set[str]:
+def _imports(path: Path, top_level: bool = False) -> set[str]:
+    """Modules imported anywhere in the file (or only at module level)."""
     tree = ast.parse(path.read_text(encoding="utf-8"))
     names: set[str] = set()
-    for node in ast.walk(tree):
+    for node in tree.body if top_level else ast.walk(tree):
         if isinstance(node, ast.Import):
             names.update(a.name.split(".")[0] for a in node.names)
         elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
@@ -62,6 +80,12 @@ def test_planning_is_standard_library_only() -> None:
         if _imports(p) - allowed
     }
     assert offenders == {}
+
+
+def test_only_the_ray_pool_imports_ray_and_lazily() -> None:
+    users = {str(p.relative_to(PACKAGE)) for p in PACKAGE.rglob("*.py") if "ray" in _imports(p)}
+    assert users == {"batch/ray_pool.py"}
+    assert "ray" not in _imports(PACKAGE / "batch" / "ray_pool.py", top_level=True)
 
 
 def test_matplotlib_only_in_plotting() -> None:

@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """Fault campaign: seeded random faults injected into the screwdriver task.
 
-    tools/bench_faults.py [--runs N] [--seed S] [--scene FILE] [--max-replans K] [--json]
+    tools/bench_faults.py [--runs N] [--seed S] [--scene FILE] [--max-replans K] [--workers K | --serial]
+                          [--address ADDR] [--out DIR [--resume]] [--json]
 
-Each run injects one fault (kind, action, parameters drawn from the seed)
-and executes the whole task in DART with monitoring and replanning. Before
+Each run injects one fault (kind, action, parameters drawn from the seed and the
+run's index: the spec worlds/batch_faults.toml) and executes the whole task in
+DART with monitoring and replanning, as one sample of ``tooluse batch`` (one Ray
+task per run; ``--serial`` runs them here, one after the other). Before
 running, each fault is classified *recoverable* or *unrecoverable* by a
 physical rule that does not look at the outcome (``classify`` below): an
 object pushed or dropped off the table, a block moved out of the arm's reach
@@ -16,11 +19,13 @@ every unrecoverable run fails with its cause in the report.
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import hashlib
 import json
 import logging
 import math
 import sys
-import time
+import tempfile
 from collections import Counter
 from pathlib import Path
 
@@ -29,14 +34,17 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from tooluse.batch.runner import BatchOptions, run_batch  # noqa: E402
+from tooluse.batch.sampling import build_scene, draw_samples  # noqa: E402
+from tooluse.batch.spec import BatchSpec, Case, load_spec  # noqa: E402
+from tooluse.batch.task import cause_of  # noqa: E402
 from tooluse.errors import ToolUseError  # noqa: E402
-from tooluse.execution import FAULT_KINDS, Fault, RunOptions, plan_scene, run_scene  # noqa: E402
+from tooluse.execution import FAULT_KINDS, Fault, plan_scene  # noqa: E402
 from tooluse.execution.monitor import expected_after  # noqa: E402
-from tooluse.scene import Scene, load_scene  # noqa: E402
+from tooluse.scene import Scene  # noqa: E402
 
 REACH_M = (0.25, 0.60)  # horizontal distance from the robot base the arm is known to reach on the table
-SMALL_M = 0.06  # small displacements
-BLOCK_SMALL_M = 0.03
+SPEC = ROOT / "worlds" / "batch_faults.toml"
 
 
 def nominal_facts(scene: Scene) -> tuple[list[str], list[frozenset]]:
@@ -56,34 +64,6 @@ def _on_table(scene: Scene, p: np.ndarray) -> bool:
 def _reachable(scene: Scene, p: np.ndarray) -> bool:
     r = math.hypot(p[0] - scene.robot.pose.xyz[0], p[1] - scene.robot.pose.xyz[1])
     return _on_table(scene, p) and REACH_M[0] <= r <= REACH_M[1]
-
-
-def draw_fault(rng: np.random.Generator, scene: Scene, n_actions: int) -> Fault:
-    kind = str(rng.choice(FAULT_KINDS))
-    at = int(rng.integers(1, n_actions + 1))
-    far = bool(rng.uniform() < 0.25)
-    if kind == "displace":
-        target = str(rng.choice([s.name for s in scene.screws] + [t.name for t in scene.tools]))
-        if far:
-            a = float(rng.uniform(-0.5, 0.5))
-            offset = (0.7 * math.cos(a), 0.7 * math.sin(a), 0.0)  # off the far edge of the table
-        else:
-            r, a = SMALL_M * math.sqrt(float(rng.uniform())), float(rng.uniform(0, 2 * math.pi))
-            offset = (r * math.cos(a), r * math.sin(a), 0.0)
-        return Fault(kind, at, target, tuple(round(v, 4) for v in offset))
-    if kind == "move-block":
-        block = scene.blocks[int(rng.integers(len(scene.blocks)))].name
-        if far:
-            offset = (0.8, 0.0, 0.0)
-        else:
-            r, a = BLOCK_SMALL_M * math.sqrt(float(rng.uniform())), float(rng.uniform(0, 2 * math.pi))
-            offset = (r * math.cos(a), r * math.sin(a), 0.0)
-        return Fault(kind, at, block, tuple(round(v, 4) for v in offset))
-    if kind == "slip":
-        return Fault(kind, at, distance=round(float(rng.uniform(-0.008, 0.008)), 4))
-    if kind == "block":
-        return Fault(kind, at, str(rng.choice([p.name for p in scene.places])))
-    return Fault(kind, at)
 
 
 def classify(scene: Scene, fault: Fault, facts: frozenset, goal_atoms: frozenset) -> tuple[bool, str]:
@@ -110,53 +90,68 @@ def classify(scene: Scene, fault: Fault, facts: frozenset, goal_atoms: frozenset
     return True, f"{fault.kind} is recoverable on the table"
 
 
-def _cause(error: str) -> str:
-    """The part of an error that says why: after 'last problem:' or 'cannot recover:'."""
-    for marker in ("last problem: ", "cannot recover: "):
-        if marker in error:
-            error = error.split(marker, 1)[1]
-    return error[:110]
+def campaign_spec(spec_file: str | Path, scene: str | None, max_replans: int) -> BatchSpec:
+    """The fault campaign spec, on another scene or with another replan budget if asked."""
+    spec = load_spec(spec_file)
+    changes: dict[str, object] = {"max_replans": max_replans}
+    if scene is not None:
+        changes["cases"] = (Case(Path(scene).resolve()),)
+    tag = f"{spec.digest} {scene} {max_replans}".encode()
+    return dataclasses.replace(spec, digest=hashlib.sha256(tag).hexdigest(), **changes)  # type: ignore[arg-type]
+
+
+def _progress(p) -> None:  # type: ignore[no-untyped-def]
+    if p.done != getattr(_progress, "shown", None):
+        _progress.shown = p.done  # type: ignore[attr-defined]
+        print(f"\r[{p.done}/{p.total}] {p.failed} failed", end="", file=sys.stderr, flush=True)
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[1])
     ap.add_argument("--runs", type=int, default=100)
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--scene", default=str(ROOT / "worlds" / "screwdriver.toml"))
+    ap.add_argument("--spec", default=str(SPEC), help="the campaign spec (default worlds/batch_faults.toml)")
+    ap.add_argument("--scene", help="run the campaign on this scene instead of the spec's")
     ap.add_argument("--max-replans", type=int, default=3)
+    ap.add_argument("--workers", type=int, help="local Ray CPUs (default: all)")
+    ap.add_argument("--address", help="a running Ray cluster (auto, HOST:PORT, ray://HOST:PORT)")
+    ap.add_argument("--serial", action="store_true", help="no Ray: the runs one after the other in this process")
+    ap.add_argument("--out", help="keep the batch folder here (default: a temporary folder)")
+    ap.add_argument("--resume", action="store_true", help="finish the batch in --out")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("-v", "--verbose", action="store_true", help="log faults and replans")
     args = ap.parse_args(argv)
     logging.basicConfig(level=logging.WARNING if args.verbose else logging.ERROR, format="%(name)s: %(message)s")
-    scene = load_scene(args.scene)
-    plan, facts = nominal_facts(scene)
-    goal_atoms = plan_scene(scene).task.goal
+    try:
+        spec = campaign_spec(args.spec, args.scene, args.max_replans)
+        samples = draw_samples(spec, args.seed, args.runs)
+        scene = build_scene(samples[0])
+        plan, facts = nominal_facts(scene)
+        goal_atoms = plan_scene(scene).task.goal
+        with tempfile.TemporaryDirectory(prefix="bench_faults-") as tmp:
+            options = BatchOptions(workers=args.workers, address=args.address, serial=args.serial, resume=args.resume)
+            result = run_batch(spec, args.seed, args.out or tmp, args.runs, options, progress=_progress)
+    except ToolUseError as exc:
+        print(f"bench_faults: error: {exc}", file=sys.stderr)
+        return exc.exit_code
     rows = []
-    t0 = time.perf_counter()
-    for k in range(args.runs):
-        rng = np.random.default_rng([args.seed, k])
-        fault = draw_fault(rng, scene, len(plan))
+    for sample, row in zip(samples, result.rows):
+        fault = sample.fault
+        assert fault is not None and row["index"] == sample.index
         recoverable, why = classify(scene, fault, facts[fault.at - 1], goal_atoms)
-        options = RunOptions(max_replans=args.max_replans, faults=(fault,), seed=args.seed)
-        try:
-            report = run_scene(scene, options=options)
-        except ToolUseError as exc:
-            report = exc.report  # type: ignore[attr-defined]
         rows.append(
             {
-                "run": k,
-                "fault": fault.to_dict(),
+                "run": row["index"],
+                "fault": row["fault"],
                 "recoverable": recoverable,
                 "why": why,
-                "success": report.success,
-                "replans": len(report.replans),
-                "error": report.error,
-                "error_type": report.error_type,
-                "sim_time_s": round(report.sim_time_s, 3),
+                "success": row["success"],
+                "replans": row["replans"],
+                "error": row["error"],
+                "error_type": row["error_type"],
+                "sim_time_s": round(row["sim_time_s"], 3),
             }
         )
-        print(f"\r[{k + 1}/{args.runs}] {fault.kind}@{fault.at}: {'ok' if report.success else 'failed'}   ",
-              end="", file=sys.stderr, flush=True)
     print(file=sys.stderr)
     rec = [r for r in rows if r["recoverable"]]
     unrec = [r for r in rows if not r["recoverable"]]
@@ -167,14 +162,16 @@ def main(argv: list[str] | None = None) -> int:
         "unrecoverable": len(unrec),
         "reported_with_cause": sum((not r["success"]) and bool(r["error"]) for r in unrec),
         "replans_per_run": round(sum(r["replans"] for r in rows) / max(len(rows), 1), 2),
-        "wall_time_s": round(time.perf_counter() - t0, 1),
+        "wall_time_s": round(result.wall_time_s, 1),
+        "backend": "serial" if args.serial else (args.address or f"local Ray, {args.workers or 'all'} CPUs"),
         "seed": args.seed,
         "rows": rows,
     }
     if args.json:
         print(json.dumps(summary, indent=2))
         return 0
-    print(f"fault campaign: {summary['runs']} runs, seed {args.seed}, {summary['wall_time_s']} s wall")
+    print(f"fault campaign: {summary['runs']} runs, seed {args.seed}, {summary['wall_time_s']} s wall "
+          f"({summary['backend']})")
     print(f"| kind | runs | recoverable | recovered | unrecoverable | reported with cause | replans/run |")
     print("|---|---|---|---|---|---|---|")
     for kind in (*FAULT_KINDS, "all"):
@@ -188,7 +185,7 @@ def main(argv: list[str] | None = None) -> int:
             f"{sum((not r['success']) and bool(r['error']) for r in ur)} | "
             f"{sum(r['replans'] for r in rs) / len(rs):.2f} |"
         )
-    reasons = Counter(_cause(r["error"] or "") for r in rows if not r["success"])
+    reasons = Counter((cause_of(r["error"]) or "")[:110] for r in rows if not r["success"])
     if reasons:
         print("\nfailure reasons:")
         for reason, n in reasons.most_common():

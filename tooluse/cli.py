@@ -1,4 +1,4 @@
-"""The ``tooluse`` command: plan | run | check | validate | render | view.
+"""The ``tooluse`` command: plan | run | check | validate | render | view | batch.
 
 The only place that configures logging and prints. Exit codes: 0 success,
 1 execution failed, 2 bad input, 3 no plan exists, 4 a limit was reached.
@@ -118,6 +118,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("domain")
     p.add_argument("problem")
     p.add_argument("plan")
+
+    from tooluse.batch import command as batch_command  # argparse only; Ray loads when a batch runs
+
+    batch_command.add_parser(sub)
     return parser
 
 
@@ -382,8 +386,14 @@ def cmd_validate(args: argparse.Namespace) -> int:
     return 1
 
 
+def cmd_batch(args: argparse.Namespace) -> int:
+    from tooluse.batch import command as batch_command
+
+    return batch_command.run(args)
+
+
 COMMANDS = {"plan": cmd_plan, "run": cmd_run, "check": cmd_check, "validate": cmd_validate,
-            "render": cmd_render, "view": cmd_view}
+            "render": cmd_render, "view": cmd_view, "batch": cmd_batch}
 
 
 def _interrupt_on_sigterm() -> None:

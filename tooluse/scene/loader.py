@@ -8,7 +8,6 @@ The format is documented in the README ("Scene files").
 
 from __future__ import annotations
 
-import tomllib
 from pathlib import Path
 
 from tooluse.errors import SceneError, format_choices
@@ -26,7 +25,7 @@ from tooluse.scene.model import (
     ToolSpec,
 )
 from tooluse.scene.packages import PACKAGE_SCHEME, find_package_dir
-from tooluse.scene.schema import Table
+from tooluse.scene.schema import Table, read_toml_file
 
 __all__ = ["load_scene", "PLACE_KINDS", "MAX_SCENE_BYTES", "MAX_OBJECTS"]
 
@@ -186,19 +185,7 @@ def load_scene(path: str | Path) -> Scene:
     """Read and check a scene file; every problem is a SceneError naming file and key."""
     path = Path(path)
     file = str(path)
-    try:
-        size = path.stat().st_size
-        if size > MAX_SCENE_BYTES:
-            raise SceneError(file, "<file>", f"scene file is {size} bytes; the limit is {MAX_SCENE_BYTES}")
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError as exc:
-        raise SceneError(file, "<file>", f"not UTF-8 text: {exc.reason} at byte {exc.start}") from None
-    except OSError as exc:
-        raise SceneError(file, "<file>", f"cannot read scene file: {exc.strerror or exc}") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise SceneError(file, "<toml>", f"not valid TOML: {exc}") from None
+    _, data = read_toml_file(path, "scene", MAX_SCENE_BYTES)
     top = Table(data, file, "")
     base_dir = path.resolve().parent
     robot = _robot(top.table("robot"), base_dir)  # type: ignore[arg-type]

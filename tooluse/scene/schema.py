@@ -7,12 +7,33 @@ the file it came from, so every error names the file and the key.
 from __future__ import annotations
 
 import math
+import tomllib
 from collections.abc import Mapping, Sequence
+from pathlib import Path
 from typing import Any
 
 from tooluse.errors import SceneError, format_choices
 
-__all__ = ["Table"]
+__all__ = ["Table", "read_toml_file"]
+
+
+def read_toml_file(path: Path, kind: str, max_bytes: int) -> tuple[bytes, dict[str, Any]]:
+    """The bytes and parsed TOML of a ``kind`` file ("scene", "spec"); every problem is a SceneError."""
+    file = str(path)
+    try:
+        size = path.stat().st_size
+        if size > max_bytes:
+            raise SceneError(file, "<file>", f"{kind} file is {size} bytes; the limit is {max_bytes}")
+        raw = path.read_bytes()
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise SceneError(file, "<file>", f"not UTF-8 text: {exc.reason} at byte {exc.start}") from None
+    except OSError as exc:
+        raise SceneError(file, "<file>", f"cannot read {kind} file: {exc.strerror or exc}") from None
+    try:
+        return raw, tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise SceneError(file, "<toml>", f"not valid TOML: {exc}") from None
 
 
 class Table:

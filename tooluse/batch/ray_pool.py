@@ -1,0 +1,112 @@
+"""Samples as Ray tasks: one remote task per sample, collected as they finish.
+
+``ray`` is imported here and only inside functions, so that nothing but a batch
+pays for it. Without an address a local Ray is started with ``workers`` CPUs
+(quietly: no dashboard, worker output stays in Ray's session logs) and shut down
+at the end, also on Ctrl-C; with ``address`` (``auto``, ``HOST:PORT`` or
+``ray://HOST:PORT``) a running cluster is used and left running. A task whose
+worker dies is resubmitted by Ray up to ``max_retries`` times; a sample whose
+worker died every time becomes a row with the Ray error's type.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+from collections.abc import Callable, Iterable
+from typing import Any
+
+from tooluse.batch.sampling import Sample
+from tooluse.batch.task import lost_row
+from tooluse.errors import InputError
+
+__all__ = ["run_on_ray", "TaskFn", "ResultFn"]
+
+log = logging.getLogger(__name__)
+
+TaskFn = Callable[[Sample, bool], tuple[dict[str, Any], dict[str, Any] | None]]
+ResultFn = Callable[[dict[str, Any], dict[str, Any] | None], None]
+TICK_S = 0.5  # the progress callback is called at least this often
+
+
+def _one_line(exc: BaseException) -> str:
+    text = str(exc).strip().splitlines()
+    return f"{type(exc).__name__}: {text[0] if text else ''}"
+
+
+def _connect(workers: int | None, address: str | None) -> bool:
+    """Start or join Ray; True when this call started it (and must shut it down)."""
+    import ray
+
+    if ray.is_initialized():
+        return False
+    os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
+    quiet: dict[str, Any] = {"log_to_driver": False, "logging_level": logging.ERROR}
+    try:
+        if address:
+            ray.init(address=address, **quiet)
+        else:
+            ray.init(num_cpus=workers or os.cpu_count() or 1, include_dashboard=False, **quiet)
+    except Exception as exc:  # ConnectionError, ValueError, RuntimeError, grpc errors: one line, exit 2
+        where = f"--address {address}" if address else "local Ray"
+        raise InputError(f"{where}: cannot start or join a Ray cluster: {_one_line(exc)}") from None
+    return True
+
+
+def run_on_ray(
+    samples: Iterable[Sample],
+    task: TaskFn,
+    on_result: ResultFn,
+    on_tick: Callable[[int], None],
+    *,
+    workers: int | None = None,
+    address: str | None = None,
+    keep_reports: bool = False,
+    max_retries: int = 3,
+) -> None:
+    """Run every sample as a task; ``on_result(row, report)`` in the driver as each one finishes.
+
+    At most twice the cluster's CPUs are in flight, so a campaign of millions of
+    samples does not hold millions of object references. ``on_tick(running)``
+    reports progress while waiting.
+    """
+    import ray
+    from ray.exceptions import RayError
+
+    started = _connect(workers, address)
+    pending: dict[Any, Sample] = {}
+    try:
+        remote = ray.remote(num_cpus=1, max_retries=max_retries, retry_exceptions=False)(task)
+        capacity = max(1, int(ray.cluster_resources().get("CPU", 1)))
+        queue = iter(samples)
+
+        def submit() -> None:
+            while len(pending) < 2 * capacity:
+                sample = next(queue, None)
+                if sample is None:
+                    return
+                pending[remote.remote(sample, keep_reports)] = sample
+
+        submit()
+        while pending:
+            ready, _ = ray.wait(list(pending), num_returns=1, timeout=TICK_S)
+            for ref in ready:
+                sample = pending.pop(ref)
+                try:
+                    row, report = ray.get(ref)
+                except RayError as exc:  # the worker died on every attempt, or the node went away
+                    log.error("sample %d lost after %d retries: %s", sample.index, max_retries, _one_line(exc))
+                    row, report = lost_row(sample, type(exc).__name__, _one_line(exc)), None
+                on_result(row, report)
+            submit()
+            on_tick(min(len(pending), capacity))
+    except KeyboardInterrupt:
+        for ref in pending:
+            try:
+                ray.cancel(ref, force=True)
+            except Exception:  # already finished or its worker gone: nothing to cancel
+                pass
+        raise
+    finally:
+        if started:
+            ray.shutdown()
