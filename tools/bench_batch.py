@@ -19,6 +19,12 @@ timed around the campaign, which joins the running Ray). Then:
   campaign includes its worker's cold start (importing tooluse and dartpy) and
   every task's submission, scheduling, argument and result transfer; the Ray
   start is reported beside it, once per campaign, not per task;
+- **outside tasks per task**: each way's wall time (times its workers) less the
+  time spent inside the tasks (``task_time_s`` of the rows: scene building and
+  the run), per task; the serial way's is the driver's own share (drawing the
+  samples, storing rows, the summary), the Ray ways add dispatch, transfer and
+  the workers' imports. Measured within one campaign, it is steadier on a loaded
+  machine than the difference of two walls;
 - **scaling efficiency at K workers** = wall(1 worker) / (K * wall(K workers))
   (target at 2: at least 85 %). It needs K free cores: the load average is
   printed before and after, and a number measured on a loaded machine says so.
@@ -108,6 +114,9 @@ def main(argv: list[str] | None = None) -> int:
     same = all(_rows(r) == _rows(serial) for r in results.values())
     for w in ways:
         w["runs_per_min"] = 60 * args.runs / w["wall_s"]
+        tasks_s = sum(r["task_time_s"] for r in results[w["workers"]].rows)
+        # wall time not spent inside a task, per task (per worker slot): dispatch, transfer, imports, driver
+        w["outside_tasks_per_task_s"] = (max(w["workers"], 1) * w["wall_s"] - tasks_s) / args.runs
     run_s = serial.wall_time_s / args.runs
     overhead_s = (results[1].wall_time_s - serial.wall_time_s) / args.runs
     efficiency = {k: results[1].wall_time_s / (k * results[k].wall_time_s) for k in args.workers if k > 1}
@@ -124,11 +133,11 @@ def main(argv: list[str] | None = None) -> int:
     print(f"load average before {load_before}, after {out['load_after']}")
     print(f"fault campaign {Path(args.spec).name}, {args.runs} runs, seed {args.seed}: "
           f"same rows all ways: {'yes' if same else 'NO'}")
-    print("| way | wall s | runs/min | Ray start s | Ray shutdown s |")
-    print("|---|---|---|---|---|")
+    print("| way | wall s | runs/min | outside tasks, ms per task | Ray start s | Ray shutdown s |")
+    print("|---|---|---|---|---|---|")
     for w in ways:
         print(f"| {w['way']} | {w['wall_s']:.1f} | {w['runs_per_min']:.1f} | "
-              f"{w['ray_start_s']:.1f} | {w['ray_stop_s']:.1f} |")
+              f"{1000 * w['outside_tasks_per_task_s']:.0f} | {w['ray_start_s']:.1f} | {w['ray_stop_s']:.1f} |")
     print(f"Ray overhead per task (1 worker vs serial): {1000 * overhead_s:.0f} ms = "
           f"{100 * overhead_s / run_s:.1f} % of a {run_s:.2f} s run (target <= 5 %)")
     for k, e in efficiency.items():

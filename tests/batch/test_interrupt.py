@@ -30,19 +30,32 @@ def _clean_stderr(text: str) -> list[str]:
     return [ln for ln in text.splitlines() if ln.strip() and not ln.startswith(("batch: ", "tooluse: "))]
 
 
-def test_sigint_then_resume_completes_the_batch_and_counts_no_sample_twice(tmp_path: Path) -> None:
-    spec, out = write_spec(tmp_path), tmp_path / "out"
-    cmd = [sys.executable, "-m", "tooluse", "batch", str(spec), "--out", str(out), "--runs", str(RUNS), "--seed", "3"]
+def _interrupted(cmd: list[str], out: Path, sig: int) -> str:
+    """Start the batch on one worker, send ``sig`` once two rows are stored; its stderr."""
     proc = subprocess.Popen([*cmd, "--workers", "1"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True)
     deadline = time.monotonic() + 300
     while len(_rows(out)) < 2 and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.1)
     assert proc.poll() is None, "the batch ended before it could be interrupted"
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(sig)
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 130, err
     assert "--resume" in err and "Traceback" not in err and _clean_stderr(err) == []
+    return err
+
+
+def test_sigterm_is_an_interrupt_too_not_rays_stack_dump(tmp_path: Path) -> None:
+    spec, out = write_spec(tmp_path), tmp_path / "out"
+    _interrupted([sys.executable, "-m", "tooluse", "batch", str(spec), "--out", str(out), "--runs", str(RUNS)],
+                 out, signal.SIGTERM)
+    assert 2 <= len(_rows(out)) < RUNS
+
+
+def test_sigint_then_resume_completes_the_batch_and_counts_no_sample_twice(tmp_path: Path) -> None:
+    spec, out = write_spec(tmp_path), tmp_path / "out"
+    cmd = [sys.executable, "-m", "tooluse", "batch", str(spec), "--out", str(out), "--runs", str(RUNS), "--seed", "3"]
+    _interrupted(cmd, out, signal.SIGINT)
     before = (out / "results.jsonl").read_text(encoding="utf-8").splitlines()
     assert 2 <= len(before) < RUNS
 

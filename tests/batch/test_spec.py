@@ -104,3 +104,12 @@ def test_the_shipped_specs_load() -> None:
     for name in ("batch_faults.toml", "batch_scenes.toml", "batch_grid.toml"):
         spec = load_spec(ROOT / "worlds" / name)
         assert draw_sample(spec, 0, 0).index == 0
+
+
+@pytest.mark.parametrize("address,message", [("127.0.0.1:1", "no Ray cluster answers"), ("nonsense", "HOST:PORT")])
+def test_an_address_without_a_cluster_is_one_line_and_exit_2_not_a_hang(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], address: str, message: str
+) -> None:
+    code = main(["batch", str(write_spec(tmp_path)), "--out", str(tmp_path / "out"), "--address", address])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and f"--address {address}: " in err and message in err

@@ -13,6 +13,9 @@ from __future__ import annotations
 
 import logging
 import os
+import signal
+import socket
+import threading
 from collections.abc import Callable, Iterable
 from typing import Any
 
@@ -20,7 +23,7 @@ from tooluse.batch.sampling import Sample
 from tooluse.batch.task import lost_row
 from tooluse.errors import InputError
 
-__all__ = ["run_on_ray", "TaskFn", "ResultFn"]
+__all__ = ["run_on_ray", "check_address", "TaskFn", "ResultFn"]
 
 log = logging.getLogger(__name__)
 
@@ -34,6 +37,21 @@ def _one_line(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {text[0] if text else ''}"
 
 
+def check_address(address: str | None, timeout_s: float = 5.0) -> None:
+    """Refuse a malformed or silent ``--address`` at once (Ray itself retries for minutes, loudly)."""
+    if not address or address == "auto":
+        return
+    hostport = address.removeprefix("ray://")
+    host, sep, port = hostport.rpartition(":")
+    if not sep or not host or not port.isdigit():
+        raise InputError(f"--address {address}: expected auto, HOST:PORT or ray://HOST:PORT")
+    try:
+        socket.create_connection((host, int(port)), timeout=timeout_s).close()
+    except OSError as exc:
+        raise InputError(f"--address {address}: no Ray cluster answers there ({exc.strerror or exc}); "
+                         "start one with `ray start --head`, or leave --address out for a local Ray") from None
+
+
 def _connect(workers: int | None, address: str | None) -> bool:
     """Start or join Ray; True when this call started it (and must shut it down)."""
     import ray
@@ -42,6 +60,10 @@ def _connect(workers: int | None, address: str | None) -> bool:
         return False
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
     quiet: dict[str, Any] = {"log_to_driver": False, "logging_level": logging.ERROR}
+    main_thread = threading.current_thread() is threading.main_thread()
+    # Ray's core worker installs its own SIGTERM handler (a stack dump, then exit) in the driver;
+    # the caller's handlers stay in force, so SIGTERM is still an interrupt that keeps the rows
+    handlers = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)} if main_thread else {}
     try:
         if address:
             ray.init(address=address, **quiet)
@@ -50,6 +72,10 @@ def _connect(workers: int | None, address: str | None) -> bool:
     except Exception as exc:  # ConnectionError, ValueError, RuntimeError, grpc errors: one line, exit 2
         where = f"--address {address}" if address else "local Ray"
         raise InputError(f"{where}: cannot start or join a Ray cluster: {_one_line(exc)}") from None
+    finally:
+        for sig, handler in handlers.items():
+            if handler is not None:
+                signal.signal(sig, handler)
     return True
 
 

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from tooluse.batch.ray_pool import TaskFn, run_on_ray
+from tooluse.batch.ray_pool import TaskFn, check_address, run_on_ray
 from tooluse.batch.sampling import Sample, draw_samples
 from tooluse.batch.spec import BatchSpec
 from tooluse.batch.store import ResultsStore
@@ -118,6 +118,8 @@ def run_batch(
         raise InputError(f"--runs: expected at least 1, got {n}")
     if options.workers is not None and options.workers < 1:
         raise InputError(f"--workers: expected at least 1, got {options.workers}")
+    if not options.serial:
+        check_address(options.address)
     t0 = time.perf_counter()
     samples = draw_samples(spec, seed, n)
     store = ResultsStore(out)

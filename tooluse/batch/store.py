@@ -53,7 +53,7 @@ class ResultsStore:
         if self.out.exists() and not self.out.is_dir():
             raise InputError(f"--out {self.out}: exists and is not a folder")
         old = self.out / MANIFEST
-        if not resume and (self.path.exists() or old.exists()):
+        if not resume and self.path.exists() and self.path.stat().st_size > 0:
             raise InputError(f"--out {self.out}: holds a batch already; pass --resume to finish it, "
                              "or choose another folder")
         rows: dict[int, dict[str, Any]] = {}
