@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import sys
 from typing import Any
 
@@ -83,6 +84,10 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("--workers sizes a local Ray; a cluster given by --address has its own CPUs")
     if args.max_retries < 0:
         raise InputError(f"--max-retries: expected a number >= 0, got {args.max_retries}")
+    if not getattr(args, "verbose", 0):
+        # each sample's faults and replans are in its row; on Ray they stay in the workers' logs,
+        # and --serial keeps the terminal as quiet (-v shows them)
+        logging.getLogger("tooluse.execution").setLevel(logging.ERROR)
     options = BatchOptions(workers=args.workers, address=args.address, serial=args.serial, resume=args.resume,
                            keep_reports=args.keep_reports, max_retries=args.max_retries)
     try:

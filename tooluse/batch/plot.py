@@ -15,7 +15,8 @@ def plot_batch_summary(summary: dict[str, Any], path: str | Path, title: str = "
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    params = [(n, g) for n, g in summary["by_param"].items() if g]
+    params = [(n, [b for b in g if b["runs"]]) for n, g in summary["by_param"].items()]
+    params = [(n, g) for n, g in params if g]  # empty bins are not drawn
     causes = summary["causes"]["by_type_and_action"]
     panels = len(params) + 1
     cols = min(3, panels)
@@ -25,8 +26,8 @@ def plot_batch_summary(summary: dict[str, Any], path: str | Path, title: str = "
     for ax, (name, groups) in zip(flat, params):
         x = range(len(groups))
         rate = [100 * (g["rate"] or 0.0) for g in groups]
-        low = [r - 100 * g["ci95"][0] for r, g in zip(rate, groups)]
-        high = [100 * g["ci95"][1] - r for r, g in zip(rate, groups)]
+        low = [max(0.0, r - 100 * g["ci95"][0]) for r, g in zip(rate, groups)]  # rounding: never below 0
+        high = [max(0.0, 100 * g["ci95"][1] - r) for r, g in zip(rate, groups)]
         ax.errorbar(list(x), rate, yerr=[low, high], fmt="o-", capsize=3)
         ax.set_xticks(list(x), [g["bin"] for g in groups], rotation=30, ha="right", fontsize=7)
         ax.set_ylim(-5, 105)

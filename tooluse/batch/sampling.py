@@ -112,8 +112,10 @@ def draw_sample(spec: BatchSpec, seed: int, index: int) -> Sample:
     rng = np.random.default_rng([seed, index, *SCENE_STREAM])
     params: dict[str, Any] = {}
     case = spec.cases[index % len(spec.cases)]
-    if len(spec.cases) > 1:
-        params["case"] = index % len(spec.cases)
+    if len({c.scene for c in spec.cases}) > 1:
+        params["scene"] = Path(case.scene).stem
+    if len({c.goal for c in spec.cases}) > 1:
+        params["goal"] = case.goal
     goal = case.goal
     if spec.goals:
         goal = _pick(rng, spec.goals)

@@ -49,7 +49,9 @@ def _by_param(rows: list[dict[str, Any]], name: str, bins: int) -> list[dict[str
     if not values:
         return []
     distinct = sorted(set(values), key=str)
-    if _numeric(values) and len(distinct) > bins:
+    whole = all(isinstance(v, int) and not isinstance(v, bool) for v in values)
+    # drawn from a range: binned; a few whole numbers (an action index, a case): per value
+    if _numeric(values) and len(distinct) > (MAX_CATEGORIES if whole else 1):
         lo, hi = min(values), max(values)
         width = (hi - lo) / bins
         out = []
@@ -106,6 +108,8 @@ def format_summary(summary: dict[str, Any]) -> list[str]:
              f"| all | | {_pct(summary['overall'])[2:]}"]
     for name, groups in summary["by_param"].items():
         for g in groups:
+            if g["runs"] == 0:  # an empty bin of a skewed parameter: in summary.json, not in the table
+                continue
             lines.append(f"| {name} | {g['bin']} {_pct(g)}")
     causes = summary["causes"]["by_type_and_action"]
     if causes:
