@@ -113,3 +113,12 @@ def test_an_address_without_a_cluster_is_one_line_and_exit_2_not_a_hang(
     code = main(["batch", str(write_spec(tmp_path)), "--out", str(tmp_path / "out"), "--address", address])
     err = capsys.readouterr().err
     assert code == 2 and err.count("\n") == 1 and f"--address {address}: " in err and message in err
+
+
+@pytest.mark.parametrize("option,value", [("--seed", "-1"), ("--runs", "0"), ("--workers", "0"), ("--only", "-2")])
+def test_a_bad_option_is_one_line_naming_it_and_exit_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], option: str, value: str
+) -> None:
+    code = main(["batch", str(write_spec(tmp_path)), "--out", str(tmp_path / "out"), option, value])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and f"{option}: " in err

@@ -53,6 +53,8 @@ def _only(args: argparse.Namespace, spec: Any) -> int:
     from tooluse.batch.task import run_sample
     from tooluse.errors import InputError
 
+    if args.seed < 0:
+        raise InputError(f"--seed: expected an integer >= 0, got {args.seed}")
     if args.only < 0:
         raise InputError(f"--only: expected a sample index >= 0, got {args.only}")
     row, _ = run_sample(draw_sample(spec, args.seed, args.only), out_dir=args.out)

@@ -116,6 +116,8 @@ def run_batch(
     n = spec.runs if runs is None else runs
     if n < 1:
         raise InputError(f"--runs: expected at least 1, got {n}")
+    if seed < 0:
+        raise InputError(f"--seed: expected an integer >= 0, got {seed}")
     if options.workers is not None and options.workers < 1:
         raise InputError(f"--workers: expected at least 1, got {options.workers}")
     if not options.serial:

@@ -188,7 +188,7 @@ def _fault(t: Table) -> FaultDistribution:
     return spec
 
 
-def _check_against(scene: Scene, spec: BatchSpec, file: str, goal_key: str) -> None:
+def _check_against(scene: Scene, spec: BatchSpec, goals: tuple[str, ...], file: str, goal_key: str) -> None:
     """Names in the variations exist in a case's scene; goals parse there."""
     from tooluse import planning
 
@@ -205,7 +205,7 @@ def _check_against(scene: Scene, spec: BatchSpec, file: str, goal_key: str) -> N
     if spec.fault is not None and "move-block" in spec.fault.kinds and not scene.blocks:
         raise SceneError(file, "fault.kinds", f"'move-block' needs a block; {scene.file} has none")
     domain = planning.parse_domain(scene.domain.read_text(encoding="utf-8"), str(scene.domain))
-    for i, goal in enumerate(spec.goals):
+    for i, goal in enumerate(goals):
         try:
             planning.parse_goal(goal, domain, scene.pddl_objects(), source=f"{goal_key}[{i}]")
         except InputError as exc:
@@ -235,11 +235,11 @@ def load_spec(path: str | Path) -> BatchSpec:
         grid_t.done()
         cases = tuple(Case(s, g, r) for s in scenes for g in goals for r in seeds)
         draw_goals: tuple[str, ...] = ()
-        goal_key_goals = tuple(g for g in goals if g is not None)
+        goals_to_check = tuple(g for g in goals if g is not None)
     else:
         cases = (Case(_scene_file(top, "scene", top.string("scene"), base)),)
         draw_goals = _choices(top, "goal", str) if top.has("goal") else ()
-        goal_key_goals = draw_goals
+        goals_to_check = draw_goals
     runs = top.number("runs", float(len(cases)) if grid_t is not None else 100.0, positive=True)
     if runs != int(runs) or runs > MAX_RUNS:
         raise top.error("runs", f"expected a whole number of runs in 1..{MAX_RUNS}, got {runs}")
@@ -273,10 +273,8 @@ def load_spec(path: str | Path) -> BatchSpec:
         goals=draw_goals, arms=arms, physics=physics, poses=tuple(poses), screws=tuple(screws),
         fault=fault, generator=generator, digest=hashlib.sha256(raw).hexdigest(),
     )
-    checked = BatchSpec(spec.file, spec.cases, goals=goal_key_goals, poses=spec.poses, screws=spec.screws,
-                        fault=spec.fault)
     for scene_file in dict.fromkeys(c.scene for c in cases):
-        _check_against(load_scene(scene_file), checked, file, "grid.goals" if spec.grid else "goal")
+        _check_against(load_scene(scene_file), spec, goals_to_check, file, "grid.goals" if spec.grid else "goal")
     for arm in arms:
         load_scene(arm)  # a broken arm scene fails here, naming its own file and key
     return spec
