@@ -122,3 +122,15 @@ def test_a_bad_option_is_one_line_naming_it_and_exit_2(
     code = main(["batch", str(write_spec(tmp_path)), "--out", str(tmp_path / "out"), option, value])
     err = capsys.readouterr().err
     assert code == 2 and err.count("\n") == 1 and f"{option}: " in err
+
+
+def test_without_ray_installed_the_batch_says_how_to_get_it(tmp_path: Path) -> None:
+    code = (
+        "import sys\n"
+        "sys.modules['ray'] = None  # as if not installed: importing it raises ImportError\n"
+        "from tooluse.cli import main\n"
+        f"raise SystemExit(main(['batch', {str(write_spec(tmp_path))!r}, '--out', {str(tmp_path / 'o')!r}]))\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert proc.returncode == 2 and len(proc.stderr.splitlines()) == 1
+    assert "pip install 'tooluse[batch]'" in proc.stderr and not (tmp_path / "o").exists()

@@ -37,8 +37,19 @@ def _one_line(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {text[0] if text else ''}"
 
 
+def _ray() -> Any:
+    """The ray module, or one line saying how to get it."""
+    try:
+        import ray
+    except ImportError:
+        raise InputError("tooluse batch runs on Ray, which is not installed: pip install 'tooluse[batch]' "
+                         "(or run without Ray: --serial)") from None
+    return ray
+
+
 def check_address(address: str | None, timeout_s: float = 5.0) -> None:
     """Refuse a malformed or silent ``--address`` at once (Ray itself retries for minutes, loudly)."""
+    _ray()
     if not address or address == "auto":
         return
     hostport = address.removeprefix("ray://")
@@ -54,7 +65,7 @@ def check_address(address: str | None, timeout_s: float = 5.0) -> None:
 
 def _connect(workers: int | None, address: str | None) -> bool:
     """Start or join Ray; True when this call started it (and must shut it down)."""
-    import ray
+    ray = _ray()
 
     if ray.is_initialized():
         return False
@@ -96,7 +107,7 @@ def run_on_ray(
     samples does not hold millions of object references. ``on_tick(running)``
     reports progress while waiting.
     """
-    import ray
+    ray = _ray()
     from ray.exceptions import RayError
 
     started = _connect(workers, address)

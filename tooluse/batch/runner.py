@@ -121,7 +121,7 @@ def run_batch(
     if options.workers is not None and options.workers < 1:
         raise InputError(f"--workers: expected at least 1, got {options.workers}")
     if not options.serial:
-        check_address(options.address)
+        check_address(options.address)  # and that Ray is installed: both before DIR is touched
     t0 = time.perf_counter()
     samples = draw_samples(spec, seed, n)
     store = ResultsStore(out)
