@@ -50,12 +50,12 @@ sys.path.insert(0, str(ROOT))
 from tooluse.batch import sampling  # noqa: E402
 from tooluse.batch.runner import BatchOptions, BatchResult, run_batch  # noqa: E402
 from tooluse.batch.spec import load_spec  # noqa: E402
-from tooluse.batch.task import TIMING_KEYS  # noqa: E402
+from tooluse.batch.task import VOLATILE_KEYS  # noqa: E402
 from tooluse.machine import describe, summary  # noqa: E402
 
 
 def _rows(result: BatchResult) -> list[dict]:
-    return [{k: v for k, v in r.items() if k not in TIMING_KEYS} for r in result.rows]
+    return [{k: v for k, v in r.items() if k not in VOLATILE_KEYS} for r in result.rows]
 
 
 def _load() -> str:

@@ -29,6 +29,6 @@ def write_spec(folder: Path, text: str = SHORT_SPEC, name: str = "spec.toml") ->
 
 
 def without_timings(rows: list[dict]) -> list[dict]:
-    from tooluse.batch.task import TIMING_KEYS
+    from tooluse.batch.task import VOLATILE_KEYS
 
-    return [{k: v for k, v in r.items() if k not in TIMING_KEYS} for r in sorted(rows, key=lambda r: r["index"])]
+    return [{k: v for k, v in r.items() if k not in VOLATILE_KEYS} for r in sorted(rows, key=lambda r: r["index"])]

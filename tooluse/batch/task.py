@@ -17,10 +17,10 @@ from typing import Any
 from tooluse.batch.sampling import Sample, build_scene
 from tooluse.errors import ToolUseError
 
-__all__ = ["run_sample", "result_row", "lost_row", "cause_of", "TIMING_KEYS"]
+__all__ = ["run_sample", "result_row", "lost_row", "cause_of", "VOLATILE_KEYS"]
 
-#: Row keys that differ between two runs of the same sample (the rest must not).
-TIMING_KEYS = ("wall_time_s", "planning_time_s", "real_time_factor", "task_time_s", "host")
+#: Row keys that differ between two runs of the same sample: timings and the host (the rest must not).
+VOLATILE_KEYS = ("wall_time_s", "planning_time_s", "real_time_factor", "task_time_s", "host")
 
 _ACTION = re.compile(r"^\((?:[^()]+)\)")
 
