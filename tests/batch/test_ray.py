@@ -39,7 +39,7 @@ def _stored(out: Path) -> list[dict]:
 
 def test_two_workers_give_the_same_rows_as_a_serial_run(local_ray, serial, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     spec, serial_result = serial
-    result = run_batch(spec, 7, tmp_path / "out", options=BatchOptions(workers=2))
+    result = run_batch(spec, 7, tmp_path / "out", options=BatchOptions(workers=2, keep_reports=True))
     assert result.ran == 6 and len(result.rows) == 6
     assert without_timings(result.rows) == without_timings(serial_result.rows)
     assert len({r["fault"]["kind"] for r in result.rows}) > 1  # the rows differ: a real comparison
@@ -50,6 +50,10 @@ def test_two_workers_give_the_same_rows_as_a_serial_run(local_ray, serial, tmp_p
     assert summary["overall"]["successes"] == sum(r["success"] for r in serial_result.rows)
     assert (tmp_path / "out" / "summary.png").stat().st_size > 0
     assert (tmp_path / "out" / "results.parquet").stat().st_size > 0
+    # --keep-reports: the workers return the reports, the driver writes them
+    for row in result.rows:
+        report = json.loads((tmp_path / "out" / "reports" / f"{row['index']}.json").read_text(encoding="utf-8"))
+        assert report["success"] == row["success"] and len(report["replans"]) == row["replans"]
 
 
 def test_a_worker_killed_mid_task_is_retried_and_its_row_appears_once(local_ray, serial, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]

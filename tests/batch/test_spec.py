@@ -134,3 +134,11 @@ def test_without_ray_installed_the_batch_says_how_to_get_it(tmp_path: Path) -> N
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, cwd=ROOT)
     assert proc.returncode == 2 and len(proc.stderr.splitlines()) == 1
     assert "pip install 'tooluse[batch]'" in proc.stderr and not (tmp_path / "o").exists()
+
+
+def test_an_out_folder_that_cannot_be_written_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder", encoding="utf-8")
+    code = main(["batch", str(write_spec(tmp_path)), "--out", str(blocker / "sub"), "--serial"])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and f"--out {blocker / 'sub'}: cannot write there" in err

@@ -67,9 +67,12 @@ class ResultsStore:
                     raise InputError(f"--resume {self.out}: written with {key} {previous.get(key)!r}, "
                                      f"not {manifest.get(key)!r}; resume with the same spec and seed")
             rows = self._read_and_repair()
-        self.out.mkdir(parents=True, exist_ok=True)
-        _write_json(old, manifest)
-        self._file = open(self.path, "a", encoding="utf-8")
+        try:
+            self.out.mkdir(parents=True, exist_ok=True)
+            _write_json(old, manifest)
+            self._file = open(self.path, "a", encoding="utf-8")
+        except OSError as exc:
+            raise InputError(f"--out {self.out}: cannot write there: {exc.strerror or exc}") from None
         return rows
 
     def _read_and_repair(self) -> dict[int, dict[str, Any]]:
