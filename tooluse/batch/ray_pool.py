@@ -4,7 +4,8 @@
 pays for it. Without an address a local Ray is started with ``workers`` CPUs
 (quietly: no dashboard, worker output stays in Ray's session logs) and shut down
 at the end, also on Ctrl-C; with ``address`` (``auto``, ``HOST:PORT`` or
-``ray://HOST:PORT``) a running cluster is used and left running. A task whose
+``ray://HOST:PORT``) a running cluster is used and left running; when the driver
+stops, Ray ends the tasks it still had there. A task whose
 worker dies is resubmitted by Ray up to ``max_retries`` times; a sample whose
 worker died every time becomes a row with the Ray error's type.
 """
@@ -137,13 +138,9 @@ def run_on_ray(
                 on_result(row, report)
             submit()
             on_tick(min(len(pending), capacity))
-    except KeyboardInterrupt:
-        for ref in pending:
-            try:
-                ray.cancel(ref, force=True)
-            except Exception:  # already finished or its worker gone: nothing to cancel
-                pass
-        raise
     finally:
+        # On Ctrl-C the tasks in flight are not cancelled one by one (ray.cancel racing a finishing
+        # task aborts the driver in Ray 2.61): leaving the job ends them, as Ray ends a gone job's
+        # workers, and shutdown stops a local Ray altogether.
         if started:
             ray.shutdown()
