@@ -9,7 +9,6 @@ The format is documented in ``docs/scene-format.md``.
 from __future__ import annotations
 
 import os
-import tomllib
 from pathlib import Path
 
 from tooluse.errors import SceneError, format_choices
@@ -29,8 +28,7 @@ from tooluse.scene.specs import (
 )
 from tooluse.scene.checks import check_scene, problem_name_from
 from tooluse.scene.packages import PACKAGE_SCHEME, find_package_dir
-from tooluse.scene.schema import MAX_ECHO, Table
-from tooluse.scene.toml_guard import check_toml_text
+from tooluse.scene.schema import MAX_ECHO, Table, read_toml_file
 
 __all__ = ["load_scene", "PLACE_KINDS", "MAX_SCENE_BYTES", "MAX_OBJECTS"]
 
@@ -195,15 +193,7 @@ def load_scene(path: str | os.PathLike[str]) -> Scene:
     """Read and check a scene file; every problem is a SceneError naming file and key."""
     path = Path(path)
     file = str(path)
-    try:
-        text = read_text_bounded(path, MAX_SCENE_BYTES)
-    except UnreadableFile as exc:
-        raise SceneError(file, "<file>", f"cannot read scene file: {exc.reason}") from None
-    check_toml_text(text, file)  # nesting and number lengths tomllib cannot bound
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise SceneError(file, "<toml>", f"not valid TOML: {exc}") from None
+    _, data = read_toml_file(path, "scene", MAX_SCENE_BYTES)
     top = Table(data, file, "")
     base_dir = path.resolve().parent
     robot = _robot(top.required_table("robot"), base_dir)

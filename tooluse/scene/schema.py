@@ -8,14 +8,35 @@ from __future__ import annotations
 
 import difflib
 import math
+import tomllib
 from collections.abc import Mapping, Sequence
+from pathlib import Path
 from typing import Any
 
 from tooluse.errors import SceneError, format_choices
 
-__all__ = ["Table", "short_repr", "MAX_ECHO"]
+__all__ = ["Table", "short_repr", "read_toml_file", "MAX_ECHO"]
 
 MAX_ECHO = 60  # characters of a bad value an error message quotes
+
+
+def read_toml_file(path: Path, kind: str, max_bytes: int) -> tuple[bytes, dict[str, Any]]:
+    """The bytes and parsed TOML of a ``kind`` file ("scene", "spec"); every problem is a
+    SceneError: not a regular file, larger than ``max_bytes``, not UTF-8, nested or with
+    numbers beyond what tomllib can bound (:mod:`tooluse.scene.toml_guard`), not TOML."""
+    from tooluse.input_files import UnreadableFile, read_text_bounded
+    from tooluse.scene.toml_guard import check_toml_text
+
+    file = str(path)
+    try:
+        text = read_text_bounded(path, max_bytes)
+    except UnreadableFile as exc:
+        raise SceneError(file, "<file>", f"cannot read {kind} file: {exc.reason}") from None
+    check_toml_text(text, file)
+    try:
+        return text.encode("utf-8"), tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise SceneError(file, "<toml>", f"not valid TOML: {exc}") from None
 
 
 def short_repr(value: Any) -> str:
