@@ -51,7 +51,7 @@ from tooluse.batch import sampling  # noqa: E402
 from tooluse.batch.runner import BatchOptions, BatchResult, run_batch  # noqa: E402
 from tooluse.batch.spec import load_spec  # noqa: E402
 from tooluse.batch.task import VOLATILE_KEYS  # noqa: E402
-from tooluse.machine import describe, summary  # noqa: E402
+from tooluse.machine_info import describe, summary  # noqa: E402
 
 
 def _rows(result: BatchResult) -> list[dict]:

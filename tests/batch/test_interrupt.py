@@ -40,7 +40,7 @@ def _interrupted(cmd: list[str], out: Path, sig: int) -> str:
     assert proc.poll() is None, "the batch ended before it could be interrupted"
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=120)
-    assert proc.returncode == 130, err
+    assert proc.returncode == 128 + sig, err  # 130 for SIGINT, 143 for SIGTERM
     assert "--resume" in err and "Traceback" not in err and _clean_stderr(err) == []
     return err
 

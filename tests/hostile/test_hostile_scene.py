@@ -120,10 +120,12 @@ def test_fifo_scene_does_not_block(tmp_path: Path) -> None:
                                                 "not a regular file (a FIFO)"]
 
 
-def test_both_shipped_scenes_still_load(cli) -> None:
+def test_every_shipped_scene_still_loads(cli) -> None:
     from tests.helpers import ROOT
 
-    for scene in sorted((ROOT / "worlds").glob("*.toml")):
+    scenes = [p for p in sorted((ROOT / "worlds").glob("*.toml")) if not p.name.startswith("batch_")]  # specs
+    assert len(scenes) >= 2
+    for scene in scenes:
         outcome = cli("check", scene)
         assert outcome.code == 0, outcome.stderr
         assert outcome.stderr == ""

@@ -86,10 +86,12 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("--workers sizes a local Ray; a cluster given by --address has its own CPUs")
     if args.max_retries < 0:
         raise InputError(f"--max-retries: expected a number >= 0, got {args.max_retries}")
+    execution_log = logging.getLogger("tooluse.execution")
+    level = execution_log.level
     if not getattr(args, "verbose", 0):
         # each sample's faults and replans are in its row; on Ray they stay in the workers' logs,
         # and --serial keeps the terminal as quiet (-v shows them)
-        logging.getLogger("tooluse.execution").setLevel(logging.ERROR)
+        execution_log.setLevel(logging.ERROR)
     options = BatchOptions(workers=args.workers, address=args.address, serial=args.serial, resume=args.resume,
                            keep_reports=args.keep_reports, max_retries=args.max_retries)
     try:
@@ -98,6 +100,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"\ntooluse: finished samples are kept in {args.out}/results.jsonl; "
               "rerun with --resume to finish the batch", file=sys.stderr)
         raise
+    finally:
+        execution_log.setLevel(level)  # (main() may be called again in one process)
     if args.json:
         print(json.dumps(result.summary, indent=2))
     else:

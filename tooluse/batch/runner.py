@@ -23,7 +23,7 @@ from tooluse.batch.store import ResultsStore
 from tooluse.batch.summary import summarize
 from tooluse.batch.task import run_sample
 from tooluse.errors import InputError
-from tooluse.machine import machine, package_versions
+from tooluse.machine_info import machine, package_versions
 
 __all__ = ["BatchOptions", "BatchResult", "Progress", "run_batch"]
 

@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import IO, Any
 
 from tooluse.errors import InputError
-from tooluse.execution.atomic import write_atomically
+from tooluse.files import write_atomically
 from tooluse.execution.report import _clean
 
 __all__ = ["ResultsStore", "RESULTS", "MANIFEST"]
