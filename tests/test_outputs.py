@@ -55,7 +55,8 @@ def test_a_real_report_has_exactly_the_documented_fields(run_with_a_replan) -> N
     # every record's keys are exactly its fields (report_from_dict refuses others), and the
     # options written are the documented ones
     assert set(raw["options"]) == {"max_replans", "physics", "search", "heuristic", "config",
-                                   "time_limit", "memory_limit"}
+                                   "time_limit", "memory_limit", "plan_file"}
+    assert raw["files"][-1] == "report.json" and {"trajectory.npz", "summary.png"} <= set(raw["files"])
 
 
 @pytest.mark.slow
@@ -80,7 +81,7 @@ def _minimal() -> dict:  # type: ignore[type-arg]
         final_facts=(), objects={}, metrics=RunMetrics(
             0, 0, 0, 0.0, {}, {}, {}, 0, math.inf), error=None, error_type=None, exit_code=0,
         planning_time_s=0.0, sim_time_s=0.0, wall_time_s=0.0, replans=(), faults=(), seed=None,
-        options={}, versions={}, machine=Machine("cpu", 2, "Linux"),
+        options={}, files=("report.json",), notes=(), versions={}, machine=Machine("cpu", 2, "Linux"),
     ).to_dict()))
 
 
