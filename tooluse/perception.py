@@ -8,7 +8,8 @@ tolerances below are the documented meaning of each predicate:
 - ``(holding o)``: ``o`` is welded to the hand. ``(handempty)``: nothing is.
 - ``(at o p)``: ``o`` is not held, not in a hole, and its frame origin (a
   screw's tip, a tool's tip) lies in the box region ``p``; ``p`` is ``table``
-  (the table top up to ``TABLE_REGION_HEIGHT``) when it lies in no named place.
+  (the table top up to ``TABLE_REGION_HEIGHT``, or a fixture's top up to as high,
+  tooluse.scene.supports) when it lies in no named place.
 - ``(aligned s h)``: the screw's axis is within ``ALIGN_ANGLE_TOL`` of the
   hole's axis, its tip within ``ALIGN_RADIAL_TOL`` of the axis, and the tip
   at least ``ENTRY_MIN_DEPTH`` inside the entry (and not past the bottom).
@@ -31,7 +32,8 @@ import math
 import numpy as np
 
 from tooluse.atoms import Atom
-from tooluse.scene import HoleSpec, Scene, ScrewSpec, ToolSpec
+from tooluse.scene import TABLE_REGION_HEIGHT, HoleSpec, Scene, ScrewSpec, ToolSpec
+from tooluse.scene.supports import support_under
 from tooluse.snapshot import Snapshot, T_world_hole, axis_angle, screw_alignment, stands_in
 
 __all__ = [
@@ -56,6 +58,7 @@ ENTRY_MIN_DEPTH = 0.5e-3  # m: the tip must be at least this far inside the entr
 SEATED_TOL = 0.5e-3  # m: seated when depth >= seated_depth - SEATED_TOL
 ENGAGE_DIST_TOL = 1.0e-3  # m: tool tip to screw head socket
 ENGAGE_ANGLE_TOL = math.radians(2.0)  # rad: tool axis vs screw axis
+RESTING_TOL = 5e-3  # m: a support top this far above an object's origin still carries it
 
 
 def screw_depth(snap: Snapshot, screw: ScrewSpec, hole: HoleSpec) -> float:
@@ -74,6 +77,16 @@ def tool_engagement(snap: Snapshot, tool: ToolSpec, screw: ScrewSpec) -> tuple[f
     T_head = snap.poses[screw.name] @ screw.T_screw_head()
     dist = float(np.linalg.norm(T_tip[:3, 3] - T_head[:3, 3]))
     return dist, axis_angle(T_tip[:3, 2], -T_head[:3, 2])
+
+
+def on_fixture(snap: Snapshot, scene: Scene, p: np.ndarray) -> bool:
+    """Whether the point ``p`` lies on a fixture's top (a stand, a shelf board), at most
+    ``TABLE_REGION_HEIGHT`` above it: loose there, as on the table top."""
+    if not scene.fixtures:
+        return False
+    under = support_under(scene, float(p[0]), float(p[1]), float(p[2]) + RESTING_TOL, snap.blocks.__getitem__)
+    return (under is not None and any(f.name == under.name for f in scene.fixtures)
+            and float(p[2]) - under.z <= TABLE_REGION_HEIGHT)
 
 
 def perceive(snap: Snapshot, scene: Scene) -> frozenset[Atom]:
@@ -107,7 +120,7 @@ def perceive(snap: Snapshot, scene: Scene) -> frozenset[Atom]:
         if name == snap.held or name in in_hole:
             continue
         inside = [p.name for p in scene.places if p.contains(T[:3, 3])]
-        if not inside and scene.table_place.contains(T[:3, 3]):
+        if not inside and (scene.table_place.contains(T[:3, 3]) or on_fixture(snap, scene, T[:3, 3])):
             inside = [scene.table_place.name]
         for place_name in inside:
             facts.add(("at", name, place_name))

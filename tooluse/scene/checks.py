@@ -15,9 +15,13 @@ look at several together and refuse a scene that cannot be what it says:
   screw's length (the head cannot sink into the block); every screw fits some
   hole, and each ``(screwed S H)`` of the scene's goal names a fitting pair;
   ``execution.insert_depth`` is shallower than every hole's ``seated_depth``;
-- overlap at the start: screws, tools, blocks and the table, as oriented
-  boxes around their shapes, may touch but not interpenetrate by more than
-  :data:`OVERLAP_TOLERANCE` (a screw standing in its hole does not count);
+- overlap at the start: screws, tools, blocks, fixtures and the table, as
+  oriented boxes around their shapes, may touch but not interpenetrate by more
+  than :data:`OVERLAP_TOLERANCE` (a screw standing in its hole does not count,
+  nor do two fixtures: a shelf may be built of overlapping boxes);
+- supports: an object put down in a place stands on the support under the
+  region's centre (tooluse.scene.supports); that support's top must lie inside
+  the region's height, and no fixture or block may fill the region's centre above it;
 - step bounds: with ``execution.dt`` and the speeds, the longest straight line
   across the table (plus lift and approach), a half turn and a wrist stroke must
   each fit in :data:`~tooluse.bounds.MAX_MOTION_STEPS` control steps, and driving
@@ -38,6 +42,7 @@ import numpy as np
 from tooluse.bounds import MAX_MOTION_STEPS, MAX_RUN_STEPS
 from tooluse.errors import SceneError
 from tooluse.scene.specs import TABLE_PLACE, ExecutionSpec, Scene
+from tooluse.scene.supports import SUPPORT_TOLERANCE, region_support, spans_at
 
 __all__ = ["check_scene", "goal_misfit", "problem_name_from", "MAX_NAME", "OVERLAP_TOLERANCE", "FIT_TOLERANCE"]
 
@@ -55,6 +60,7 @@ def check_scene(scene: Scene, file: str) -> None:
     check_names(scene, file)
     check_fit(scene, file)
     check_overlaps(scene, file)
+    check_place_supports(scene, file)
     check_step_bounds(scene, file)
 
 
@@ -67,6 +73,7 @@ _SIZES = {
     "block": ("size",),
     "tool": ("shaft_length", "shaft_radius", "handle_length", "handle_radius"),
     "place": ("size",),
+    "fixture": ("size",),
 }
 
 
@@ -74,13 +81,14 @@ def _values(scene: Scene) -> list[tuple[str, str, tuple[float, ...]]]:
     """(kind, key, values) of every coordinate ("xyz"), size ("size") and mass ("mass")."""
     out = [("xyz", "robot.xyz", scene.robot.pose.xyz), ("xyz", "table.xyz", scene.table.pose.xyz),
            ("size", "table.size", scene.table.size)]
-    groups = (("screw", scene.screws), ("block", scene.blocks), ("tool", scene.tools), ("place", scene.places))
+    groups = (("screw", scene.screws), ("block", scene.blocks), ("tool", scene.tools), ("place", scene.places),
+              ("fixture", scene.fixtures))
     for kind, items in groups:
         for i, item in enumerate(items):
             key = f"{kind}[{i}]"
             out.append(("xyz", f"{key}.xyz", item.center if kind == "place" else item.pose.xyz))
             out += [("size", f"{key}.{name}", _tuple(getattr(item, name))) for name in _SIZES[kind]]
-            if kind != "place":
+            if kind not in ("place", "fixture"):
                 out.append(("mass", f"{key}.mass", (item.mass,)))
             if kind == "tool":
                 out += [("xyz", f"{key}.grip_xyz", item.grip.xyz), ("xyz", f"{key}.tip_xyz", item.tip.xyz)]
@@ -124,6 +132,7 @@ def check_names(scene: Scene, file: str) -> None:
     ]
     keyed += [(f"tool[{i}].name", t.name, "tool") for i, t in enumerate(scene.tools)]
     keyed += [(f"place[{i}].name", p.name, "place") for i, p in enumerate(scene.places)]
+    keyed += [(f"fixture[{i}].name", f.name, "fixture") for i, f in enumerate(scene.fixtures)]
     seen: dict[str, tuple[str, str]] = {TABLE_PLACE: (TABLE_PLACE, "the table (a reserved name)")}
     for key, name, kind in keyed:
         if len(name) > MAX_NAME or not NAME.fullmatch(name):
@@ -233,6 +242,9 @@ def _boxes(scene: Scene) -> list[_Box]:
     for i, b in enumerate(scene.blocks):
         boxes.append(_box(b.name, f"block[{i}].xyz", b.pose.matrix() @ _shift(-b.size[2] / 2),
                           0, b.size[2], b.size[0] / 2, b.size[1] / 2))
+    for i, f in enumerate(scene.fixtures):
+        boxes.append(_box(f.name, f"fixture[{i}].xyz", f.pose.matrix() @ _shift(-f.size[2] / 2),
+                          0, f.size[2], f.size[0] / 2, f.size[1] / 2))
     for i, s in enumerate(scene.screws):
         T = s.pose.matrix()
         boxes.append(_box(s.name, f"screw[{i}].xyz", T, 0, s.length, s.radius, s.radius))
@@ -293,6 +305,7 @@ def check_overlaps(scene: Scene, file: str) -> None:
     boxes = _boxes(scene)
     blocks = {b.name for b in scene.blocks}
     screws = {s.name for s in scene.screws}
+    fixtures = {f.name for f in scene.fixtures}
     # broad phase: world-axis bounding boxes that overlap by more than the tolerance
     centres = np.array([b.centre for b in boxes])
     reach = np.array([np.abs(b.R) @ b.half for b in boxes])
@@ -306,18 +319,46 @@ def check_overlaps(scene: Scene, file: str) -> None:
         if depth <= OVERLAP_TOLERANCE:
             continue
         pair = {a.name, b.name}
+        if pair <= fixtures:  # static boxes may overlap: parts of one shelf or frame
+            continue
         if len(pair & screws) == 1 and len(pair & blocks) == 1 and _in_hole(
             scene, *(sorted(pair & screws) + sorted(pair & blocks))
         ):
             continue
-        # name the object that was placed (a screw or tool), then a block, the table last
-        first, second = sorted((a, b), key=lambda x: (x.name == TABLE_PLACE, x.name in blocks))
+        # name the object that was placed (a screw or tool), then a fixture, a block, the table last
+        first, second = sorted((a, b), key=lambda x: (x.name == TABLE_PLACE, x.name in blocks, x.name in fixtures))
         where = "the table" if second.name == TABLE_PLACE else f"'{second.name}'"
+        hint = " (a fixture's xyz is its box's centre)" if first.name in fixtures else ""
         raise SceneError(
             file, first.key,
             f"'{first.name}' overlaps {where} by {depth * 1000:.1f} mm at the start "
-            f"(allowed: {OVERLAP_TOLERANCE * 1000:g} mm)",
+            f"(allowed: {OVERLAP_TOLERANCE * 1000:g} mm){hint}",
         )
+
+
+# -------------------------------------------------------------------- supports
+PUT_DOWN_CLEARANCE = 1e-3  # m: as tooluse.skills.grasping.CLEARANCE (a put-down tip stops this far above)
+
+
+def check_place_supports(scene: Scene, file: str) -> None:
+    """An object put down in a place stands on the support under the region's centre: it
+    must lie within the region's height, and nothing may fill the region's centre above it."""
+    for i, place in enumerate(scene.places):
+        cx, cy, cz = place.center
+        bottom, top = cz - place.size[2] / 2, cz + place.size[2] / 2
+        support = region_support(scene, place)
+        if support is None:
+            raise SceneError(file, f"place[{i}].xyz", f"nothing supports the centre of '{place.name}' "
+                             f"below its top (z {top:g} m): it lies off the table and every fixture")
+        for name, low, high in spans_at(scene, cx, cy):
+            if low < top - SUPPORT_TOLERANCE and high > top + SUPPORT_TOLERANCE:
+                raise SceneError(file, f"place[{i}].xyz", f"'{name}' fills the centre of '{place.name}' "
+                                 f"(z {low:.4g}..{high:.4g} m, the region's top is at {top:.4g} m)")
+        if support.z + PUT_DOWN_CLEARANCE < bottom - SUPPORT_TOLERANCE:
+            what = "the table" if support.name == TABLE_PLACE else f"'{support.name}'"
+            raise SceneError(file, f"place[{i}].xyz", f"'{place.name}' spans z {bottom:.4g}..{top:.4g} m, "
+                             f"above its support ({what}, top at z {support.z:.4g} m): an object put down "
+                             f"there would not be in it; lower the region or extend its size[2] down")
 
 
 # ----------------------------------------------------------------- step bounds

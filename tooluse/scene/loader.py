@@ -18,6 +18,7 @@ from tooluse.scene.specs import (
     TABLE_PLACE,
     BlockSpec,
     ExecutionSpec,
+    FixtureSpec,
     HoleSpec,
     PlaceSpec,
     Pose,
@@ -36,7 +37,7 @@ __all__ = ["load_scene", "PLACE_KINDS", "MAX_SCENE_BYTES", "MAX_OBJECTS"]
 
 PLACE_KINDS = ("spot", "rack")
 MAX_SCENE_BYTES = 1_000_000  # a scene file larger than this is refused before parsing
-MAX_OBJECTS = 500  # screws + blocks + holes + tools + places
+MAX_OBJECTS = 500  # screws + blocks + holes + tools + places + fixtures
 MAX_DOMAIN_BYTES = 64 * 1024 * 1024  # as tooluse.planning.api.MAX_PDDL_BYTES
 
 
@@ -154,6 +155,15 @@ def _tool(t: Table) -> ToolSpec:
     return spec
 
 
+def _fixture(t: Table) -> FixtureSpec:
+    color = t.vector3("color") if t.has("color") else None
+    if color is not None and not all(0.0 <= c <= 1.0 for c in color):
+        raise t.error("color", f"expected three numbers in [0, 1] (red, green, blue), got {list(color)}")
+    spec = FixtureSpec(name=t.string("name"), pose=_pose(t), size=_size(t), color=color)
+    t.done()
+    return spec
+
+
 def _size(t: Table) -> tuple[float, float, float]:
     size = t.vector3("size")
     if any(v <= 0 for v in size):
@@ -229,9 +239,11 @@ def load_scene(path: str | os.PathLike[str]) -> Scene:
         tools=tuple(_tool(t) for t in top.tables("tool")),
         places=tuple(_place(t) for t in top.tables("place")),
         execution=_execution(top.table("execution", required=False)),
+        fixtures=tuple(_fixture(t) for t in top.tables("fixture")),
     )
     top.done()
-    count = len(scene.screws) + len(scene.blocks) + len(scene.holes) + len(scene.tools) + len(scene.places)
+    count = (len(scene.screws) + len(scene.blocks) + len(scene.holes) + len(scene.tools) + len(scene.places)
+             + len(scene.fixtures))
     if count > MAX_OBJECTS:
         raise SceneError(file, "<top>", f"{count} objects; the limit is {MAX_OBJECTS}")
     _check_references(scene, file)

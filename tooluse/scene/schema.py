@@ -70,6 +70,8 @@ class Table:
         return self.data[name]
 
     def has(self, name: str) -> bool:
+        """Whether the optional key ``name`` is given (it counts as a valid key either way)."""
+        self._read.add(name)
         return name in self.data
 
     def string(self, name: str, default: str | None = None, required: bool = True) -> str:

@@ -1,4 +1,4 @@
-"""The scene as frozen values: robot, table, screws, blocks with holes, tools, places.
+"""The scene as frozen values: robot, table, fixtures, screws, blocks with holes, tools, places.
 
 Poses are kept as they were written (``xyz`` metres, ``rpy`` degrees,
 ``R = Rz(yaw) Ry(pitch) Rx(roll)``); ``.matrix()`` gives the 4x4 transform.
@@ -22,6 +22,7 @@ __all__ = [
     "Pose",
     "RobotSpec",
     "TableSpec",
+    "FixtureSpec",
     "ScrewSpec",
     "HoleSpec",
     "BlockSpec",
@@ -77,6 +78,19 @@ class TableSpec:
     @property
     def top_z(self) -> float:
         return self.pose.xyz[2] + self.size[2] / 2
+
+
+@dataclass(frozen=True)
+class FixtureSpec:
+    """A static box of the cell (a stand, a wall, a shelf board): no hole, never moved.
+
+    Not a PDDL object: the planner never sees it; the collision checks and the
+    support surfaces (tooluse.scene.supports) do."""
+
+    name: str
+    pose: Pose  # the box's centre
+    size: tuple[float, float, float]
+    color: tuple[float, float, float] | None = None  # RGB in [0, 1]; None: the default
 
 
 @dataclass(frozen=True)
@@ -203,6 +217,7 @@ class Scene:
     tools: tuple[ToolSpec, ...]
     places: tuple[PlaceSpec, ...]
     execution: ExecutionSpec = field(default_factory=ExecutionSpec)
+    fixtures: tuple[FixtureSpec, ...] = ()
 
     @property
     def holes(self) -> tuple[HoleSpec, ...]:
@@ -243,6 +258,9 @@ class Scene:
 
     def place(self, name: str) -> PlaceSpec:
         return _by_name(self.places, name, "place", self.file)
+
+    def fixture(self, name: str) -> FixtureSpec:
+        return _by_name(self.fixtures, name, "fixture", self.file)
 
 
 class _HasName(Protocol):

@@ -1,4 +1,4 @@
-"""Scene objects as DART skeletons: table, blocks, screws, screwdrivers.
+"""Scene objects as DART skeletons: table, fixtures, blocks, screws, screwdrivers.
 
 Every shape gets visual, collision and dynamics aspects (a collision shape
 without a dynamics aspect floods stderr with ContactSurface warnings), and
@@ -13,12 +13,13 @@ from typing import Any
 import dartpy as dart
 import numpy as np
 
-from tooluse.scene import BlockSpec, ScrewSpec, TableSpec, ToolSpec
+from tooluse.scene import BlockSpec, FixtureSpec, ScrewSpec, TableSpec, ToolSpec
 
 __all__ = [
     "iso",
     "remove_shape_nodes",
     "build_table",
+    "build_fixture",
     "build_block",
     "build_screw",
     "add_screw_shapes",
@@ -31,6 +32,7 @@ __all__ = [
 
 COLORS = {
     "table": [0.55, 0.45, 0.35],
+    "fixture": [0.5, 0.5, 0.45],
     "block": [0.35, 0.45, 0.7],
     "screw": [0.8, 0.75, 0.2],
     "tool_shaft": [0.7, 0.7, 0.72],
@@ -101,6 +103,15 @@ def build_table(spec: TableSpec):  # type: ignore[no-untyped-def]
     skel, bn = _fixed_skeleton("table", spec.pose.matrix())
     _shape(bn, dart.dynamics.BoxShape(np.array(spec.size)), COLORS["table"])
     _set_inertia(bn, 20.0, _box_moment(20.0, spec.size), np.zeros(3))
+    return skel, bn
+
+
+def build_fixture(spec: FixtureSpec):  # type: ignore[no-untyped-def]
+    """A static box fixed to the world (a stand, a wall, a shelf board), with no hole."""
+    skel, bn = _fixed_skeleton(spec.name, spec.pose.matrix())
+    color = list(spec.color) if spec.color is not None else COLORS["fixture"]
+    _shape(bn, dart.dynamics.BoxShape(np.array(spec.size)), color)
+    _set_inertia(bn, 10.0, _box_moment(10.0, spec.size), np.zeros(3))  # (never moves: any mass)
     return skel, bn
 
 

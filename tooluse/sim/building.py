@@ -1,4 +1,4 @@
-"""Building a scene's DART World: the arm, the table, blocks, screws and tools.
+"""Building a scene's DART World: the arm, the table, fixtures, blocks, screws and tools.
 
 Kinematic mode has no gravity, steps at the control period and leaves the
 constraint solver no shapes (the collision checks are the simulator's own,
@@ -18,7 +18,7 @@ import numpy as np
 from tooluse.errors import SceneError
 from tooluse.scene import Scene
 from tooluse.sim.arm_parts import base_body_names
-from tooluse.sim.bodies import build_block, build_screw, build_table, build_tool
+from tooluse.sim.bodies import build_block, build_fixture, build_screw, build_table, build_tool
 from tooluse.sim.collision import CollisionMonitor, Contact
 from tooluse.sim.kinematic_copy import KinematicCopy
 from tooluse.sim.arm_loading import load_scene_arm
@@ -56,6 +56,8 @@ def build_world(scene: Scene, physics: bool) -> WorldParts:
     parts = WorldParts(world, arm)
     table_skel, table_bn = build_table(scene.table)
     parts.add(table_skel, "table", table_bn)
+    for fixture in scene.fixtures:
+        parts.add(*_pair(build_fixture(fixture), fixture.name))
     for block in scene.blocks:
         parts.add(*_pair(build_block(block), block.name))
     for screw in scene.screws:
@@ -71,9 +73,10 @@ def build_world(scene: Scene, physics: bool) -> WorldParts:
     return parts
 
 
-def build_checks(parts: WorldParts, physics: bool) -> tuple[CollisionMonitor, KinematicCopy]:
+def build_checks(parts: WorldParts, physics: bool, fixtures: tuple[str, ...] = ()) -> tuple[CollisionMonitor, KinematicCopy]:
     """The collision check of the arm and the kinematic copy with its own, against the
-    scene's bodies; the arm's base may always touch the table."""
+    scene's bodies; the arm's base may always touch the table and the ``fixtures`` (none
+    of them moves, so their contact is the mount: a pedestal, a wall behind the base)."""
     filtered = not physics  # kinematic: no solver sees the shapes, the checks may filter
     arm, bodies = parts.arm, parts.bodies
     collisions = CollisionMonitor(arm.bodies(), bodies.values(), filtered)
@@ -81,8 +84,9 @@ def build_checks(parts: WorldParts, physics: bool) -> tuple[CollisionMonitor, Ki
     if filtered:  # most steps then need no check (tooluse.sim.clearance)
         collisions.enable_clearance(arm)
     for name in base_body_names(arm):
-        collisions.allow_always(arm.skeleton.getBodyNode(name), bodies["table"])
-        copy.monitor.allow_always(copy.arm.skeleton.getBodyNode(name), bodies["table"])
+        for static in ("table", *fixtures):
+            collisions.allow_always(arm.skeleton.getBodyNode(name), bodies[static])
+            copy.monitor.allow_always(copy.arm.skeleton.getBodyNode(name), bodies[static])
     return collisions, copy
 
 

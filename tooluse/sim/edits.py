@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from tooluse.errors import ToolUseError
+from tooluse.scene.supports import support_under
 from tooluse.sim.world import SimWorld
 
 __all__ = [
@@ -28,8 +29,9 @@ FLOOR_Z = -0.75  # m: where an object that falls off the table comes to rest
 OBSTACLE_HEIGHT = 0.04  # m: the box that blocks a place
 
 
-def _support_z(world: SimWorld, x: float, y: float) -> float:
-    """Height of what is below (x, y): a seated screw's head, a block, the table, the floor."""
+def _support_z(world: SimWorld, x: float, y: float, z: float = np.inf) -> float:
+    """Height of what is below (x, y): a seated screw's head, a block, the highest of the
+    table and the fixtures not above ``z`` (tooluse.scene.supports), the floor."""
     for screw in world.seated_in:
         spec = world.scene.screw(screw)
         T_head = world.T_world(screw) @ spec.T_screw_head()
@@ -40,20 +42,17 @@ def _support_z(world: SimWorld, x: float, y: float) -> float:
         local = T[:3, :3].T @ (np.array([x, y, T[2, 3]]) - T[:3, 3])
         if abs(local[0]) <= block.size[0] / 2 and abs(local[1]) <= block.size[1] / 2:
             return float(T[2, 3] + block.size[2] / 2)
-    table = world.scene.table
-    cx, cy, _ = table.pose.xyz
-    if abs(x - cx) <= table.size[0] / 2 and abs(y - cy) <= table.size[1] / 2:
-        return table.top_z
-    return FLOOR_Z
+    under = support_under(world.scene, x, y, z, world.T_world)
+    return FLOOR_Z if under is None else under.z
 
 
 def _on_support(world: SimWorld, T_world_object: np.ndarray) -> np.ndarray:
     """The object standing upright where it would come to rest below its origin."""
-    x, y = float(T_world_object[0, 3]), float(T_world_object[1, 3])
+    x, y, z = (float(v) for v in T_world_object[:3, 3])
     out = np.eye(4)
     yaw = float(np.arctan2(T_world_object[1, 0], T_world_object[0, 0]))
     out[:2, :2] = [[np.cos(yaw), -np.sin(yaw)], [np.sin(yaw), np.cos(yaw)]]
-    out[:3, 3] = [x, y, _support_z(world, x, y) + 1e-3]
+    out[:3, 3] = [x, y, _support_z(world, x, y, z + 5e-3) + 1e-3]
     return out
 
 

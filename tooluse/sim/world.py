@@ -37,7 +37,7 @@ class SimWorld:
         self._parts = parts = build_world(scene, self.physics)
         self.world, self.arm, self.bodies = parts.world, parts.arm, parts.bodies
         self.hand_bodies = hand_body_names(self.arm)
-        self.collisions, self.copy = build_checks(parts, self.physics)
+        self.collisions, self.copy = build_checks(parts, self.physics, tuple(f.name for f in scene.fixtures))
         solver, keep = self.world.getConstraintSolver(), parts.keep
         self.cache = PoseCache(self.T_world, self.collisions.invalidate_clearance, enabled=not self.physics)
         self.hand = Grasp(scene, self.arm, self.copy, self.collisions, solver, keep, self.physics)

@@ -3,7 +3,8 @@
 Grasp: come down onto the object's grip frame along the approach axis, weld
 it to the hand (the simulator makes its tip the controlled frame), lift. Put down: carry the
 held object over the place, lower it upright until its tip is just above the
-table, unweld, retreat along the approach axis.
+region's support surface (the table, a stand, a shelf board: tooluse.scene.supports),
+unweld, retreat along the approach axis.
 """
 
 from __future__ import annotations
@@ -11,13 +12,15 @@ from __future__ import annotations
 import numpy as np
 
 from tooluse.scene import Scene
+from tooluse.scene.supports import region_support, support_under
 from tooluse.sim import HAND
 from tooluse.skills.base import SkillContext
 from tooluse.skills.moves import best_about_z, move_line, offset_along_z, transit_to
 
 __all__ = ["grasp_object", "put_down", "object_frames", "CLEARANCE"]
 
-CLEARANCE = 1e-3  # m: a put-down object's tip stops this far above the table
+CLEARANCE = 1e-3  # m: a put-down object's tip stops this far above its support surface
+RESTING = 5e-3  # m: a support top at most this far above an object's tip is what it rests on
 
 
 def object_frames(scene: Scene, name: str) -> tuple[np.ndarray, np.ndarray]:
@@ -29,9 +32,14 @@ def object_frames(scene: Scene, name: str) -> tuple[np.ndarray, np.ndarray]:
     return tool.T_tool_grip(), tool.T_tool_tip()
 
 
-def grasp_object(ctx: SkillContext, name: str, support: str = "table") -> None:
-    """Move the TCP onto ``name``'s grip frame, weld it, lift it clear."""
+def grasp_object(ctx: SkillContext, name: str, support: str | None = None) -> None:
+    """Move the TCP onto ``name``'s grip frame, weld it, lift it clear. ``support``: what
+    it may touch meanwhile (default: the support surface under it, else the table)."""
     ex = ctx.scene.execution
+    if support is None:
+        p = ctx.world.T_world(name)[:3, 3]
+        under = support_under(ctx.scene, float(p[0]), float(p[1]), float(p[2]) + RESTING, ctx.world.T_world)
+        support = "table" if under is None else under.name
     T_object_grip, _ = object_frames(ctx.scene, name)
     T_tcp = ctx.arm.forward(ctx.q())
     T_grip = best_about_z(T_tcp, ctx.world.T_world(name) @ T_object_grip)
@@ -52,7 +60,9 @@ def put_down(ctx: SkillContext, name: str, place: str) -> None:
     region = ctx.scene.place(place)
     _, T_object_tip = object_frames(ctx.scene, name)
     T_world_object = np.eye(4)
-    T_world_object[:3, 3] = [region.center[0], region.center[1], ctx.scene.table.top_z + CLEARANCE]
+    support = region_support(ctx.scene, region, ctx.world.T_world)  # (the scene check: there is one)
+    top_z = ctx.scene.table.top_z if support is None else support.z
+    T_world_object[:3, 3] = [region.center[0], region.center[1], top_z + CLEARANCE]
     T_tip_now = ctx.arm.forward(ctx.q())
     T_goal = best_about_z(T_tip_now, T_world_object @ T_object_tip)
     transit_to(ctx, offset_along_z(T_goal, -ex.approach_distance))

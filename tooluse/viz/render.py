@@ -24,6 +24,7 @@ import numpy as np
 
 from tooluse.errors import InputError, format_choices
 from tooluse.files import atomic_path
+from tooluse.scene.supports import region_support
 from tooluse.sim.viewer.run_data import RunData, frame_indices
 
 __all__ = ["RenderOptions", "RenderResult", "render_run", "check_video_path", "VIDEO_SUFFIXES", "auto_speed"]
@@ -269,7 +270,8 @@ def render_run(
     for place in scene.places:
         c, s = np.array(place.center), np.array(place.size) / 2
         foot = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1], [-1, -1]]) * s[:2] + c[:2]
-        z = scene.table.top_z + 0.001
+        support = region_support(scene, place)
+        z = (scene.table.top_z if support is None else support.z) + 0.001
         xy = cam.project(np.column_stack([foot, np.full(5, z)]))
         ax.plot(xy[:, 0], xy[:, 1], ls="--", lw=0.8, color="#6b5a45", zorder=1.5)
         ax.text(xy[0, 0], xy[0, 1], place.name, fontsize=7, color="#4a3f30", zorder=1.5, va="top")

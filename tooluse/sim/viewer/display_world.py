@@ -16,7 +16,7 @@ import dartpy as dart
 import numpy as np
 
 from tooluse.scene import Scene
-from tooluse.sim.bodies import build_block, build_screw, build_table, build_tool, iso
+from tooluse.sim.bodies import build_block, build_fixture, build_screw, build_table, build_tool, iso
 from tooluse.sim.arm_loading import load_scene_arm
 from tooluse.sim.robot import DartArm
 
@@ -66,9 +66,10 @@ class ReplayWorld:
         self.world.addSkeleton(self.arm.skeleton)
         self._keep: list[object] = [self.arm.skeleton]  # dartpy lifetimes: keep skeletons alive
         self.bodies: dict[str, object] = {}
-        self.static_names = ["table", *(b.name for b in scene.blocks)]
+        self.static_names = ["table", *(f.name for f in scene.fixtures), *(b.name for b in scene.blocks)]
         self.object_names = [s.name for s in scene.screws] + [t.name for t in scene.tools]
         pairs = [("table", build_table(scene.table))]
+        pairs += [(f.name, build_fixture(f)) for f in scene.fixtures]
         pairs += [(b.name, build_block(b)) for b in scene.blocks]
         pairs += [(s.name, build_screw(s)) for s in scene.screws]
         pairs += [(t.name, build_tool(t)) for t in scene.tools]
@@ -97,7 +98,7 @@ class ReplayWorld:
 
     # ---------------------------------------------------------------- shapes
     def static_shapes(self) -> list[ShapeView]:
-        """Table and blocks (they never move)."""
+        """Table, fixtures and blocks (they never move)."""
         return [_view(d) for d in self._static_drawables]
 
     def moving_shapes(self) -> list[ShapeView]:
