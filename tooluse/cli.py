@@ -418,7 +418,8 @@ def cmd_check(args: argparse.Namespace) -> int:
     if args.json:
         _emit({"scene": str(scene.file), "facts": facts, "contacts": [vars(c) for c in contacts]})
     else:
-        print(f"{scene.file}: {len(scene.screws)} screws, {len(scene.holes)} holes, {len(scene.tools)} tools")
+        print(f"{scene.file}: {len(scene.screws)} screws, {len(scene.holes)} holes, {len(scene.tools)} tools"
+              + (f", {len(scene.fixtures)} fixtures" if scene.fixtures else ""))
         for f in facts:
             print(f"  {f}")
         for c in contacts:

@@ -67,3 +67,12 @@ def test_fixtures_may_touch_each_other_and_overlap(cli, tmp_path: Path) -> None:
     shelf = STAND + STAND.replace('"stand1"', '"board1"').replace("[0.10, -0.40, 0.04]", "[0.10, -0.42, 0.08]")
     outcome = cli("check", write_scene(tmp_path, append=shelf))
     assert outcome.code == 0, outcome.stderr
+
+
+def test_fixtures_are_no_pddl_objects(cli, tmp_path: Path) -> None:
+    """The planner never sees a fixture: the problem file is the one without it."""
+    plain, with_stand = tmp_path / "plain.pddl", tmp_path / "stand.pddl"
+    assert cli("plan", write_scene(tmp_path, name="a.toml"), "--problem-out", plain).code == 0
+    assert cli("plan", write_scene(tmp_path, append=STAND, name="a.toml"), "--problem-out", with_stand).code == 0
+    assert "stand1" not in with_stand.read_text()
+    assert with_stand.read_text() == plain.read_text()
