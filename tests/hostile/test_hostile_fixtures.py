@@ -62,6 +62,12 @@ def test_a_region_above_its_support_is_refused(cli, tmp_path: Path) -> None:
                    "extend its size[2] down")
 
 
+def test_a_region_inside_the_table_is_filled_by_it(cli, tmp_path: Path) -> None:
+    path = write_scene(tmp_path, ("xyz = [0.30, 0.10, 0.03]\nsize = [0.10, 0.10, 0.06]",
+                                  "xyz = [0.30, 0.10, -0.02]\nsize = [0.10, 0.10, 0.01]"))
+    assert_refused(cli("check", path), 2, f"{path}: place[1].xyz:", "'table' fills the centre of 'spot1'")
+
+
 def test_fixtures_may_touch_each_other_and_overlap(cli, tmp_path: Path) -> None:
     """A shelf of overlapping boxes standing on the table: accepted."""
     shelf = STAND + STAND.replace('"stand1"', '"board1"').replace("[0.10, -0.40, 0.04]", "[0.10, -0.42, 0.08]")

@@ -135,3 +135,18 @@ size = [0.10, 0.10, 0.08]
         world.step(np.zeros(world.arm.n_dofs), dt)
     z = world.T_world("screw1")[2, 3]
     assert 0.08 < z < 0.09  # on the stand's top (0.08), not fallen to the table (0)
+
+
+def test_fault_edits_land_on_the_stand_not_in_it() -> None:
+    """A displaced object lands on the stand's top; an obstacle that blocks the rack stands on it."""
+    from tests.helpers import ROOT
+    from tooluse.sim.edits import OBSTACLE_HEIGHT, block_place, displace_object
+
+    world = SimWorld(load_scene(ROOT / "worlds" / "rack_on_stand.toml"))
+    displace_object(world, "screw1", np.array([0.0, -0.42, 0.10]))  # from the tray (0.40, 0.20) onto the stand
+    assert world.T_world("screw1")[:3, 3] == pytest.approx([0.40, -0.22, 0.081], abs=1e-9)
+    displace_object(world, "screw1", np.array([0.0, 0.42, 0.0]))  # back over the table: down to its top
+    assert world.T_world("screw1")[2, 3] == pytest.approx(0.001)
+    displace_object(world, "driver1", np.array([-0.10, 0.30, 0.0]))  # the rack is empty now
+    block_place(world, "rack1")
+    assert world.obstacles["obstacle_rack1"][2] == pytest.approx(0.08 + OBSTACLE_HEIGHT / 2 + 1e-3)

@@ -346,14 +346,14 @@ def check_place_supports(scene: Scene, file: str) -> None:
     for i, place in enumerate(scene.places):
         cx, cy, cz = place.center
         bottom, top = cz - place.size[2] / 2, cz + place.size[2] / 2
-        support = region_support(scene, place)
-        if support is None:
-            raise SceneError(file, f"place[{i}].xyz", f"nothing supports the centre of '{place.name}' "
-                             f"below its top (z {top:g} m): it lies off the table and every fixture")
         for name, low, high in spans_at(scene, cx, cy):
             if low < top - SUPPORT_TOLERANCE and high > top + SUPPORT_TOLERANCE:
                 raise SceneError(file, f"place[{i}].xyz", f"'{name}' fills the centre of '{place.name}' "
                                  f"(z {low:.4g}..{high:.4g} m, the region's top is at {top:.4g} m)")
+        support = region_support(scene, place)
+        if support is None:
+            raise SceneError(file, f"place[{i}].xyz", f"nothing supports the centre of '{place.name}' "
+                             f"below its top (z {top:g} m): it lies off the table and every fixture")
         if support.z + PUT_DOWN_CLEARANCE < bottom - SUPPORT_TOLERANCE:
             what = "the table" if support.name == TABLE_PLACE else f"'{support.name}'"
             raise SceneError(file, f"place[{i}].xyz", f"'{place.name}' spans z {bottom:.4g}..{top:.4g} m, "

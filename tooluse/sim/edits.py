@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from tooluse.errors import ToolUseError
-from tooluse.scene.supports import support_under
+from tooluse.scene.supports import region_support, support_under
 from tooluse.sim.world import SimWorld
 
 __all__ = [
@@ -116,6 +116,8 @@ def block_place(world: SimWorld, place: str) -> str:
         return f"{place} is already blocked"
     size = np.array([region.size[0] * 0.6, region.size[1] * 0.6, OBSTACLE_HEIGHT])
     T = np.eye(4)
-    T[:3, 3] = [region.center[0], region.center[1], world.scene.table.top_z + OBSTACLE_HEIGHT / 2 + 1e-3]
+    support = region_support(world.scene, region, world.T_world)  # (the table, or a stand under the region)
+    top_z = world.scene.table.top_z if support is None else support.z
+    T[:3, 3] = [region.center[0], region.center[1], top_z + OBSTACLE_HEIGHT / 2 + 1e-3]
     world.add_obstacle(name, size, T)
     return f"{place} blocked by a {size.round(3).tolist()} m box"
