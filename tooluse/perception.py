@@ -33,7 +33,7 @@ import numpy as np
 
 from tooluse.atoms import Atom
 from tooluse.scene import TABLE_REGION_HEIGHT, HoleSpec, Scene, ScrewSpec, ToolSpec
-from tooluse.scene.supports import support_under
+from tooluse.scene.supports import RESTING_TOLERANCE, support_under
 from tooluse.snapshot import Snapshot, T_world_hole, axis_angle, screw_alignment, stands_in
 
 __all__ = [
@@ -58,7 +58,7 @@ ENTRY_MIN_DEPTH = 0.5e-3  # m: the tip must be at least this far inside the entr
 SEATED_TOL = 0.5e-3  # m: seated when depth >= seated_depth - SEATED_TOL
 ENGAGE_DIST_TOL = 1.0e-3  # m: tool tip to screw head socket
 ENGAGE_ANGLE_TOL = math.radians(2.0)  # rad: tool axis vs screw axis
-RESTING_TOL = 5e-3  # m: a support top this far above an object's origin still carries it
+RESTING_TOL = RESTING_TOLERANCE  # m: a support top this far above an object's origin still carries it
 
 
 def screw_depth(snap: Snapshot, screw: ScrewSpec, hole: HoleSpec) -> float:

@@ -42,7 +42,7 @@ import numpy as np
 from tooluse.bounds import MAX_MOTION_STEPS, MAX_RUN_STEPS
 from tooluse.errors import SceneError
 from tooluse.scene.specs import TABLE_PLACE, ExecutionSpec, Scene
-from tooluse.scene.supports import SUPPORT_TOLERANCE, region_support, spans_at
+from tooluse.scene.supports import PUT_DOWN_CLEARANCE, SUPPORT_TOLERANCE, region_support, spans_at
 
 __all__ = ["check_scene", "goal_misfit", "problem_name_from", "MAX_NAME", "OVERLAP_TOLERANCE", "FIT_TOLERANCE"]
 
@@ -337,9 +337,6 @@ def check_overlaps(scene: Scene, file: str) -> None:
 
 
 # -------------------------------------------------------------------- supports
-PUT_DOWN_CLEARANCE = 1e-3  # m: as tooluse.skills.grasping.CLEARANCE (a put-down tip stops this far above)
-
-
 def check_place_supports(scene: Scene, file: str) -> None:
     """An object put down in a place stands on the support under the region's centre: it
     must lie within the region's height, and nothing may fill the region's centre above it."""

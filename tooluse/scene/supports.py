@@ -20,9 +20,12 @@ import numpy as np
 
 from tooluse.scene.specs import TABLE_PLACE, PlaceSpec, Scene
 
-__all__ = ["Support", "vertical_span", "spans_at", "support_under", "region_support", "SUPPORT_TOLERANCE"]
+__all__ = ["Support", "vertical_span", "spans_at", "support_under", "region_support", "SUPPORT_TOLERANCE",
+           "PUT_DOWN_CLEARANCE", "RESTING_TOLERANCE"]
 
 SUPPORT_TOLERANCE = 1e-6  # m: a top this close above the limit still counts as below it
+RESTING_TOLERANCE = 5e-3  # m: a support top at most this far above an object's origin is what it rests on
+PUT_DOWN_CLEARANCE = 1e-3  # m: a put-down object's tip stops this far above its support (tooluse.skills.grasping)
 
 Lookup = Callable[[str], np.ndarray] | None
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from tooluse.errors import ToolUseError
-from tooluse.scene.supports import region_support, support_under
+from tooluse.scene.supports import RESTING_TOLERANCE, region_support, support_under
 from tooluse.sim.world import SimWorld
 
 __all__ = [
@@ -52,7 +52,7 @@ def _on_support(world: SimWorld, T_world_object: np.ndarray) -> np.ndarray:
     out = np.eye(4)
     yaw = float(np.arctan2(T_world_object[1, 0], T_world_object[0, 0]))
     out[:2, :2] = [[np.cos(yaw), -np.sin(yaw)], [np.sin(yaw), np.cos(yaw)]]
-    out[:3, 3] = [x, y, _support_z(world, x, y, z + 5e-3) + 1e-3]
+    out[:3, 3] = [x, y, _support_z(world, x, y, z + RESTING_TOLERANCE) + 1e-3]
     return out
 
 

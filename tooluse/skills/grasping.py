@@ -12,15 +12,14 @@ from __future__ import annotations
 import numpy as np
 
 from tooluse.scene import Scene
-from tooluse.scene.supports import region_support, support_under
+from tooluse.scene.supports import PUT_DOWN_CLEARANCE, RESTING_TOLERANCE, region_support, support_under
 from tooluse.sim import HAND
 from tooluse.skills.base import SkillContext
 from tooluse.skills.moves import best_about_z, move_line, offset_along_z, transit_to
 
 __all__ = ["grasp_object", "put_down", "object_frames", "CLEARANCE"]
 
-CLEARANCE = 1e-3  # m: a put-down object's tip stops this far above its support surface
-RESTING = 5e-3  # m: a support top at most this far above an object's tip is what it rests on
+CLEARANCE = PUT_DOWN_CLEARANCE  # m: a put-down object's tip stops this far above its support surface
 
 
 def object_frames(scene: Scene, name: str) -> tuple[np.ndarray, np.ndarray]:
@@ -38,7 +37,7 @@ def grasp_object(ctx: SkillContext, name: str, support: str | None = None) -> No
     ex = ctx.scene.execution
     if support is None:
         p = ctx.world.T_world(name)[:3, 3]
-        under = support_under(ctx.scene, float(p[0]), float(p[1]), float(p[2]) + RESTING, ctx.world.T_world)
+        under = support_under(ctx.scene, float(p[0]), float(p[1]), float(p[2]) + RESTING_TOLERANCE, ctx.world.T_world)
         support = "table" if under is None else under.name
     T_object_grip, _ = object_frames(ctx.scene, name)
     T_tcp = ctx.arm.forward(ctx.q())
