@@ -117,6 +117,15 @@ size = [0.30, 0.30, 0.10]
     world = SimWorld(load_scene(path))
     assert world.collisions_now() == []
     assert world.copy.monitor.check() == []
+    mounted = {n for pair in world.collisions.always_allowed for n in pair}
+    assert "pedestal" in mounted and "table" in mounted
+
+
+def test_a_fixture_the_base_does_not_touch_is_checked_against_it(tmp_path: Path) -> None:
+    """Only a fixture the base touches is its mount; another one is checked like any body."""
+    world = board_world(tmp_path)
+    for monitor in (world.collisions, world.copy.monitor):
+        assert not any("board1" in pair for pair in monitor.always_allowed)
 
 
 def test_physics_objects_rest_on_a_fixture(tmp_path: Path) -> None:

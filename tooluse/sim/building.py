@@ -75,8 +75,8 @@ def build_world(scene: Scene, physics: bool) -> WorldParts:
 
 def build_checks(parts: WorldParts, physics: bool, fixtures: tuple[str, ...] = ()) -> tuple[CollisionMonitor, KinematicCopy]:
     """The collision check of the arm and the kinematic copy with its own, against the
-    scene's bodies; the arm's base may always touch the table and the ``fixtures`` (none
-    of them moves, so their contact is the mount: a pedestal, a wall behind the base)."""
+    scene's bodies; the arm's base may always touch the table, and those of the ``fixtures``
+    it touches (none of them moves, so their contact is the mount: a pedestal)."""
     filtered = not physics  # kinematic: no solver sees the shapes, the checks may filter
     arm, bodies = parts.arm, parts.bodies
     collisions = CollisionMonitor(arm.bodies(), bodies.values(), filtered)
@@ -84,10 +84,20 @@ def build_checks(parts: WorldParts, physics: bool, fixtures: tuple[str, ...] = (
     if filtered:  # most steps then need no check (tooluse.sim.clearance)
         collisions.enable_clearance(arm)
     for name in base_body_names(arm):
-        for static in ("table", *fixtures):
-            collisions.allow_always(arm.skeleton.getBodyNode(name), bodies[static])
+        base = arm.skeleton.getBodyNode(name)
+        mounts = [f for f in fixtures if _touching(collisions.detector, base, bodies[f])]
+        for static in ("table", *mounts):
+            collisions.allow_always(base, bodies[static])
             copy.monitor.allow_always(copy.arm.skeleton.getBodyNode(name), bodies[static])
     return collisions, copy
+
+
+def _touching(detector: Any, bn_a: Any, bn_b: Any) -> bool:
+    """Whether two bodies' shapes touch now (a base link and a fixture never move: ever)."""
+    a, b = detector.createCollisionGroup(), detector.createCollisionGroup()
+    a.addShapeFramesOf(bn_a)
+    b.addShapeFramesOf(bn_b)
+    return bool(a.collide(b))
 
 
 def _pair(pair: tuple[Any, Any], name: str) -> tuple[Any, str, Any]:
