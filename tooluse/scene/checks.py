@@ -35,7 +35,8 @@ from __future__ import annotations
 
 import math
 import re
-from typing import NamedTuple
+from collections.abc import Sequence
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -79,9 +80,10 @@ _SIZES = {
 
 def _values(scene: Scene) -> list[tuple[str, str, tuple[float, ...]]]:
     """(kind, key, values) of every coordinate ("xyz"), size ("size") and mass ("mass")."""
-    out = [("xyz", "robot.xyz", scene.robot.pose.xyz), ("xyz", "table.xyz", scene.table.pose.xyz),
-           ("size", "table.size", scene.table.size)]
-    groups = (("screw", scene.screws), ("block", scene.blocks), ("tool", scene.tools), ("place", scene.places),
+    out: list[tuple[str, str, tuple[float, ...]]] = [
+        ("xyz", "robot.xyz", scene.robot.pose.xyz), ("xyz", "table.xyz", scene.table.pose.xyz),
+        ("size", "table.size", scene.table.size)]
+    groups: tuple[tuple[str, Sequence[Any]], ...] = (("screw", scene.screws), ("block", scene.blocks), ("tool", scene.tools), ("place", scene.places),
               ("fixture", scene.fixtures))
     for kind, items in groups:
         for i, item in enumerate(items):
