@@ -69,7 +69,8 @@ def test_edits_go_through_the_facade_only() -> None:
             imported.update(a.name for a in node.names)
         elif isinstance(node, ast.ImportFrom) and node.module:
             imported.add(node.module)
-    assert imported <= {"__future__", "numpy", "tooluse.errors", "tooluse.sim.world"}
+    # (tooluse.scene.supports: the scene's support surfaces, pure geometry of the scene file)
+    assert imported <= {"__future__", "numpy", "tooluse.errors", "tooluse.scene.supports", "tooluse.sim.world"}
 
 
 def test_set_object_pose_refuses_what_is_not_loose() -> None:
