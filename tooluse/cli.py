@@ -27,9 +27,9 @@ log = logging.getLogger("tooluse")
 def _add_world_plan_args(p: argparse.ArgumentParser, time_limit: bool = True) -> None:
     from tooluse.planning import CONFIGS, HEURISTICS, SEARCHES
 
-    p.add_argument("--search", default="gbfs", choices=sorted(SEARCHES), help="search algorithm")
-    p.add_argument("--heuristic", default="hff", choices=sorted(HEURISTICS), help="heuristic")
-    p.add_argument("--config", choices=sorted(CONFIGS), help="a named planner configuration (replaces --search/--heuristic)")
+    p.add_argument("--search", choices=sorted(SEARCHES), help="search algorithm (default: lama-first's)")
+    p.add_argument("--heuristic", choices=sorted(HEURISTICS), help="heuristic (default: lama-first's)")
+    p.add_argument("--config", choices=sorted(CONFIGS), help="a named planner configuration (default lama-first; replaces --search/--heuristic)")
     if time_limit:
         p.add_argument("--time-limit", type=float, metavar="S", help="planner time limit in seconds (exit 4 when reached)")
     p.add_argument("--memory-limit", type=float, metavar="MIB", help="planner memory limit in MiB (exit 4 when reached)")

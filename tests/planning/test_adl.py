@@ -128,8 +128,14 @@ def test_derived_predicates_by_stratified_fixpoint(network):
     assert plan(network, config="optimal").cost == 2
 
 
-def test_disjunctive_goal_becomes_a_derived_fact(network):
-    assert network.goal == {("__goal",)}
+def test_disjunctive_goal_part_becomes_a_derived_fact(network):
+    # (and (on n3) (or (on n4) (isolated n4))): the disjunction is one new derived fact
+    # with a rule per disjunct; the rest of the goal stays as it is
+    derived = [g for g in network.goal if g[0].startswith("__cond")]
+    assert len(network.goal) == 2 and ("on", "n3") in network.goal and len(derived) == 1
+    rules = [(sorted(body), sorted(neg)) for head, body, neg in network.axioms
+             if head == derived[0]]
+    assert sorted(rules) == [([("isolated", "n4")], []), ([("on", "n4")], [])]
 
 
 def test_unstratifiable_and_misused_derived_predicates():

@@ -66,8 +66,8 @@ class RunOptions:
     faults: tuple[Fault, ...] = ()
     seed: int | None = None  # None: the scene's execution.seed
     physics: bool = False
-    search: str = "gbfs"
-    heuristic: str = "hff"
+    search: str | None = None  # None: the planner's default configuration (lama-first)
+    heuristic: str | None = None
     config: str | None = None  # a planning.CONFIGS name; replaces search and heuristic
     time_limit: float | None = None  # seconds per planner call
     memory_limit: float | None = None  # MiB of peak memory per planner call
@@ -85,7 +85,7 @@ class _Planner:
     (``config``, ``time_limit``, ``memory_limit``, ``progress``).
     """
 
-    def __init__(self, scene: Scene, goal: str | None, search: str, heuristic: str, **limits: object) -> None:
+    def __init__(self, scene: Scene, goal: str | None, search: str | None, heuristic: str | None, **limits: object) -> None:
         self.scene, self.search, self.heuristic = scene, search, heuristic
         self.limits = {k: v for k, v in limits.items() if v is not None}
         self.domain = planning.parse_domain(scene.domain.read_text(encoding="utf-8"), str(scene.domain))
@@ -106,8 +106,8 @@ def plan_scene(
     scene: Scene,
     goal: str | None = None,
     world: SimWorld | None = None,
-    search: str = "gbfs",
-    heuristic: str = "hff",
+    search: str | None = None,
+    heuristic: str | None = None,
     **limits: object,
 ) -> PlannedTask:
     """Perceive the scene's world, build the PDDL problem, plan.

@@ -6,13 +6,13 @@ Typical use::
     goal = parse_goal("(and (screwed screw1 hole1) (handempty))", domain, objects)
     problem = make_problem(domain, "p1", objects, init_atoms, goal)
     task = ground(domain, problem)
-    result = plan(task, search="gbfs", heuristic="hff")
+    result = plan(task)  # lama-first; or config="optimal", or search=..., heuristic=...
     text = write_plan(result.actions)
 """
 
 from __future__ import annotations
 
-from .api import CONFIGS, Config, Plan, plan, solve_files
+from .api import CONFIGS, DEFAULT_CONFIG, Config, Plan, plan, solve_files
 from .exceptions import PDDLFileError, ProblemDefinitionError, UnknownPDDLName
 from .grounding import ground
 from .heuristics import HEURISTICS
@@ -27,7 +27,7 @@ __all__ = [
     "parse_domain", "parse_problem", "parse_goal", "make_problem", "write_problem",
     "SUPPORTED_REQUIREMENTS",
     "ground", "Task", "Operator", "State",
-    "SEARCHES", "HEURISTICS", "CONFIGS", "Config", "plan", "Plan", "SearchStats",
+    "SEARCHES", "HEURISTICS", "CONFIGS", "DEFAULT_CONFIG", "Config", "plan", "Plan", "SearchStats",
     "write_plan", "read_plan", "validate_plan", "ValidationResult", "solve_files",
     "UnknownPDDLName", "PDDLFileError", "ProblemDefinitionError",
 ]

@@ -13,7 +13,7 @@ from types import SimpleNamespace
 
 from tooluse.errors import ToolUseError
 
-from . import CONFIGS, HEURISTICS, SEARCHES, solve_files, write_plan
+from . import CONFIGS, DEFAULT_CONFIG, HEURISTICS, SEARCHES, solve_files, write_plan
 
 
 #: The options :func:`_quick_args` reads, by spelling: their ``argparse`` destinations.
@@ -32,7 +32,7 @@ def _quick_args(argv: list[str]) -> SimpleNamespace | None:
     :mod:`argparse` (whose import costs a tenth of a small task's planning time); ``None``
     for anything else (help, abbreviations, ``--opt=value``, errors ...), which
     :func:`_parser` then reads and reports exactly as before."""
-    values: dict[str, object] = {"output": None, "config": "lama-first", "search": None,
+    values: dict[str, object] = {"output": None, "config": None, "search": None,
                                  "heuristic": None, "weight": 2.0, "time_limit": None,
                                  "memory_limit": None, "stats": False, "json": False}
     positional: list[str] = []
@@ -112,7 +112,7 @@ def _parser():  # noqa: ANN202 - argparse is imported only here
     parser.add_argument("domain")
     parser.add_argument("problem")
     parser.add_argument("-o", "--output", metavar="PLANFILE", help="write the plan here")
-    parser.add_argument("--config", choices=sorted(CONFIGS), default="lama-first",
+    parser.add_argument("--config", choices=sorted(CONFIGS),
                         help="named configuration (default lama-first); --search/--heuristic "
                              "override it")
     parser.add_argument("--search", choices=sorted(SEARCHES))
@@ -130,12 +130,12 @@ def main(argv: list[str] | None = None) -> int:
         argv = sys.argv[1:]
     args = _quick_args(argv) or _parser().parse_args(argv)
     options: dict[str, object] = {"memory_limit": args.memory_limit}
-    if args.search or args.heuristic:
-        base = CONFIGS[args.config]
-        search, heuristic = args.search or base.search, args.heuristic or base.heuristic
+    search, heuristic = args.search, args.heuristic
+    if search or heuristic:
+        base = CONFIGS[args.config or DEFAULT_CONFIG]
+        search, heuristic = search or base.search, heuristic or base.heuristic
         options["weight"] = args.weight
     else:
-        search, heuristic = "gbfs", "hff"
         options["config"] = args.config
     try:
         _task, result = solve_files(args.domain, args.problem, search, heuristic,

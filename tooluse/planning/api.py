@@ -7,10 +7,11 @@ from collections.abc import Mapping
 from .lazylog import get_logger
 from .values import field, frozen, replace
 
-from tooluse.errors import InputError, LimitReached, NoPlanFound, UnknownName
+from tooluse.errors import InputError, NoPlanFound, UnknownName
 
 from .exceptions import PDDLFileError
 from .grounding import ground
+from .limits import Budget
 from .heuristics import HEURISTICS, reachable_facts
 from .pddl.ast import format_atom
 from .pddl.parser import parse_domain, parse_problem
@@ -19,7 +20,7 @@ from .search import SEARCHES, USES_HEURISTIC, Progress, SearchOptions, SearchSta
 from .task import Operator, Task
 
 __all__ = ["Plan", "plan", "solve_files", "read_text", "explain_unreachable_goal", "CONFIGS",
-           "Config"]
+           "Config", "DEFAULT_CONFIG", "resolve_config"]
 
 
 @frozen
@@ -62,7 +63,24 @@ CONFIGS: dict[str, Config] = {
     "ucs": Config("ucs", "blind", description="uniform-cost search: cost-optimal, blind"),
 }
 
+#: The configuration used when none is named: the best satisficing one on the benchmarks.
+DEFAULT_CONFIG = "lama-first"
+
 _log = get_logger(__name__)
+
+
+def resolve_config(config: str | None, search: str | None, heuristic: str | None) -> Config:
+    """The configuration a call asks for: ``config`` by name; else ``search``/``heuristic``
+    with whatever is missing taken from :data:`DEFAULT_CONFIG` (and ``preferred`` kept);
+    else :data:`DEFAULT_CONFIG` itself."""
+    if config is not None:
+        if config not in CONFIGS:
+            raise UnknownName("configuration", config, CONFIGS)
+        return CONFIGS[config]
+    base = CONFIGS[DEFAULT_CONFIG]
+    if search is None and heuristic is None:
+        return base
+    return Config(search or base.search, heuristic or base.heuristic)
 
 
 @frozen
@@ -109,7 +127,7 @@ def explain_unreachable_goal(task: Task) -> str | None:
     return f"goal facts {listed} are unreachable even ignoring delete effects"
 
 
-def plan(task: Task, search: str = "gbfs", heuristic: str = "hff",
+def plan(task: Task, search: str | None = None, heuristic: str | None = None,
          time_limit: float | None = None, weight: float = 2.0, *,
          config: str | None = None, memory_limit: float | None = None,
          progress: Progress | None = None, progress_every: int = 1000,
@@ -117,7 +135,9 @@ def plan(task: Task, search: str = "gbfs", heuristic: str = "hff",
     """Find a plan for ``task``.
 
     ``config`` (a name of :data:`CONFIGS`) replaces ``search``, ``heuristic``, ``weight``
-    and ``preferred``. Raises :class:`~tooluse.errors.UnknownName` for a bad
+    and ``preferred``; with neither ``config`` nor ``search``/``heuristic`` the plan is
+    found with :data:`DEFAULT_CONFIG` (lama-first), and a missing one of
+    ``search``/``heuristic`` is taken from it. Raises :class:`~tooluse.errors.UnknownName` for a bad
     ``search``/``heuristic``/``config``, :class:`~tooluse.errors.NoPlanFound` (saying
     why) when no plan exists, and :class:`~tooluse.errors.LimitReached` when
     ``time_limit`` (seconds) or ``memory_limit`` (MiB of peak resident memory) is
@@ -127,21 +147,16 @@ def plan(task: Task, search: str = "gbfs", heuristic: str = "hff",
     mapped back to the real states) and ``stubborn`` expands only the operators of a
     strong stubborn set (:mod:`.stubborn`); both keep plans optimal.
     """
-    if config is not None:
-        if config not in CONFIGS:
-            raise UnknownName("configuration", config, CONFIGS)
-        chosen = CONFIGS[config]
-        search, heuristic, weight, preferred, symmetry, stubborn = (
-            chosen.search, chosen.heuristic, chosen.weight, chosen.preferred, chosen.symmetry,
-            chosen.stubborn)
-    if memory_limit is not None and not memory_limit > 0:
-        raise InputError(f"memory limit must be a positive number of MiB, got {memory_limit!r}")
+    chosen = resolve_config(config, search, heuristic)
+    search, heuristic = chosen.search, chosen.heuristic
+    if config is not None or chosen is CONFIGS[DEFAULT_CONFIG]:
+        weight, preferred, symmetry, stubborn = (
+            chosen.weight, chosen.preferred, chosen.symmetry, chosen.stubborn)
     if search not in SEARCHES:
         raise UnknownName("search", search, SEARCHES)
     if heuristic not in HEURISTICS:
         raise UnknownName("heuristic", heuristic, HEURISTICS)
-    if time_limit is not None and not time_limit > 0:
-        raise InputError(f"time limit must be a positive number of seconds, got {time_limit!r}")
+    budget = Budget(time_limit, memory_limit)
     if not weight >= 1:
         raise InputError(f"weight must be >= 1, got {weight!r}")
     reason = explain_unreachable_goal(task)
@@ -150,8 +165,8 @@ def plan(task: Task, search: str = "gbfs", heuristic: str = "hff",
     start = time.perf_counter()
     h = HEURISTICS[heuristic](task) if USES_HEURISTIC[search] else None
     built = time.perf_counter()
-    if time_limit is not None:
-        time_limit = max(time_limit - (built - start), 1e-3)
+    budget.check(f"building the heuristic {heuristic}")
+    time_limit = budget.remaining()
     options = SearchOptions(weight=weight, time_limit=time_limit, preferred=preferred,
                             memory_limit=memory_limit, progress=progress,
                             progress_every=progress_every)
@@ -198,22 +213,24 @@ def read_text(path: str) -> str:
         raise PDDLFileError(path, f"not UTF-8 text ({exc.reason})") from exc
 
 
-def solve_files(domain_path: str, problem_path: str, search: str = "gbfs",
-                heuristic: str = "hff", time_limit: float | None = None,
+def solve_files(domain_path: str, problem_path: str, search: str | None = None,
+                heuristic: str | None = None, time_limit: float | None = None,
                 **options: object) -> tuple[Task, Plan]:
     """Read, ground and solve a domain/problem file pair; ``options`` go to :func:`plan`
     (``config``, ``memory_limit``, ``progress`` ...). The plan's ``times`` include
-    ``parse`` and ``ground``; ``time_limit`` counts grounding too."""
-    start = time.perf_counter()
+    ``parse`` and ``ground``; ``time_limit`` and ``memory_limit`` hold for every phase
+    (parsing, normalizing, grounding, building the task and the heuristic, search)."""
+    memory_limit = options.get("memory_limit")
+    budget = Budget(time_limit, memory_limit)  # type: ignore[arg-type]
+    start = budget.start
     domain = parse_domain(read_text(domain_path), domain_path)
+    budget.check("parsing the domain")
     problem = parse_problem(read_text(problem_path), problem_path, domain)
+    budget.check("parsing the problem")
     parsed = time.perf_counter()
-    task = ground(domain, problem)
+    task = ground(domain, problem, budget=budget)
     grounded = time.perf_counter()
-    if time_limit is not None:
-        if grounded - start >= time_limit:
-            raise LimitReached(f"time limit of {time_limit:g} s reached while grounding")
-        time_limit -= grounded - start
-    result = plan(task, search, heuristic, time_limit, **options)  # type: ignore[arg-type]
+    budget.check("grounding")
+    result = plan(task, search, heuristic, budget.remaining(), **options)  # type: ignore[arg-type]
     times = {"parse": parsed - start, "ground": grounded - parsed, **result.times}
     return task, replace(result, times=times)

@@ -8,7 +8,7 @@ predicates get their strata.
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from .lazylog import get_logger
 from .values import frozen
 
@@ -61,14 +61,17 @@ def _cost(s: Schema, binding: Mapping[str, str], problem: Problem) -> int | floa
 
 def build_task(domain: Domain, problem: Problem, schemas: list[Schema], goal: list[Conj],
                 raw_ops: list[tuple[int, tuple[str, ...]]], reached: set[Atom],
-                static_atoms: frozenset[Atom], fluent_preds: set[str], start: float) -> Task:
+                static_atoms: frozenset[Atom], fluent_preds: set[str], start: float,
+                tick: Callable[[], None] = lambda: None) -> Task:
     contradictions: list[str] = []
     goal_pos: set[Atom] = set()
     goal_neg: set[Atom] = set()
     if not goal:
         contradictions.append("the goal formula is false whatever the state")
         goal = [()]
-    pos_goal, neg_goal, eq_goal = conj_literals(goal[0])
+    goal_literals = conj_literals(goal[0])
+    pos_goal, neg_goal, eq_goal = (goal_literals.positive, goal_literals.negative,
+                                   goal_literals.equalities)
     for a in pos_goal:
         g = substitute(a, {})
         if g[0] in fluent_preds or g not in static_atoms:
@@ -96,6 +99,7 @@ def build_task(domain: Domain, problem: Problem, schemas: list[Schema], goal: li
     effects_of = [[(e.condition, e.positive, e.predicate, e.args) for e in s.effects]
                   for s in schemas]
     for si, args in raw_ops:
+        tick()
         s = schemas[si]
         binding = dict(zip(s.params, args))
         get = binding.get

@@ -18,14 +18,15 @@ from __future__ import annotations
 import itertools
 import time
 from collections import deque
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 
 from tooluse.errors import LimitReached
 
 from .lazylog import get_logger
-from .instantiate import Literals, substitute
-from .normalize import Conj, EffectEntry, conj_literals, dnf, effect_entries
-from .pddl.ast import (EQUALITY, Atom, AtomFormula, Domain, Formula, Increase, Problem,
+from .limits import Budget
+from .instantiate import substitute
+from .normalize import Compiler, Conj, DerivedRule, EffectEntry, conj_literals
+from .pddl.ast import (Atom, AtomFormula, Domain, Problem,
                        TypedName)
 from .build_task import Schema as _Schema
 from .build_task import build_task as _build_task
@@ -42,45 +43,47 @@ MAX_OPERATORS = 2_000_000
 GOAL_PREDICATE = "__goal"
 
 
-def _variants(name: str, kind: str, params: tuple[TypedName, ...], pre: Formula,
-              effects: list[EffectEntry], costs: list[Increase],
-              members: Mapping[str, list[str]]) -> list[_Schema]:
-    where = f"the precondition of action '{name}'" if kind == "action" else \
-        f"derived predicate '{name}'"
-    out = []
-    adds = tuple(AtomFormula(e.predicate, e.args) for e in effects if e.positive)
-    for conj in dnf(pre, {}, members, where):
-        pos, neg, eqs = conj_literals(conj)
-        out.append(_Schema(name, kind, tuple(p.name for p in params),
-                           tuple(p.types for p in params), Literals(tuple(pos), tuple(neg),
-                                                                     tuple(eqs)),
-                           tuple(effects), adds, tuple(costs)))
-    return out
+def _scope(params: tuple[TypedName, ...]) -> dict[str, tuple[str, ...]]:
+    return {p.name: p.types for p in params}
 
 
-def _schemas(domain: Domain, problem: Problem, members: Mapping[str, list[str]]
-             ) -> tuple[list[_Schema], list[Conj]]:
+def _schemas(domain: Domain, problem: Problem, members: Mapping[str, list[str]],
+             check: Callable[[], None]) -> tuple[list[_Schema], list[Conj]]:
+    """One schema per action and per derived-predicate rule (complex conditions compiled
+    into new derived predicates, :mod:`.normalize`), and the goal as a conjunction."""
+    compiler = Compiler(members, check)
     schemas: list[_Schema] = []
     for action in domain.actions:
-        effects, costs = effect_entries(action.effect, {}, members,
-                                        f"the effect of action '{action.name}'")
-        schemas.extend(_variants(action.name, "action", action.params, action.precondition,
-                                 effects, costs, members))
+        scope = _scope(action.params)
+        effects, costs = compiler.effects(action.effect, scope,
+                                          f"the effect of action '{action.name}'")
+        pre = compiler.condition(action.precondition, scope,
+                                 f"the precondition of action '{action.name}'")
+        if pre is None:
+            continue  # never applicable
+        adds = tuple(AtomFormula(e.predicate, e.args) for e in effects if e.positive)
+        schemas.append(_Schema(action.name, "action", tuple(p.name for p in action.params),
+                               tuple(p.types for p in action.params), conj_literals(pre),
+                               tuple(effects), adds, tuple(costs)))
+        check()
+    rules: list[DerivedRule] = []
     for axiom in domain.axioms:
-        head = EffectEntry((), True, axiom.predicate, tuple(p.name for p in axiom.params))
-        schemas.extend(_variants(axiom.predicate, "axiom", axiom.params, axiom.body, [head],
-                                 [], members))
-    goal = dnf(problem.goal, {}, members, "the goal")
-    if len(goal) > 1 or any(any(lit[1] == EQUALITY and lit[2][0] == lit[2][1] for lit in c)
-                            for c in goal):
-        # a disjunctive goal becomes one derived fact with a rule per disjunct
-        head = EffectEntry((), True, GOAL_PREDICATE, ())
-        for conj in goal:
-            pos, neg, eqs = conj_literals(conj)
-            schemas.append(_Schema(GOAL_PREDICATE, "axiom", (), (),
-                                   Literals(tuple(pos), tuple(neg), tuple(eqs)), (head,),
-                                   (AtomFormula(GOAL_PREDICATE, ()),), ()))
+        scope = _scope(axiom.params)
+        names = tuple(p.name for p in axiom.params)
+        types = tuple(p.types for p in axiom.params)
+        for body in compiler.rules_for(axiom.body, scope, f"derived predicate '{axiom.predicate}'"):
+            rules.append(DerivedRule(axiom.predicate, names, types, body, len(names)))
+    goal_rules = compiler.rules_for(problem.goal, {}, "the goal")
+    if len(goal_rules) <= 1:  # a conjunction, or false (no rule)
+        goal: list[Conj] = goal_rules
+    else:  # a disjunctive goal (or none) becomes one derived fact with a rule per disjunct
+        rules.extend(DerivedRule(GOAL_PREDICATE, (), (), body, 0) for body in goal_rules)
         goal = [((True, GOAL_PREDICATE, ()),)]
+    for rule in rules + compiler.rules:
+        head = EffectEntry((), True, rule.predicate, rule.head_args)
+        schemas.append(_Schema(rule.predicate, "axiom", rule.params, rule.param_types,
+                               conj_literals(rule.body), (head,),
+                               (AtomFormula(rule.predicate, rule.head_args),), ()))
     return schemas, goal
 
 
@@ -138,17 +141,23 @@ def _join(schema: _Schema, remaining: list[AtomFormula], binding: dict[str, str]
             yield from _join(schema, rest, extended, reached, allowed, by_value)
 
 
-def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS) -> Task:
+def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS,
+           budget: Budget | None = None) -> Task:
     """Ground ``problem`` of ``domain`` into a compact :class:`Task`.
 
     Raises :class:`~tooluse.errors.LimitReached` when more than ``max_operators``
-    ground operators (or a formula expanding into too many disjuncts) would be built.
+    ground operators (or a quantifier over too many objects) would be built, or when
+    ``budget``'s time or memory limit is reached in any step.
     """
     start = time.perf_counter()
+    budget = budget or Budget()
     objects = problem.all_objects(domain)
     members = _objects_by_type(domain, objects)
     sorted_members = {t: sorted(m) for t, m in members.items()}
-    schemas, goal = _schemas(domain, problem, sorted_members)
+    schemas, goal = _schemas(domain, problem, sorted_members,
+                             budget.ticker("normalizing conditions", 16))
+    budget.check("normalizing conditions")
+    tick = budget.ticker("grounding")
     fluent_preds = {e.predicate for s in schemas for e in s.effects}
     static_atoms = frozenset(a for a in problem.init if a[0] not in fluent_preds)
 
@@ -186,6 +195,7 @@ def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS)
         else:  # every parameter bound by the preconditions (``full`` is only read)
             fulls = (binding,)
         for full in fulls:
+            tick()
             args = tuple([full[p] for p in s.params])
             if (si, args) in seen_bindings:
                 continue
@@ -210,6 +220,7 @@ def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS)
             emit(si, {})
     by_value: dict[tuple[str, int, str], list[tuple[str, ...]]] = {}
     while queue:
+        tick()
         atom = queue.popleft()
         values = atom[1:]
         done.setdefault(atom[0], []).append(values)
@@ -222,5 +233,6 @@ def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS)
             for binding in _join(schemas[si], rest, first, done, allowed_of[si], by_value):
                 emit(si, binding)
 
+    budget.check("grounding")
     return _build_task(domain, problem, schemas, goal, raw_ops, reached, static_atoms,
-                       fluent_preds, start)
+                       fluent_preds, start, budget.ticker("building the task"))

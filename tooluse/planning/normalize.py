@@ -1,36 +1,56 @@
-"""ADL formulas -> disjunctive normal form over schema-level literals.
+"""ADL conditions -> conjunctions of literals, with new derived predicates for the rest.
 
-Quantifiers are expanded over the typed objects of the problem, negations are
-pushed to the atoms, ``=`` between two objects is decided, and the result is a
-list of conjunctions (one *variant* per disjunct: a disjunctive precondition
-becomes several operator copies). Effects become ``(condition, literal)``
-pairs, ``forall`` effects expanded the same way. Sizes are guarded: a formula
-whose expansion would exceed :data:`MAX_DNF` conjunctions raises
-:class:`~tooluse.errors.LimitReached` naming where it happened.
+As Fast Downward's translator does, no operator is ever multiplied out: a
+precondition, effect condition, goal or derived-predicate body is compiled into
+*one* conjunction of schema-level literals. What is not a literal becomes a new
+derived predicate (an axiom, named ``__cond<N>``) over the free variables of the
+subformula, evaluated in every state by the task's stratified fixpoint:
+
+- ``(or a b ...)`` becomes ``D(free)`` with one rule per disjunct;
+- ``(exists (?x ...) body)`` becomes ``D(free)`` with one rule whose parameters
+  include ``?x``;
+- ``(forall (?x ...) body)`` becomes the conjunction of ``body`` for every
+  object combination of the quantified types (linear in their number, not a
+  product of disjuncts); a body that is not a conjunction of literals is first
+  compiled into ``P(free, ?x)``, so each object adds one literal.
+
+Negations are pushed to the atoms first (``not forall`` is ``exists not``,
+``not or`` is ``and not``), ``=`` between two objects is decided, and the top
+level of a goal or derived-predicate body that is a disjunction is split into
+rules (rules of a derived predicate are not operators). Effects become
+``(condition, literal)`` entries, ``forall`` effects expanded over their typed
+objects. Sizes are guarded: a quantifier over more than :data:`MAX_EXPANSION`
+object combinations raises :class:`~tooluse.errors.LimitReached` naming where.
 """
 
 from __future__ import annotations
 
 import itertools
-from collections.abc import Mapping, Sequence
-from .values import frozen
+from collections.abc import Callable, Mapping, Sequence
 
 from tooluse.errors import InputError, LimitReached
 
+from .instantiate import Literals
 from .pddl.ast import (EQUALITY, And, AtomFormula, Exists, Forall, Formula, Increase, Not, Or,
                        TypedName, When)
+from .values import frozen
 
-__all__ = ["Lit", "Conj", "MAX_DNF", "dnf", "effect_entries", "EffectEntry", "conj_literals"]
+__all__ = ["Lit", "Conj", "MAX_EXPANSION", "EffectEntry", "DerivedRule", "Compiler",
+           "conj_literals", "DERIVED_PREFIX"]
 
-#: Most conjunctions one formula may expand into.
-MAX_DNF = 20000
+#: Most object combinations one quantifier may be expanded over.
+MAX_EXPANSION = 200_000
+
+#: Prefix of the derived predicates made for complex conditions (PDDL names start with
+#: a letter, so these never clash with a domain's own).
+DERIVED_PREFIX = "__cond"
 
 #: ``(positive, predicate, args)``; ``predicate == "="`` for (in)equalities.
 Lit = tuple[bool, str, tuple[str, ...]]
 Conj = tuple[Lit, ...]
 
-_TRUE: list[Conj] = [()]
-_FALSE: list[Conj] = []
+Members = Mapping[str, Sequence[str]]
+Scope = Mapping[str, tuple[str, ...]]  # variable -> its types
 
 
 @frozen
@@ -43,161 +63,23 @@ class EffectEntry:
     args: tuple[str, ...]
 
 
-def _objects(params: Sequence[TypedName], members: Mapping[str, Sequence[str]]
-             ) -> list[list[str]]:
-    result = []
-    for p in params:
-        objs: set[str] = set()
-        for t in p.types:
-            objs.update(members.get(t, ()))
-        result.append(sorted(objs))
-    return result
+@frozen
+class DerivedRule:
+    """One rule ``head(params[:arity]) :- body`` of a derived predicate (the domain's or a
+    new one); the other parameters are existentially quantified."""
+
+    predicate: str
+    params: tuple[str, ...]
+    param_types: tuple[tuple[str, ...], ...]
+    body: Conj
+    arity: int
+
+    @property
+    def head_args(self) -> tuple[str, ...]:
+        return self.params[:self.arity]
 
 
-def _bindings(params: Sequence[TypedName], binding: Mapping[str, str],
-              members: Mapping[str, Sequence[str]], where: str) -> list[dict[str, str]]:
-    domains = _objects(params, members)
-    size = 1
-    for d in domains:
-        size *= len(d)
-    if size > MAX_DNF:
-        raise LimitReached(f"{where}: a quantifier over {size} object combinations exceeds the "
-                           f"grounding limit of {MAX_DNF}")
-    out = []
-    for values in itertools.product(*domains):
-        b = dict(binding)
-        b.update(zip((p.name for p in params), values))
-        out.append(b)
-    return out
-
-
-def _combine(left: list[Conj], right: list[Conj], where: str) -> list[Conj]:
-    if len(left) * len(right) > MAX_DNF:
-        raise LimitReached(f"{where}: the formula expands into more than {MAX_DNF} disjuncts "
-                           f"(grounding limit)")
-    result = []
-    for a in left:
-        for b in right:
-            c = _simplify(a + b)
-            if c is not None:
-                result.append(c)
-    return result
-
-
-def _simplify(conj: Conj) -> Conj | None:
-    """Drop repeated literals; ``None`` if the conjunction contains ``l`` and ``not l``."""
-    seen: dict[tuple[str, tuple[str, ...]], bool] = {}
-    out = []
-    for lit in conj:
-        key = (lit[1], lit[2])
-        old = seen.get(key)
-        if old is None:
-            seen[key] = lit[0]
-            out.append(lit)
-        elif old != lit[0]:
-            return None
-    return tuple(out)
-
-
-def _dedupe(conjs: list[Conj]) -> list[Conj]:
-    seen: set[Conj] = set()
-    out = []
-    for c in conjs:
-        key = tuple(sorted(c))
-        if key not in seen:
-            seen.add(key)
-            out.append(c)
-    return out
-
-
-def dnf(formula: Formula, binding: Mapping[str, str], members: Mapping[str, Sequence[str]],
-        where: str, positive: bool = True) -> list[Conj]:
-    """The disjuncts of ``formula`` (negated if not ``positive``) under ``binding``; the
-    empty list means false, ``[()]`` true. Variables not in ``binding`` stay as they are."""
-    if isinstance(formula, AtomFormula):
-        args = tuple(binding.get(a, a) for a in formula.args)
-        if formula.predicate == EQUALITY and args[0][0] != "?" and args[1][0] != "?":
-            return _TRUE if (args[0] == args[1]) == positive else _FALSE
-        if formula.predicate == EQUALITY and args[0] == args[1]:
-            return _TRUE if positive else _FALSE
-        return [((positive, formula.predicate, args),)]
-    if isinstance(formula, Not):
-        return dnf(formula.arg, binding, members, where, not positive)
-    if isinstance(formula, (And, Or)):
-        conjunctive = isinstance(formula, And) == positive
-        parts = [dnf(p, binding, members, where, positive) for p in formula.parts]
-        return _join(parts, conjunctive, where)
-    if isinstance(formula, (Forall, Exists)):
-        conjunctive = isinstance(formula, Forall) == positive
-        parts = [dnf(formula.body, b, members, where, positive)
-                 for b in _bindings(formula.params, binding, members, where)]
-        return _join(parts, conjunctive, where)
-    loc = getattr(formula, "loc", None)
-    raise InputError(f"{loc}: '{type(formula).__name__.lower()}' cannot appear in {where}")
-
-
-def _join(parts: list[list[Conj]], conjunctive: bool, where: str) -> list[Conj]:
-    if conjunctive:
-        acc: list[Conj] = _TRUE
-        for p in parts:
-            if not p:
-                return _FALSE
-            acc = _combine(acc, p, where)
-            if not acc:
-                return _FALSE
-        return _dedupe(acc)
-    out: list[Conj] = []
-    for p in parts:
-        if p == _TRUE or () in p:
-            return _TRUE
-        out.extend(p)
-        if len(out) > MAX_DNF:
-            raise LimitReached(f"{where}: the formula expands into more than {MAX_DNF} "
-                               f"disjuncts (grounding limit)")
-    return _dedupe(out)
-
-
-def effect_entries(effect: Formula, binding: Mapping[str, str],
-                   members: Mapping[str, Sequence[str]], where: str
-                   ) -> tuple[list[EffectEntry], list[Increase]]:
-    """``(entries, costs)`` of an effect: literals with their conditions (one entry per
-    disjunct of a condition) and the ``(increase (total-cost) ...)`` terms, with
-    quantified variables replaced by objects."""
-    entries: list[EffectEntry] = []
-    costs: list[Increase] = []
-
-    def walk(eff: Formula, b: Mapping[str, str], cond: list[Conj]) -> None:
-        if isinstance(eff, And):
-            for part in eff.parts:
-                walk(part, b, cond)
-        elif isinstance(eff, Forall):
-            for nb in _bindings(eff.params, b, members, where):
-                walk(eff.body, nb, cond)
-        elif isinstance(eff, When):
-            inner = _combine(cond, dnf(eff.condition, b, members, where), where)
-            if inner:
-                walk(eff.effect, b, inner)
-        elif isinstance(eff, Increase):
-            if cond != _TRUE:
-                raise InputError(f"{eff.loc}: a cost inside 'when' is not supported in {where}")
-            value = eff.value
-            if isinstance(value, tuple):
-                value = (value[0], *(b.get(a, a) for a in value[1:]))
-            costs.append(Increase(value, eff.loc))
-        else:
-            positive = not isinstance(eff, Not)
-            atom = eff if positive else eff.arg
-            assert isinstance(atom, AtomFormula)
-            args = tuple(b.get(a, a) for a in atom.args)
-            for c in cond:
-                entries.append(EffectEntry(c, positive, atom.predicate, args))
-
-    walk(effect, binding, _TRUE)
-    return entries, costs
-
-
-def conj_literals(conj: Conj) -> tuple[list[AtomFormula], list[AtomFormula],
-                                       list[tuple[str, str, bool]]]:
+def conj_literals(conj: Conj) -> Literals:
     """Split a conjunction into positive atoms, negative atoms and (in)equalities."""
     pos, neg, eqs = [], [], []
     for positive, pred, args in conj:
@@ -205,4 +87,224 @@ def conj_literals(conj: Conj) -> tuple[list[AtomFormula], list[AtomFormula],
             eqs.append((args[0], args[1], positive))
         else:
             (pos if positive else neg).append(AtomFormula(pred, args))
-    return pos, neg, eqs
+    return Literals(tuple(pos), tuple(neg), tuple(eqs))
+
+
+def _simplify(conj: Sequence[Lit]) -> Conj | None:
+    """Drop repeated and decided literals; ``None`` if the conjunction is false."""
+    seen: dict[tuple[str, tuple[str, ...]], bool] = {}
+    out = []
+    for lit in conj:
+        positive, pred, args = lit
+        if pred == EQUALITY and (args[0] == args[1] or (args[0][0] != "?" and args[1][0] != "?")):
+            if (args[0] == args[1]) != positive:
+                return None
+            continue
+        key = (pred, args)
+        old = seen.get(key)
+        if old is None:
+            seen[key] = positive
+            out.append(lit)
+        elif old != positive:
+            return None
+    return tuple(out)
+
+
+def _substitute(conj: Conj, binding: Mapping[str, str]) -> Conj | None:
+    return _simplify([(p, pred, tuple(binding.get(a, a) for a in args))
+                      for p, pred, args in conj])
+
+
+def _free_variables(formula: Formula, bound: frozenset[str], out: dict[str, None]) -> None:
+    if isinstance(formula, AtomFormula):
+        for a in formula.args:
+            if a[0] == "?" and a not in bound:
+                out[a] = None
+    elif isinstance(formula, Not):
+        _free_variables(formula.arg, bound, out)
+    elif isinstance(formula, (And, Or)):
+        for p in formula.parts:
+            _free_variables(p, bound, out)
+    elif isinstance(formula, (Exists, Forall)):
+        _free_variables(formula.body, bound | {p.name for p in formula.params}, out)
+
+
+def _objects(params: Sequence[TypedName], members: Members, where: str) -> list[list[str]]:
+    domains = []
+    size = 1
+    for p in params:
+        objs: set[str] = set()
+        for t in p.types:
+            objs.update(members.get(t, ()))
+        domains.append(sorted(objs))
+        size *= len(objs)
+    if size > MAX_EXPANSION:
+        raise LimitReached(f"{where}: a quantifier over {size} object combinations exceeds the "
+                           f"grounding limit of {MAX_EXPANSION}")
+    return domains
+
+
+def _bindings(params: Sequence[TypedName], binding: Mapping[str, str], members: Members,
+              where: str) -> list[dict[str, str]]:
+    out = []
+    names = [p.name for p in params]
+    for values in itertools.product(*_objects(params, members, where)):
+        b = dict(binding)
+        b.update(zip(names, values))
+        out.append(b)
+    return out
+
+
+class Compiler:
+    """Compiles the formulas of one domain and problem; collects the new derived rules.
+
+    ``check`` is called now and then (e.g. to honour a time or memory limit)."""
+
+    def __init__(self, members: Members, check: Callable[[], None] = lambda: None) -> None:
+        self.members = members
+        self.rules: list[DerivedRule] = []
+        self._check = check
+        self._count = 0
+        self._cache: dict[tuple[Formula, bool, tuple[tuple[str, tuple[str, ...]], ...]],
+                          Lit] = {}
+
+    # -- public entry points -----------------------------------------------------------
+    def condition(self, formula: Formula, scope: Scope, where: str) -> Conj | None:
+        """``formula`` as one conjunction (``None``: false in every state)."""
+        return self._conj(formula, scope, True, where)
+
+    def rules_for(self, formula: Formula, scope: Scope, where: str) -> list[Conj]:
+        """The bodies of the rules for a derived head defined by ``formula``: a top-level
+        disjunction gives one rule per disjunct (no rule: the head is never true)."""
+        parts = _disjuncts(formula)
+        out = []
+        for part in parts:
+            c = self._conj(part, scope, True, where)
+            if c is not None:
+                out.append(c)
+        return out
+
+    def effects(self, effect: Formula, scope: Scope, where: str
+                ) -> tuple[list[EffectEntry], list[Increase]]:
+        """``(entries, costs)`` of an effect: literals with their compiled conditions and
+        the ``(increase (total-cost) ...)`` terms, quantified variables replaced by objects."""
+        entries: list[EffectEntry] = []
+        costs: list[Increase] = []
+
+        def walk(eff: Formula, scope: Scope, binding: Mapping[str, str], cond: Conj) -> None:
+            if isinstance(eff, And):
+                for part in eff.parts:
+                    walk(part, scope, binding, cond)
+            elif isinstance(eff, Forall):
+                inner = {**scope, **{p.name: p.types for p in eff.params}}
+                for nb in _bindings(eff.params, binding, self.members, where):
+                    walk(eff.body, inner, nb, cond)
+            elif isinstance(eff, When):
+                lifted = self._conj(eff.condition, scope, True, where)
+                grounded = None if lifted is None else _substitute(lifted, binding)
+                joined = None if grounded is None else _simplify(cond + grounded)
+                if joined is not None:
+                    walk(eff.effect, scope, binding, joined)
+            elif isinstance(eff, Increase):
+                if cond:
+                    raise InputError(f"{eff.loc}: a cost inside 'when' is not supported in "
+                                     f"{where}")
+                value = eff.value
+                if isinstance(value, tuple):
+                    value = (value[0], *(binding.get(a, a) for a in value[1:]))
+                costs.append(Increase(value, eff.loc))
+            else:
+                positive = not isinstance(eff, Not)
+                atom = eff if positive else eff.arg  # type: ignore[union-attr]
+                if not isinstance(atom, AtomFormula):
+                    loc = getattr(eff, "loc", None)
+                    raise InputError(f"{loc}: '{type(eff).__name__.lower()}' cannot appear "
+                                     f"in {where}")
+                args = tuple(binding.get(a, a) for a in atom.args)
+                entries.append(EffectEntry(cond, positive, atom.predicate, args))
+
+        walk(effect, scope, {}, ())
+        return entries, costs
+
+    # -- the compilation ---------------------------------------------------------------
+    def _conj(self, formula: Formula, scope: Scope, positive: bool, where: str
+              ) -> Conj | None:
+        if isinstance(formula, AtomFormula):
+            return _simplify([(positive, formula.predicate, formula.args)])
+        if isinstance(formula, Not):
+            return self._conj(formula.arg, scope, not positive, where)
+        if isinstance(formula, (And, Or)):
+            if isinstance(formula, And) == positive:
+                acc: list[Lit] = []
+                for part in formula.parts:
+                    c = self._conj(part, scope, positive, where)
+                    if c is None:
+                        return None
+                    acc.extend(c)
+                return _simplify(acc)
+            return self._disjunction(formula, scope, positive, where)
+        if isinstance(formula, (Forall, Exists)):
+            if isinstance(formula, Forall) == positive:
+                return self._universal(formula, scope, positive, where)
+            return self._disjunction(formula, scope, positive, where)
+        loc = getattr(formula, "loc", None)
+        raise InputError(f"{loc}: '{type(formula).__name__.lower()}' cannot appear in {where}")
+
+    def _universal(self, formula: Forall | Exists, scope: Scope, positive: bool, where: str
+                   ) -> Conj | None:
+        """A conjunction over objects: ``forall`` (or a negated ``exists``)."""
+        inner = {**scope, **{p.name: p.types for p in formula.params}}
+        body = self._conj(formula.body, inner, positive, where)
+        if body is None:  # false for every object: the conjunction is false unless empty
+            return None if all(_objects(formula.params, self.members, where)) else ()
+        acc: list[Lit] = []
+        for b in _bindings(formula.params, {}, self.members, where):
+            c = _substitute(body, b)
+            if c is None:
+                return None
+            acc.extend(c)
+        self._check()
+        return _simplify(acc)
+
+    def _disjunction(self, formula: Formula, scope: Scope, positive: bool, where: str
+                     ) -> Conj | None:
+        """A new derived predicate for ``or`` / ``exists`` (or a negated ``and``/``forall``):
+        its rules are the disjuncts."""
+        free: dict[str, None] = {}
+        _free_variables(formula, frozenset(), free)
+        params = tuple(v for v in free if v in scope)
+        key = (formula, positive, tuple((v, scope[v]) for v in params))
+        known = self._cache.get(key)
+        if known is not None:
+            return (known,)
+        if isinstance(formula, (Exists, Forall)):
+            inner = {**scope, **{p.name: p.types for p in formula.params}}
+            bodies = [self._conj(formula.body, inner, positive, where)]
+            extra = [(p.name, p.types) for p in formula.params]
+        else:
+            parts = formula.parts  # type: ignore[union-attr]
+            bodies = [self._conj(p, scope, positive, where) for p in parts]
+            inner, extra = dict(scope), []
+        bodies_ok = [b for b in bodies if b is not None]
+        if not bodies_ok:
+            return None
+        if not extra and any(not b for b in bodies_ok):
+            return ()
+        if not extra and len(bodies_ok) == 1:
+            return bodies_ok[0]
+        self._count += 1
+        name = f"{DERIVED_PREFIX}{self._count}"
+        rule_params = params + tuple(n for n, _t in extra)
+        rule_types = tuple(scope[v] for v in params) + tuple(t for _n, t in extra)
+        for body in bodies_ok:
+            self.rules.append(DerivedRule(name, rule_params, rule_types, body, len(params)))
+        lit: Lit = (True, name, params)
+        self._cache[key] = lit
+        self._check()
+        return (lit,)
+
+
+def _disjuncts(formula: Formula) -> tuple[Formula, ...]:
+    if isinstance(formula, Or):
+        return tuple(d for p in formula.parts for d in _disjuncts(p))
+    return (formula,)
