@@ -9,18 +9,20 @@ subformula, evaluated in every state by the task's stratified fixpoint:
 - ``(or a b ...)`` becomes ``D(free)`` with one rule per disjunct;
 - ``(exists (?x ...) body)`` becomes ``D(free)`` with one rule whose parameters
   include ``?x``;
-- ``(forall (?x ...) body)`` becomes the conjunction of ``body`` for every
-  object combination of the quantified types (linear in their number, not a
-  product of disjuncts); a body that is not a conjunction of literals is first
-  compiled into ``P(free, ?x)``, so each object adds one literal.
+- ``(forall (?x ...) body)`` becomes ``(not D(free))`` with
+  ``D(free) :- exists ?x: (not body)`` (grounded only where the body's positive
+  atoms can hold, never expanded over every object).
+
+The relaxed heuristics see ``(not D)`` through D's negated rules
+(:mod:`.heuristics.relaxed`).
 
 Negations are pushed to the atoms first (``not forall`` is ``exists not``,
 ``not or`` is ``and not``), ``=`` between two objects is decided, and the top
 level of a goal or derived-predicate body that is a disjunction is split into
 rules (rules of a derived predicate are not operators). Effects become
 ``(condition, literal)`` entries, ``forall`` effects expanded over their typed
-objects. Sizes are guarded: a quantifier over more than :data:`MAX_EXPANSION`
-object combinations raises :class:`~tooluse.errors.LimitReached` naming where.
+objects. Sizes are guarded: a ``forall`` effect over more than
+:data:`MAX_EXPANSION` object combinations raises :class:`~tooluse.errors.LimitReached` naming where.
 """
 
 from __future__ import annotations
@@ -252,19 +254,16 @@ class Compiler:
 
     def _universal(self, formula: Forall | Exists, scope: Scope, positive: bool, where: str
                    ) -> Conj | None:
-        """A conjunction over objects: ``forall`` (or a negated ``exists``)."""
-        inner = {**scope, **{p.name: p.types for p in formula.params}}
-        body = self._conj(formula.body, inner, positive, where)
-        if body is None:  # false for every object: the conjunction is false unless empty
-            return None if all(_objects(formula.params, self.members, where)) else ()
-        acc: list[Lit] = []
-        for b in _bindings(formula.params, {}, self.members, where):
-            c = _substitute(body, b)
-            if c is None:
-                return None
-            acc.extend(c)
-        self._check()
-        return _simplify(acc)
+        """``forall`` (or a negated ``exists``) as the negation of a new derived predicate:
+        ``not D(free)`` with ``D(free) :- exists ?x: not body``. Its rules are grounded only
+        where the body's positive atoms can hold, never over every object."""
+        inner = self._disjunction(formula, scope, not positive, where)
+        if inner is None:
+            return ()
+        if not inner:
+            return None
+        (lit,) = inner
+        return ((not lit[0], lit[1], lit[2]),)
 
     def _disjunction(self, formula: Formula, scope: Scope, positive: bool, where: str
                      ) -> Conj | None:

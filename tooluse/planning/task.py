@@ -114,6 +114,8 @@ class Task:
     axiom_layers: tuple[tuple[tuple[int, int, int], ...], ...] = field(default=(), repr=False)
     derived_mask: int = field(default=0, repr=False)
     has_conditional_effects: bool = field(default=False, repr=False)
+    #: The axioms indexed for :meth:`derive` (see :func:`_derive_index`).
+    _derive_index: tuple["DeriveLayer", ...] = field(default=(), repr=False)
 
     @staticmethod
     def build(name: str, facts: Iterable[Atom], init: Iterable[Atom], goal: Iterable[Atom],
@@ -155,7 +157,7 @@ class Task:
         task = Task(name, fact_list, State(mask(init)), goal_set, neg_set, tuple(ops),
                     static_atoms, domain, problem, goal_contradictions, index, mask(goal_set),
                     mask(neg_set), dict(by_key), unkeyed, axiom_list, axiom_layers, derived,
-                    any(op.cond_masks for op in ops))
+                    any(op.cond_masks for op in ops), _derive_index(axiom_layers))
         if axiom_layers:
             object.__setattr__(task, "init", task.derive(task.init))
         return task
@@ -210,16 +212,29 @@ class Task:
         return [(op, State((state & op.keep_mask) | op.add_mask)) for op in self.applicable(state)]
 
     def derive(self, state: int) -> State:
-        """``state`` with its derived facts recomputed (a fixpoint per stratum)."""
+        """``state`` with its derived facts recomputed: a fixpoint per stratum, in stratum
+        order. Rules without positive body facts are tested once; a fact that is the whole
+        body of rules sets their heads at once; other rules are tested when one of their
+        body facts is true (again when a rule of the stratum makes one true)."""
         state &= ~self.derived_mask
-        for layer in self.axiom_layers:
-            changed = True
-            while changed:
-                changed = False
-                for head, pre, neg in layer:
-                    if not state & head and state & pre == pre and not state & neg:
-                        state |= head
-                        changed = True
+        for free, implied, keyed, keymask in self._derive_index:
+            for head, neg in free:
+                if not state & neg:
+                    state |= head
+            todo = state & keymask
+            done = 0
+            while todo:
+                done |= todo
+                for f in bits(todo):
+                    heads = implied.get(f)
+                    if heads:
+                        state |= heads
+                    rules = keyed.get(f)
+                    if rules:
+                        for head, pre, neg in rules:
+                            if not state & head and state & pre == pre and not state & neg:
+                                state |= head
+                todo = state & keymask & ~done
         return State(state)
 
     # -- atom views ----------------------------------------------------------------------
@@ -248,6 +263,36 @@ class Task:
     @property
     def goal_mask(self) -> int:
         return self._goal_mask
+
+
+DeriveLayer = tuple[tuple[tuple[int, int], ...], Mapping[int, int],
+                    Mapping[int, tuple[tuple[int, int, int], ...]], int]
+
+
+def _derive_index(layers: tuple[tuple[tuple[int, int, int], ...], ...]
+                  ) -> tuple[DeriveLayer, ...]:
+    """For :meth:`Task.derive`, per stratum: the rules without positive body facts
+    ``(head, neg)``; per fact, the heads of the rules whose whole body it is; the other
+    rules keyed by every one of their positive body facts; the mask of all key facts."""
+    out = []
+    for layer in layers:
+        free = []
+        implied: dict[int, int] = {}
+        keyed: dict[int, list[tuple[int, int, int]]] = {}
+        keymask = 0
+        for head, pre, neg in layer:
+            if not pre:
+                free.append((head, neg))
+                continue
+            keymask |= pre
+            if not neg and pre & (pre - 1) == 0:  # a single body fact
+                f = pre.bit_length() - 1
+                implied[f] = implied.get(f, 0) | head
+                continue
+            for f in bits(pre):
+                keyed.setdefault(f, []).append((head, pre, neg))
+        out.append((tuple(free), implied, {f: tuple(r) for f, r in keyed.items()}, keymask))
+    return tuple(out)
 
 
 def _successor_index(facts: tuple[Atom, ...], ops: list[Operator]

@@ -2,12 +2,14 @@
 
 Every operator becomes one *unary-effect group* (its unconditional adds) plus one
 per conditional effect (its precondition and the condition, the effect's adds);
-every derived-predicate rule becomes a zero-cost group (its negative conditions
-ignored). Other negative conditions are
+every derived-predicate rule becomes a zero-cost group. Negative conditions are
 compiled away: a fact ``f`` tested false somewhere gets a complement fact
 ``not-f`` (bit ``n + f``), true in a state where ``f`` is false, added by the
 operators that delete ``f`` (so dead ends such as "the hole is occupied for
-ever" are seen by every relaxed heuristic). :meth:`RelaxedTask.explore` runs a generalized Dijkstra over facts (as
+ever" are seen by every relaxed heuristic); the complement of a derived fact
+is added by zero-cost *negated rules* (:func:`.negated.negated_axioms`), as Fast
+Downward's translator makes them, so a ``forall`` compiled into ``(not D)``
+guides the heuristics. :meth:`RelaxedTask.explore` runs a generalized Dijkstra over facts (as
 Fast Downward's additive/max heuristics do): a group fires when its last
 precondition is settled, at the sum (``additive=True``) or the max of its
 precondition costs plus its cost. Integer costs use a bucket queue (no heap).
@@ -21,6 +23,7 @@ import weakref
 from collections.abc import Sequence
 
 from ..task import State, Task, bits
+from .negated import negated_axioms
 
 __all__ = ["RelaxedTask", "Exploration", "reachable_facts", "INF"]
 
@@ -57,11 +60,11 @@ class RelaxedTask:
             negmask |= op.neg_mask
             for _c, cneg, _a, _d in op.cond_masks:
                 negmask |= cneg
-        negmask &= ~task.derived_mask
-        #: Base facts with a complement fact at bit ``n_base + f``.
+        negated, negmask, n_aux = negated_axioms(task, negmask)
+        #: Facts with a complement fact at bit ``n_base + f`` (derived ones included).
         self.negmask = negmask
         self.n_base = base
-        self.n_facts = n = 2 * base if negmask else base
+        self.n_facts = n = (2 * base if negmask else base) + n_aux
         full = (1 << base) - 1
 
         def pos(mask: int, neg: int) -> int:
@@ -91,12 +94,19 @@ class RelaxedTask:
                     owner.append(op.index)
                     pre_mask.append(m)
         for layer in task.axiom_layers:
-            for head, body, _neg in layer:
-                pre.append(tuple(bits(body)))
+            for head, body, neg in layer:
+                m = pos(body, neg)
+                pre.append(tuple(bits(m)))
                 add.append((head.bit_length() - 1,))
                 cost.append(0)
                 owner.append(-1)
-                pre_mask.append(body)
+                pre_mask.append(m)
+        for body, added in negated:  # (not D): D's negated rules
+            pre.append(tuple(bits(body)))
+            add.append((added,))
+            cost.append(0)
+            owner.append(-1)
+            pre_mask.append(body)
         self.pre, self.add, self.op_cost, self.owner, self.pre_mask = pre, add, cost, owner, pre_mask
         self.n_pre: list[int] = [len(p) for p in pre]
         self.pre_of: list[list[int]] = [[] for _ in range(n)]

@@ -1,7 +1,8 @@
 """Lazy greedy best-first search with preferred operators (Fast Downward's ``lazy_greedy``).
 
 A successor is queued with its parent's h and evaluated only when popped, so a
-state's children are never all evaluated; preferred operators of the parent go
+state's children are never all evaluated (on a task with derived predicates the
+successor state itself is made only when popped); preferred operators of the parent go
 into a boosted second queue. A heuristic offering ``evaluate_all(state) ->
 (values, preferred)`` gets one queue (and one preferred queue) per value, as in
 LAMA; if it has ``preferred_kinds = k > 1``, ``preferred`` is a tuple of ``k`` sets
@@ -84,9 +85,14 @@ def _lazy_tiered(problem: SearchProblem, heuristic: Any, options: SearchOptions)
     open_list = TieredOpenList(len(hs0), use_pref, kinds)
     open_list.push(hs0, (None, None, init, hs0, pref0))
     is_goal, successors = problem.is_goal, problem.successors
+    # on a task with derived predicates a successor costs a fixpoint: made when popped
+    deferred = bool(getattr(problem, "axiom_layers", None))
+    apply = getattr(problem, "apply", None)
     while open_list:
         _h, (parent, op, state, hs, preferred) = open_list.pop()
         if parent is not None:
+            if state is None:
+                state = apply(op, parent)
             if state in parents:
                 continue
             parents[state] = (parent, op)
@@ -114,6 +120,11 @@ def _lazy_tiered(problem: SearchProblem, heuristic: Any, options: SearchOptions)
                 for o in ops:
                     marks[id(o)] = marks.get(id(o), 0) | 1 << k
         get = marks.get
+        if deferred:
+            for succ_op in problem.applicable(state):  # type: ignore[attr-defined]
+                counters.generated += 1
+                open_list.push(hs, (state, succ_op, None, None, None), get(id(succ_op), 0))
+            continue
         for succ_op, succ in successors(state):
             counters.generated += 1
             if succ in parents:

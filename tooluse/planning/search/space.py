@@ -91,7 +91,7 @@ class Counters:
         self._memory_kb = None if options.memory_limit is None else options.memory_limit * 1024
         self._progress = options.progress
         self._every = max(1, int(options.progress_every))
-        checks = [256] if (self._deadline is not None or self._memory_kb is not None) else []
+        checks = [16] if (self._deadline is not None or self._memory_kb is not None) else []
         if self._progress is not None:
             checks.append(self._every)
         self._next_check = min(checks) if checks else sys.maxsize
@@ -118,7 +118,7 @@ class Counters:
                     f"after {self.expanded} expansions (peak {peak / 1024:.0f} MiB)")
         nxt = []
         if self._deadline is not None or self._memory_kb is not None:
-            nxt.append(n + 256)
+            nxt.append(n + 16)
         if self._progress is not None:
             nxt.append(n - n % self._every + self._every)
         self._next_check = min(nxt) if nxt else sys.maxsize
