@@ -1,5 +1,5 @@
 ; tooluse: a robot arm that uses a screwdriver.
-; Places: a spot or a rack is a named region of the scene; the one surface,
+; Regions: a spot or a rack is a named region of the scene; the one surface,
 ; `table`, is the rest of the table top (loose objects lying anywhere else on
 ; it can be picked up, nothing is put down there on purpose).
 ; Typed STRIPS with negative preconditions. Each action schema is bound to one
@@ -7,26 +7,26 @@
 (define (domain tooluse)
   (:requirements :strips :typing :negative-preconditions)
   (:types
-    movable place hole - object
+    movable region hole - object
     screw tool - movable
-    spot rack surface - place)
+    spot rack surface - region)
 
   (:predicates
     (handempty)                     ; nothing is welded to the hand
     (holding ?m - movable)          ; ?m is welded to the hand
-    (at ?m - movable ?p - place)    ; ?m rests inside the region ?p
+    (at ?m - movable ?p - region)   ; ?m rests inside the region ?p
     (aligned ?s - screw ?h - hole)  ; the screw tip is in the hole's entry, on its axis
     (occupied ?h - hole)            ; some screw is aligned in the hole
     (screwed ?s - screw ?h - hole)  ; the screw is driven to its seated depth
     (engaged ?t - tool ?s - screw)  ; the tool tip sits in the screw head
-    (in-use ?t - tool)              ; the tool is engaged with some screw
+    (in-use ?m - movable)           ; the tool ?m is engaged with some screw (only tools are)
     (inserted ?m - movable)         ; the held screw's tip is inside some hole's entry
-    (clear ?p - place)              ; no object and no obstacle is in the region ?p
+    (clear ?p - region)             ; no object and no obstacle is in the region ?p
     (fits ?t - tool ?s - screw))    ; static: the tool's tip fits the screw's drive
 
-  ; Take a loose screw (or any movable) from a place.
+  ; Take a loose screw (or any movable) from a region.
   (:action pick
-    :parameters (?s - screw ?p - place)
+    :parameters (?s - screw ?p - region)
     :precondition (and (handempty) (at ?s ?p))
     :effect (and (holding ?s) (not (at ?s ?p)) (not (handempty)) (clear ?p)))
 
@@ -48,9 +48,9 @@
     :precondition (and (holding ?s) (aligned ?s ?h))
     :effect (and (handempty) (not (holding ?s)) (not (inserted ?s))))
 
-  ; Take a tool from a place (usually its rack).
+  ; Take a tool from a region (usually its rack).
   (:action grasp-tool
-    :parameters (?t - tool ?p - place)
+    :parameters (?t - tool ?p - region)
     :precondition (and (handempty) (at ?t ?p))
     :effect (and (holding ?t) (not (at ?t ?p)) (not (handempty)) (clear ?p)))
 

@@ -12,7 +12,7 @@ from tooluse.planning.pddl.ast import And, AtomFormula, Not
 from .conftest import DATA
 
 OBJECTS = {"screw1": "screw", "screw2": "screw", "hole1": "hole", "driver1": "tool",
-           "spot1": "place", "rack1": "rack"}
+           "spot1": "region", "rack1": "rack"}
 INIT = [("handempty",), ("at", "screw1", "spot1"), ("at", "screw2", "spot1"),
         ("at", "driver1", "rack1"), ("fits", "driver1", "screw1")]
 
@@ -81,8 +81,8 @@ def test_make_problem_validates(tooluse_domain):
         make_problem(tooluse_domain, "p", OBJECTS, [("at", "screw1", "spot2")], goal)
     with pytest.raises(ProblemDefinitionError, match=r"takes 2 arguments"):
         make_problem(tooluse_domain, "p", OBJECTS, [("at", "screw1")], goal)
-    with pytest.raises(ProblemDefinitionError, match=r"must be of type place, but 'hole1' is of "
-                                                     r"type hole \(objects of type place: rack1, spot1\)"):
+    with pytest.raises(ProblemDefinitionError, match=r"must be of type region, but 'hole1' is of "
+                                                     r"type hole \(objects of type region: rack1, spot1\)"):
         make_problem(tooluse_domain, "p", OBJECTS, [("at", "screw1", "hole1")], goal)
     with pytest.raises(ProblemDefinitionError, match=r"invalid object name 'my screw'"):
         make_problem(tooluse_domain, "p", {"my screw": "screw"}, [], goal)

@@ -53,7 +53,7 @@ def test_tooluse_domain_parses():
     assert [a.name for a in d.actions] == [
         "pick", "place", "insert", "release", "grasp-tool", "engage", "drive", "disengage",
         "return-tool"]
-    assert d.ancestors("rack") == ("rack", "place", "object")
+    assert d.ancestors("rack") == ("rack", "region", "object")
     assert d.requirements == (":strips", ":typing", ":negative-preconditions")
 
 

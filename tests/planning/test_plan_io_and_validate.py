@@ -78,7 +78,7 @@ def test_validate_checks_actions_pruned_at_grounding(tooluse_domain):
     validator still instantiates the schema and names the static precondition that fails."""
     from tooluse.planning import ground, make_problem, parse_goal
     objects = {"screw1": "screw", "hole1": "hole", "driver1": "tool", "driver2": "tool",
-               "spot1": "place", "rack1": "rack"}
+               "spot1": "region", "rack1": "rack"}
     init = [("handempty",), ("at", "screw1", "spot1"), ("at", "driver1", "rack1"),
             ("at", "driver2", "rack1"), ("fits", "driver1", "screw1")]
     goal = parse_goal("(screwed screw1 hole1)", tooluse_domain, objects)

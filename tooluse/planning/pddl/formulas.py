@@ -93,11 +93,9 @@ def _check_term(scope: Scope, token: SExpr, position: int, pred: Predicate | Non
         return name
     wanted = pred.params[position].types
     have = scope.terms[name]
-    if name.startswith("?"):
-        ok = scope.domain.compatible(have, wanted)
-    else:
-        ok = scope.domain.accepts(have, wanted)
-    if not ok:
+    # strict, as PDDL readers such as Unified Planning are: every type the term may have
+    # must be a subtype of the parameter's type (a variable of a supertype is an error)
+    if not all(scope.domain.is_subtype(t, wanted) for t in have):
         expected = pred.params[position].type_text
         have_text = have[0] if len(have) == 1 else "(either " + " ".join(have) + ")"
         raise scope.fail(
