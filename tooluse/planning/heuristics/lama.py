@@ -5,11 +5,11 @@ A lazy search keeps one queue per value and boosted preferred queues (see
 kinds of them, each with its own preferred queues: the relaxed plan's operators
 applicable in the state (Fast Downward's, kind 0) and FF's helpful actions (every
 applicable operator adding a first-step subgoal of the relaxed plan, kind 1; a
-superset). The first alone is greedy where the relaxed plan is right and fails where
-it is too narrow (depot); the second alone prefers too much on the tool-use domain
-(putting the held screw down on every clear spot). With both, states reached by a
-relaxed-plan operator are in two boosted preferred queues, so they come first,
-and the helpful actions still get boosted turns.
+superset). The first alone is greedy where the relaxed plan is right and stalls where
+it is too narrow; the second alone prefers too much (e.g. putting a held object down
+on every clear spot, since each such step adds a first-step subgoal). With both,
+states reached by a relaxed-plan operator are in two boosted preferred queues, so
+they come first, and the helpful actions still get boosted turns.
 """
 
 from __future__ import annotations
@@ -37,8 +37,8 @@ class LamaHeuristic:
     h^FF. ``preferred`` (see :data:`LAMA_PREFERRED_MODES`): with ``"both"``,
     ``preferred_kinds`` is 2 and ``evaluate_all`` gives the relaxed plan's applicable
     operators and FF's helpful actions, so a search keeps boosted preferred queues for
-    each: the first are greedy where the relaxed plan is right (the tool-use domain), the
-    second recover where it is too narrow (depot)."""
+    each: the first are greedy where the relaxed plan is right, the second recover where
+    it is too narrow."""
 
     def __init__(self, task: Task, preferred: str = "both") -> None:
         if preferred not in LAMA_PREFERRED_MODES:
@@ -75,7 +75,7 @@ class LamaHeuristic:
 
 class LamaPlanPreferredHeuristic(LamaHeuristic):
     """:class:`LamaHeuristic` with Fast Downward's preferred operators (the relaxed plan's
-    applicable operators): fewer, so greedier; better on the tool-use domain, worse on depot."""
+    applicable operators): fewer, so greedier."""
 
     def __init__(self, task: Task) -> None:
         super().__init__(task, preferred="plan")

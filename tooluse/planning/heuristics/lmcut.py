@@ -28,9 +28,9 @@ Implementation (on the flat lists of :class:`~.lmcut_task.LMCutTask`):
 Ties between preconditions of equal h^max go to the one of highest rank
 (:meth:`~.lmcut_task.LMCutTask.rank_ties`); ``ties="auto"`` (the default) evaluates
 the initial state under each rule of :data:`~.lmcut_task.TIE_BREAKING` and keeps
-the one giving the larger value (the first on equality). Over the 80 main benchmark
-tasks the initial values sum to 1309 (fewest achievers first), 1284 (most
-achievers) and 1343 (chosen per task); Fast Downward's binary gives 1354.
+the one giving the larger value (the first on equality): no single rule is the
+more informed on every task, and a larger initial value is the cheap sign of the
+better one.
 
 Derived-predicate rules are zero-cost relaxed operators. Conditional effects
 would make the per-effect split inadmissible, so tasks with them are refused.

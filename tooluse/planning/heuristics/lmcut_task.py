@@ -15,9 +15,8 @@ effects, so h^+ (and the admissibility of LM-cut) is unchanged, while every
 exploration touches fewer operators.
 
 Precondition choices break ties by a static ``rank`` of the facts. Any choice
-keeps LM-cut admissible, but the values differ a lot (elevators01's initial state:
-8 to 13 over tie-breakings; Fast Downward's variable order gives 13), so the rule is
-a parameter (:data:`TIE_BREAKING`).
+keeps LM-cut admissible, but the values can differ a lot between tie-breakings, so
+the rule is a parameter (:data:`TIE_BREAKING`).
 """
 
 from __future__ import annotations
