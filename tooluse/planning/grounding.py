@@ -26,7 +26,7 @@ from .lazylog import get_logger
 from .limits import Budget
 from .instantiate import substitute
 from .normalize import Compiler, Conj, DerivedRule, EffectEntry, conj_literals
-from .pddl.ast import (Atom, AtomFormula, Domain, Problem,
+from .pddl.ast import (And, Atom, AtomFormula, Domain, Forall, Formula, Not, Problem, When,
                        TypedName)
 from .build_task import Schema as _Schema
 from .build_task import build_task as _build_task
@@ -51,12 +51,16 @@ def _schemas(domain: Domain, problem: Problem, members: Mapping[str, list[str]],
              check: Callable[[], None]) -> tuple[list[_Schema], list[Conj]]:
     """One schema per action and per derived-predicate rule (complex conditions compiled
     into new derived predicates, :mod:`.normalize`), and the goal as a conjunction."""
-    compiler = Compiler(members, check)
+    changed = {a.predicate for a in domain.axioms}
+    for action in domain.actions:
+        _effect_predicates(action.effect, changed)
+    compiler = Compiler(members, check, frozenset(domain.predicates) - changed)
     schemas: list[_Schema] = []
     for action in domain.actions:
         scope = _scope(action.params)
         effects, costs = compiler.effects(action.effect, scope,
-                                          f"the effect of action '{action.name}'")
+                                          f"the effect of action '{action.name}'",
+                                          action.precondition)
         pre = compiler.condition(action.precondition, scope,
                                  f"the precondition of action '{action.name}'")
         if pre is None:
@@ -85,6 +89,18 @@ def _schemas(domain: Domain, problem: Problem, members: Mapping[str, list[str]],
                                conj_literals(rule.body), (head,),
                                (AtomFormula(rule.predicate, rule.head_args),), ()))
     return schemas, goal
+
+
+def _effect_predicates(effect: Formula, out: set[str]) -> None:
+    if isinstance(effect, AtomFormula):
+        out.add(effect.predicate)
+    elif isinstance(effect, Not):
+        _effect_predicates(effect.arg, out)
+    elif isinstance(effect, And):
+        for part in effect.parts:
+            _effect_predicates(part, out)
+    elif isinstance(effect, (Forall, When)):
+        _effect_predicates(effect.body if isinstance(effect, Forall) else effect.effect, out)
 
 
 def _objects_by_type(domain: Domain, objects: Mapping[str, str]) -> dict[str, frozenset[str]]:

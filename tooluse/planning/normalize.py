@@ -27,31 +27,22 @@ objects. Sizes are guarded: a ``forall`` effect over more than
 
 from __future__ import annotations
 
-import itertools
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping
 
-from tooluse.errors import InputError, LimitReached
+from tooluse.errors import InputError
 
-from .instantiate import Literals
-from .pddl.ast import (EQUALITY, And, AtomFormula, Exists, Forall, Formula, Increase, Not, Or,
-                       TypedName, When)
+from .literals import (MAX_EXPANSION, Conj, Lit, Members, bindings, conj_literals,
+                       free_variables, objects, simplify, substitute_conj)
+from .pddl.ast import And, AtomFormula, Exists, Forall, Formula, Increase, Not, Or, When
 from .values import frozen
 
 __all__ = ["Lit", "Conj", "MAX_EXPANSION", "EffectEntry", "DerivedRule", "Compiler",
            "conj_literals", "DERIVED_PREFIX"]
 
-#: Most object combinations one quantifier may be expanded over.
-MAX_EXPANSION = 200_000
-
 #: Prefix of the derived predicates made for complex conditions (PDDL names start with
 #: a letter, so these never clash with a domain's own).
 DERIVED_PREFIX = "__cond"
 
-#: ``(positive, predicate, args)``; ``predicate == "="`` for (in)equalities.
-Lit = tuple[bool, str, tuple[str, ...]]
-Conj = tuple[Lit, ...]
-
-Members = Mapping[str, Sequence[str]]
 Scope = Mapping[str, tuple[str, ...]]  # variable -> its types
 
 
@@ -81,98 +72,31 @@ class DerivedRule:
         return self.params[:self.arity]
 
 
-def conj_literals(conj: Conj) -> Literals:
-    """Split a conjunction into positive atoms, negative atoms and (in)equalities."""
-    pos, neg, eqs = [], [], []
-    for positive, pred, args in conj:
-        if pred == EQUALITY:
-            eqs.append((args[0], args[1], positive))
-        else:
-            (pos if positive else neg).append(AtomFormula(pred, args))
-    return Literals(tuple(pos), tuple(neg), tuple(eqs))
-
-
-def _simplify(conj: Sequence[Lit]) -> Conj | None:
-    """Drop repeated and decided literals; ``None`` if the conjunction is false."""
-    seen: dict[tuple[str, tuple[str, ...]], bool] = {}
-    out = []
-    for lit in conj:
-        positive, pred, args = lit
-        if pred == EQUALITY and (args[0] == args[1] or (args[0][0] != "?" and args[1][0] != "?")):
-            if (args[0] == args[1]) != positive:
-                return None
-            continue
-        key = (pred, args)
-        old = seen.get(key)
-        if old is None:
-            seen[key] = positive
-            out.append(lit)
-        elif old != positive:
-            return None
-    return tuple(out)
-
-
-def _substitute(conj: Conj, binding: Mapping[str, str]) -> Conj | None:
-    return _simplify([(p, pred, tuple(binding.get(a, a) for a in args))
-                      for p, pred, args in conj])
-
-
-def _free_variables(formula: Formula, bound: frozenset[str], out: dict[str, None]) -> None:
-    if isinstance(formula, AtomFormula):
-        for a in formula.args:
-            if a[0] == "?" and a not in bound:
-                out[a] = None
-    elif isinstance(formula, Not):
-        _free_variables(formula.arg, bound, out)
-    elif isinstance(formula, (And, Or)):
-        for p in formula.parts:
-            _free_variables(p, bound, out)
-    elif isinstance(formula, (Exists, Forall)):
-        _free_variables(formula.body, bound | {p.name for p in formula.params}, out)
-
-
-def _objects(params: Sequence[TypedName], members: Members, where: str) -> list[list[str]]:
-    domains = []
-    size = 1
-    for p in params:
-        objs: set[str] = set()
-        for t in p.types:
-            objs.update(members.get(t, ()))
-        domains.append(sorted(objs))
-        size *= len(objs)
-    if size > MAX_EXPANSION:
-        raise LimitReached(f"{where}: a quantifier over {size} object combinations exceeds the "
-                           f"grounding limit of {MAX_EXPANSION}")
-    return domains
-
-
-def _bindings(params: Sequence[TypedName], binding: Mapping[str, str], members: Members,
-              where: str) -> list[dict[str, str]]:
-    out = []
-    names = [p.name for p in params]
-    for values in itertools.product(*_objects(params, members, where)):
-        b = dict(binding)
-        b.update(zip(names, values))
-        out.append(b)
-    return out
-
-
 class Compiler:
     """Compiles the formulas of one domain and problem; collects the new derived rules.
 
-    ``check`` is called now and then (e.g. to honour a time or memory limit)."""
+    ``check`` is called now and then (e.g. to honour a time or memory limit).
 
-    def __init__(self, members: Members, check: Callable[[], None] = lambda: None) -> None:
+    *Guards*: a new derived predicate is consulted only where the conjunction around it
+    holds, so the static atoms of that conjunction (``static``: predicates no action
+    changes) over the new predicate's parameters are added to its rules. They are decided
+    when grounding, so a rule is grounded only for the bindings where it can matter
+    (e.g. only for the segments an airplane can move between, not for every segment)."""
+
+    def __init__(self, members: Members, check: Callable[[], None] = lambda: None,
+                 static: frozenset[str] = frozenset()) -> None:
         self.members = members
         self.rules: list[DerivedRule] = []
         self._check = check
+        self._static = static
+        self._guard: tuple[Lit, ...] = ()
         self._count = 0
-        self._cache: dict[tuple[Formula, bool, tuple[tuple[str, tuple[str, ...]], ...]],
-                          Lit] = {}
+        self._cache: dict[tuple[object, ...], Lit] = {}
 
     # -- public entry points -----------------------------------------------------------
     def condition(self, formula: Formula, scope: Scope, where: str) -> Conj | None:
         """``formula`` as one conjunction (``None``: false in every state)."""
+        self._guard = self._guard_of(formula)
         return self._conj(formula, scope, True, where)
 
     def rules_for(self, formula: Formula, scope: Scope, where: str) -> list[Conj]:
@@ -181,17 +105,22 @@ class Compiler:
         parts = _disjuncts(formula)
         out = []
         for part in parts:
+            self._guard = self._guard_of(part)
             c = self._conj(part, scope, True, where)
             if c is not None:
                 out.append(c)
         return out
 
-    def effects(self, effect: Formula, scope: Scope, where: str
+    def effects(self, effect: Formula, scope: Scope, where: str,
+                precondition: Formula | None = None
                 ) -> tuple[list[EffectEntry], list[Increase]]:
         """``(entries, costs)`` of an effect: literals with their compiled conditions and
-        the ``(increase (total-cost) ...)`` terms, quantified variables replaced by objects."""
+        the ``(increase (total-cost) ...)`` terms, quantified variables replaced by objects.
+        ``precondition`` (the action's) guards the conditions' new predicates."""
         entries: list[EffectEntry] = []
         costs: list[Increase] = []
+        outer = self._guard_of(precondition) if precondition is not None else ()
+        shadowed: set[str] = set()
 
         def walk(eff: Formula, scope: Scope, binding: Mapping[str, str], cond: Conj) -> None:
             if isinstance(eff, And):
@@ -199,12 +128,17 @@ class Compiler:
                     walk(part, scope, binding, cond)
             elif isinstance(eff, Forall):
                 inner = {**scope, **{p.name: p.types for p in eff.params}}
-                for nb in _bindings(eff.params, binding, self.members, where):
+                names = {p.name for p in eff.params}
+                shadowed.update(names)
+                for nb in bindings(eff.params, binding, self.members, where):
                     walk(eff.body, inner, nb, cond)
+                shadowed.difference_update(names)
             elif isinstance(eff, When):
+                self._guard = tuple(g for g in outer if not shadowed.intersection(g[2])) + \
+                    self._guard_of(eff.condition)
                 lifted = self._conj(eff.condition, scope, True, where)
-                grounded = None if lifted is None else _substitute(lifted, binding)
-                joined = None if grounded is None else _simplify(cond + grounded)
+                grounded = None if lifted is None else substitute_conj(lifted, binding)
+                joined = None if grounded is None else simplify(cond + grounded)
                 if joined is not None:
                     walk(eff.effect, scope, binding, joined)
             elif isinstance(eff, Increase):
@@ -232,7 +166,7 @@ class Compiler:
     def _conj(self, formula: Formula, scope: Scope, positive: bool, where: str
               ) -> Conj | None:
         if isinstance(formula, AtomFormula):
-            return _simplify([(positive, formula.predicate, formula.args)])
+            return simplify([(positive, formula.predicate, formula.args)])
         if isinstance(formula, Not):
             return self._conj(formula.arg, scope, not positive, where)
         if isinstance(formula, (And, Or)):
@@ -243,7 +177,7 @@ class Compiler:
                     if c is None:
                         return None
                     acc.extend(c)
-                return _simplify(acc)
+                return simplify(acc)
             return self._disjunction(formula, scope, positive, where)
         if isinstance(formula, (Forall, Exists)):
             if isinstance(formula, Forall) == positive:
@@ -270,15 +204,20 @@ class Compiler:
         """A new derived predicate for ``or`` / ``exists`` (or a negated ``and``/``forall``):
         its rules are the disjuncts."""
         free: dict[str, None] = {}
-        _free_variables(formula, frozenset(), free)
+        free_variables(formula, frozenset(), free)
         params = tuple(v for v in free if v in scope)
-        key = (formula, positive, tuple((v, scope[v]) for v in params))
+        guard = tuple(g for g in self._guard if all(a[0] != "?" or a in params for a in g[2]))
+        key = (formula, positive, tuple((v, scope[v]) for v in params), guard)
         known = self._cache.get(key)
         if known is not None:
             return (known,)
         if isinstance(formula, (Exists, Forall)):
             inner = {**scope, **{p.name: p.types for p in formula.params}}
+            names = {p.name for p in formula.params}
+            saved = self._guard
+            self._guard = tuple(g for g in saved if not names.intersection(g[2]))
             bodies = [self._conj(formula.body, inner, positive, where)]
+            self._guard = saved
             extra = [(p.name, p.types) for p in formula.params]
         else:
             parts = formula.parts  # type: ignore[union-attr]
@@ -291,6 +230,8 @@ class Compiler:
             return ()
         if not extra and len(bodies_ok) == 1:
             return bodies_ok[0]
+        guarded = [simplify(b + guard) for b in bodies_ok]
+        bodies_ok = [b for b in guarded if b is not None]
         self._count += 1
         name = f"{DERIVED_PREFIX}{self._count}"
         rule_params = params + tuple(n for n, _t in extra)
@@ -301,6 +242,15 @@ class Compiler:
         self._cache[key] = lit
         self._check()
         return (lit,)
+
+
+    def _guard_of(self, formula: Formula) -> tuple[Lit, ...]:
+        """The static atoms of ``formula``'s top-level conjunction."""
+        if isinstance(formula, And):
+            return tuple(g for p in formula.parts for g in self._guard_of(p))
+        if isinstance(formula, AtomFormula) and formula.predicate in self._static:
+            return ((True, formula.predicate, formula.args),)
+        return ()
 
 
 def _disjuncts(formula: Formula) -> tuple[Formula, ...]:

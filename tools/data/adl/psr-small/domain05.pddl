@@ -1,0 +1,1019 @@
+(define (domain grounded-STRIPS-PSR)
+(:requirements
+:strips
+)
+(:predicates
+(NOT-CLOSED-CB1)
+(UPDATED-CB1)
+(NOT-CLOSED-CB2)
+(UPDATED-CB2)
+(NOT-CLOSED-CB3)
+(UPDATED-CB3)
+(NOT-CLOSED-CB4)
+(UPDATED-CB4)
+(CLOSED-SD1)
+(CLOSED-SD4)
+(CLOSED-SD7)
+(NOT-CLOSED-SD2)
+(NOT-CLOSED-SD3)
+(NOT-CLOSED-SD5)
+(NOT-CLOSED-SD6)
+(NOT-CLOSED-SD8)
+(NOT-CLOSED-SD9)
+(NOT-CLOSED-SD10)
+(NOT-CLOSED-SD11)
+(NOT-CLOSED-SD12)
+(NOT-CLOSED-SD13)
+(CLOSED-CB2)
+(CLOSED-CB1)
+(CLOSED-SD13)
+(CLOSED-SD12)
+(CLOSED-SD11)
+(CLOSED-SD10)
+(CLOSED-SD9)
+(CLOSED-SD8)
+(CLOSED-SD6)
+(CLOSED-SD5)
+(CLOSED-SD3)
+(CLOSED-SD2)
+(CLOSED-CB4)
+(CLOSED-CB3)
+(NOT-CLOSED-SD7)
+(NOT-CLOSED-SD4)
+(NOT-CLOSED-SD1)
+(NOT-UPDATED-CB4)
+(NOT-UPDATED-CB3)
+(NOT-UPDATED-CB2)
+(NOT-UPDATED-CB1)
+(do-CLOSE_SD6-condeffs)
+(do-CLOSE_SD5-condeffs)
+(do-CLOSE_SD2-condeffs)
+(do-CLOSE_SD1-condeffs)
+(do-WAIT_CB2-condeffs)
+(do-WAIT_CB1-condeffs)
+(do-normal)
+(done-0)
+(done-1)
+)
+(:action CLOSE_SD13
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-SD13)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(CLOSED-SD13)
+(not (NOT-CLOSED-SD13))
+)
+)
+(:action CLOSE_SD12
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-SD12)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(CLOSED-SD12)
+(not (NOT-CLOSED-SD12))
+)
+)
+(:action CLOSE_SD11
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-SD11)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(CLOSED-SD11)
+(not (NOT-CLOSED-SD11))
+)
+)
+(:action CLOSE_SD10
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-SD10)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(CLOSED-SD10)
+(not (NOT-CLOSED-SD10))
+)
+)
+(:action CLOSE_SD9
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-SD9)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(CLOSED-SD9)
+(not (NOT-CLOSED-SD9))
+)
+)
+(:action CLOSE_SD8
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-SD8)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(CLOSED-SD8)
+(not (NOT-CLOSED-SD8))
+)
+)
+(:action CLOSE_SD6
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-SD6)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(not (do-normal))
+(do-CLOSE_SD6-condeffs)
+(CLOSED-SD6)
+(not (NOT-CLOSED-SD6))
+)
+)
+(:action CLOSE_SD6-condeff0-yes
+:parameters ()
+:precondition
+(and
+(do-CLOSE_SD6-condeffs)
+(CLOSED-SD5)
+(CLOSED-CB2)
+)
+:effect
+(and
+(done-0)
+(NOT-CLOSED-CB2)
+(not (CLOSED-CB2))
+)
+)
+(:action CLOSE_SD6-condeff0-no-0
+:parameters ()
+:precondition
+(and
+(do-CLOSE_SD6-condeffs)
+(NOT-CLOSED-SD5)
+)
+:effect
+(and
+(done-0)
+)
+)
+(:action CLOSE_SD6-condeff0-no-1
+:parameters ()
+:precondition
+(and
+(do-CLOSE_SD6-condeffs)
+(NOT-CLOSED-CB2)
+)
+:effect
+(and
+(done-0)
+)
+)
+(:action CLOSE_SD6-endof-condeffs
+:parameters ()
+:precondition
+(and
+(do-CLOSE_SD6-condeffs)
+(done-0)
+)
+:effect
+(and
+(do-normal)
+(not (do-CLOSE_SD6-condeffs))
+(not (done-0))
+)
+)
+(:action CLOSE_SD5
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-SD5)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(not (do-normal))
+(do-CLOSE_SD5-condeffs)
+(CLOSED-SD5)
+(not (NOT-CLOSED-SD5))
+)
+)
+(:action CLOSE_SD5-condeff0-yes
+:parameters ()
+:precondition
+(and
+(do-CLOSE_SD5-condeffs)
+(CLOSED-SD6)
+(CLOSED-CB2)
+)
+:effect
+(and
+(done-0)
+(NOT-CLOSED-CB2)
+(not (CLOSED-CB2))
+)
+)
+(:action CLOSE_SD5-condeff0-no-0
+:parameters ()
+:precondition
+(and
+(do-CLOSE_SD5-condeffs)
+(NOT-CLOSED-SD6)
+)
+:effect
+(and
+(done-0)
+)
+)
+(:action CLOSE_SD5-condeff0-no-1
+:parameters ()
+:precondition
+(and
+(do-CLOSE_SD5-condeffs)
+(NOT-CLOSED-CB2)
+)
+:effect
+(and
+(done-0)
+)
+)
+(:action CLOSE_SD5-endof-condeffs
+:parameters ()
+:precondition
+(and
+(do-CLOSE_SD5-condeffs)
+(done-0)
+)
+:effect
+(and
+(do-normal)
+(not (do-CLOSE_SD5-condeffs))
+(not (done-0))
+)
+)
+(:action CLOSE_SD3
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-SD3)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(CLOSED-SD3)
+(not (NOT-CLOSED-SD3))
+)
+)
+(:action CLOSE_SD2
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-SD2)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(not (do-normal))
+(do-CLOSE_SD2-condeffs)
+(CLOSED-SD2)
+(not (NOT-CLOSED-SD2))
+)
+)
+(:action CLOSE_SD2-condeff0-yes
+:parameters ()
+:precondition
+(and
+(do-CLOSE_SD2-condeffs)
+(CLOSED-CB1)
+)
+:effect
+(and
+(done-0)
+(NOT-CLOSED-CB1)
+(not (CLOSED-CB1))
+)
+)
+(:action CLOSE_SD2-condeff0-no-0
+:parameters ()
+:precondition
+(and
+(do-CLOSE_SD2-condeffs)
+(NOT-CLOSED-CB1)
+)
+:effect
+(and
+(done-0)
+)
+)
+(:action CLOSE_SD2-endof-condeffs
+:parameters ()
+:precondition
+(and
+(do-CLOSE_SD2-condeffs)
+(done-0)
+)
+:effect
+(and
+(do-normal)
+(not (do-CLOSE_SD2-condeffs))
+(not (done-0))
+)
+)
+(:action CLOSE_CB4
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-CB4)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(CLOSED-CB4)
+(NOT-UPDATED-CB4)
+(not (NOT-CLOSED-CB4))
+(not (UPDATED-CB4))
+)
+)
+(:action CLOSE_CB3
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-CB3)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(CLOSED-CB3)
+(NOT-UPDATED-CB3)
+(not (NOT-CLOSED-CB3))
+(not (UPDATED-CB3))
+)
+)
+(:action CLOSE_CB2
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-CB2)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(CLOSED-CB2)
+(NOT-UPDATED-CB2)
+(not (NOT-CLOSED-CB2))
+(not (UPDATED-CB2))
+)
+)
+(:action CLOSE_CB1
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-CB1)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(CLOSED-CB1)
+(NOT-UPDATED-CB1)
+(not (NOT-CLOSED-CB1))
+(not (UPDATED-CB1))
+)
+)
+(:action OPEN-SD13
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-SD13)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-SD13)
+(not (CLOSED-SD13))
+)
+)
+(:action OPEN-SD12
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-SD12)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-SD12)
+(not (CLOSED-SD12))
+)
+)
+(:action OPEN-SD11
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-SD11)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-SD11)
+(not (CLOSED-SD11))
+)
+)
+(:action OPEN-SD10
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-SD10)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-SD10)
+(not (CLOSED-SD10))
+)
+)
+(:action OPEN-SD9
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-SD9)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-SD9)
+(not (CLOSED-SD9))
+)
+)
+(:action OPEN-SD8
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-SD8)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-SD8)
+(not (CLOSED-SD8))
+)
+)
+(:action OPEN-SD7
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-SD7)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-SD7)
+(not (CLOSED-SD7))
+)
+)
+(:action OPEN-SD6
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-SD6)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-SD6)
+(not (CLOSED-SD6))
+)
+)
+(:action OPEN-SD5
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-SD5)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-SD5)
+(not (CLOSED-SD5))
+)
+)
+(:action OPEN-SD4
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-SD4)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-SD4)
+(not (CLOSED-SD4))
+)
+)
+(:action OPEN-SD3
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-SD3)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-SD3)
+(not (CLOSED-SD3))
+)
+)
+(:action OPEN-SD2
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-SD2)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-SD2)
+(not (CLOSED-SD2))
+)
+)
+(:action OPEN-SD1
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-SD1)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-SD1)
+(not (CLOSED-SD1))
+)
+)
+(:action OPEN-CB4
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-CB4)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-CB4)
+(not (CLOSED-CB4))
+)
+)
+(:action OPEN-CB3
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-CB3)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-CB3)
+(not (CLOSED-CB3))
+)
+)
+(:action OPEN-CB2
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-CB2)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-CB2)
+(not (CLOSED-CB2))
+)
+)
+(:action OPEN-CB1
+:parameters ()
+:precondition
+(and
+(do-normal)
+(CLOSED-CB1)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-CB1)
+(not (CLOSED-CB1))
+)
+)
+(:action CLOSE_SD7
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-SD7)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(CLOSED-SD7)
+(not (NOT-CLOSED-SD7))
+)
+)
+(:action CLOSE_SD4
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-SD4)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(CLOSED-SD4)
+(not (NOT-CLOSED-SD4))
+)
+)
+(:action CLOSE_SD1
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-CLOSED-SD1)
+(UPDATED-CB1)
+(UPDATED-CB2)
+(UPDATED-CB3)
+(UPDATED-CB4)
+)
+:effect
+(and
+(not (do-normal))
+(do-CLOSE_SD1-condeffs)
+(CLOSED-SD1)
+(not (NOT-CLOSED-SD1))
+)
+)
+(:action CLOSE_SD1-condeff0-yes
+:parameters ()
+:precondition
+(and
+(do-CLOSE_SD1-condeffs)
+(CLOSED-CB1)
+)
+:effect
+(and
+(done-0)
+(NOT-CLOSED-CB1)
+(not (CLOSED-CB1))
+)
+)
+(:action CLOSE_SD1-condeff0-no-0
+:parameters ()
+:precondition
+(and
+(do-CLOSE_SD1-condeffs)
+(NOT-CLOSED-CB1)
+)
+:effect
+(and
+(done-0)
+)
+)
+(:action CLOSE_SD1-endof-condeffs
+:parameters ()
+:precondition
+(and
+(do-CLOSE_SD1-condeffs)
+(done-0)
+)
+:effect
+(and
+(do-normal)
+(not (do-CLOSE_SD1-condeffs))
+(not (done-0))
+)
+)
+(:action WAIT_CB4
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-UPDATED-CB4)
+)
+:effect
+(and
+(NOT-CLOSED-CB4)
+(UPDATED-CB4)
+(not (CLOSED-CB4))
+(not (NOT-UPDATED-CB4))
+)
+)
+(:action WAIT_CB3
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-UPDATED-CB3)
+)
+:effect
+(and
+(NOT-CLOSED-CB3)
+(UPDATED-CB3)
+(not (CLOSED-CB3))
+(not (NOT-UPDATED-CB3))
+)
+)
+(:action WAIT_CB2
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-UPDATED-CB2)
+)
+:effect
+(and
+(not (do-normal))
+(do-WAIT_CB2-condeffs)
+(UPDATED-CB2)
+(not (NOT-UPDATED-CB2))
+)
+)
+(:action WAIT_CB2-condeff0-yes
+:parameters ()
+:precondition
+(and
+(do-WAIT_CB2-condeffs)
+(CLOSED-SD6)
+(CLOSED-SD5)
+)
+:effect
+(and
+(done-0)
+(NOT-CLOSED-CB2)
+(not (CLOSED-CB2))
+)
+)
+(:action WAIT_CB2-condeff0-no-0
+:parameters ()
+:precondition
+(and
+(do-WAIT_CB2-condeffs)
+(NOT-CLOSED-SD6)
+)
+:effect
+(and
+(done-0)
+)
+)
+(:action WAIT_CB2-condeff0-no-1
+:parameters ()
+:precondition
+(and
+(do-WAIT_CB2-condeffs)
+(NOT-CLOSED-SD5)
+)
+:effect
+(and
+(done-0)
+)
+)
+(:action WAIT_CB2-endof-condeffs
+:parameters ()
+:precondition
+(and
+(do-WAIT_CB2-condeffs)
+(done-0)
+)
+:effect
+(and
+(do-normal)
+(not (do-WAIT_CB2-condeffs))
+(not (done-0))
+)
+)
+(:action WAIT_CB1
+:parameters ()
+:precondition
+(and
+(do-normal)
+(NOT-UPDATED-CB1)
+)
+:effect
+(and
+(not (do-normal))
+(do-WAIT_CB1-condeffs)
+(UPDATED-CB1)
+(not (NOT-UPDATED-CB1))
+)
+)
+(:action WAIT_CB1-condeff0-yes
+:parameters ()
+:precondition
+(and
+(do-WAIT_CB1-condeffs)
+(CLOSED-SD1)
+)
+:effect
+(and
+(done-0)
+(NOT-CLOSED-CB1)
+(not (CLOSED-CB1))
+)
+)
+(:action WAIT_CB1-condeff0-no-0
+:parameters ()
+:precondition
+(and
+(do-WAIT_CB1-condeffs)
+(NOT-CLOSED-SD1)
+)
+:effect
+(and
+(done-0)
+)
+)
+(:action WAIT_CB1-condeff1-yes
+:parameters ()
+:precondition
+(and
+(do-WAIT_CB1-condeffs)
+(CLOSED-SD2)
+)
+:effect
+(and
+(done-1)
+(NOT-CLOSED-CB1)
+(not (CLOSED-CB1))
+)
+)
+(:action WAIT_CB1-condeff1-no-0
+:parameters ()
+:precondition
+(and
+(do-WAIT_CB1-condeffs)
+(NOT-CLOSED-SD2)
+)
+:effect
+(and
+(done-1)
+)
+)
+(:action WAIT_CB1-endof-condeffs
+:parameters ()
+:precondition
+(and
+(do-WAIT_CB1-condeffs)
+(done-0)
+(done-1)
+)
+:effect
+(and
+(do-normal)
+(not (do-WAIT_CB1-condeffs))
+(not (done-0))
+(not (done-1))
+)
+)
+)
