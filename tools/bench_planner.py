@@ -3,6 +3,7 @@
 
     python tools/bench_planner.py [BENCH_DIR ...] [--tasks 01-10] [--time-limit 60]
                                   [--ours lama-first,optimal] [--peers fd-lama,fd-ff,pyperplan]
+    python tools/bench_planner.py --adl --peers fd-lama --ours default --independent
     python tools/bench_planner.py --scaling 1,2,4,8,16,32,64
 
 A task is ``taskNN.pddl`` with ``domain.pddl`` (or ``domainNN.pddl``) beside it,
@@ -52,6 +53,10 @@ from tooluse.planning import (CONFIGS, ground, parse_domain, parse_problem,  # n
 from tooluse.planning.api import read_text  # noqa: E402
 
 DEFAULT_BENCH = REPO.parent / "shared" / "benchmarks" / "pddl"
+#: Public ADL tasks committed with the tool (see tools/data/adl/SOURCES.md).
+ADL_BENCH = REPO / "tools" / "data" / "adl"
+#: Our planners: the default configuration (no --config) and the named ones.
+OURS = {"default": None, **CONFIGS}
 PEERS = {
     "fd-lama": ("fd", ["--alias", "lama-first"]),
     "fd-ff": ("fd", ["--search", "eager_greedy([ff()])"]),
@@ -72,6 +77,7 @@ class Run:
     length: int | None = None
     expanded: int | None = None
     note: str = ""
+    independent: str = ""
     plan: tuple[str, ...] = field(default=(), repr=False)
 
 
@@ -157,8 +163,33 @@ def check_plan(domain: Path, problem: Path, plan_file: Path) -> tuple[bool, floa
     return result.valid, result.cost, len(steps), result.reason, names
 
 
+def independent_check(domain: Path, problem: Path, plan_file: Path) -> str:
+    """Unified Planning's sequential plan validator on a plan (an independent reader and
+    validator): ``"valid"``, ``"invalid: why"``, or ``"n/a: why"`` when it cannot read
+    the task (e.g. derived predicates, which it does not support)."""
+    try:
+        from unified_planning.engines.plan_validator import SequentialPlanValidator
+        from unified_planning.engines.results import ValidationResultStatus
+        from unified_planning.io import PDDLReader
+    except ImportError:
+        return "n/a: unified-planning not installed (pip install -e .[test])"
+    try:
+        reader = PDDLReader()
+        up_problem = reader.parse_problem(str(domain), str(problem))
+        up_plan = reader.parse_plan(up_problem, str(plan_file))
+        validator = SequentialPlanValidator()
+        if not validator.supports(up_problem.kind):
+            return "n/a: the validator does not support this task's features"
+        result = validator.validate(up_problem, up_plan)
+    except Exception as exc:  # a reader limit, not a verdict on the plan
+        return f"n/a: {type(exc).__name__}: {str(exc).splitlines()[0][:80] if str(exc) else ''}"
+    if result.status == ValidationResultStatus.VALID:
+        return "valid"
+    return f"invalid: {result.reason if hasattr(result, 'reason') else result.status}"
+
+
 def run_one(planner: str, task: tuple[str, Path, Path], limit: float, work: Path,
-            hash_seed: str = "0") -> Run:
+            hash_seed: str = "0", independent: bool = False) -> Run:
     name, domain, problem = task
     run = Run(planner, name)
     tmp = Path(tempfile.mkdtemp(dir=work))
@@ -169,8 +200,9 @@ def run_one(planner: str, task: tuple[str, Path, Path], limit: float, work: Path
         plan_file = tmp / "plan.txt"
         env = dict(os.environ)
         env["PYTHONHASHSEED"] = hash_seed
-        if planner in CONFIGS:
-            cmd = [sys.executable, "-m", "tooluse.planning", str(d), str(p), "--config", planner,
+        if planner in OURS:
+            config = [] if planner == "default" else ["--config", planner]
+            cmd = [sys.executable, "-m", "tooluse.planning", str(d), str(p), *config,
                    "-o", str(plan_file), "--json"]
             env["PYTHONPATH"] = str(REPO)
         elif PEERS[planner][0] == "fd":
@@ -192,7 +224,7 @@ def run_one(planner: str, task: tuple[str, Path, Path], limit: float, work: Path
             cmd = [exe, *PEERS[planner][1], str(d), str(p)]
             plan_file = tmp / "problem.pddl.soln"
         code, run.cpu, run.wall, out = run_process(cmd, tmp, limit, env)
-        if planner in CONFIGS and code == 0:
+        if planner in OURS and code == 0:
             try:
                 info = json.loads(out.strip().splitlines()[-1])
                 run.expanded = info.get("expanded")
@@ -210,6 +242,12 @@ def run_one(planner: str, task: tuple[str, Path, Path], limit: float, work: Path
             run.solved, run.cost, run.length, run.plan = valid, cost, length, names
             if not valid:
                 run.note = f"INVALID PLAN: {reason}"
+            elif independent:
+                verdict = independent_check(domain, problem, plan_file)
+                run.independent = verdict
+                if verdict.startswith("invalid"):
+                    run.solved = False
+                    run.note = f"INVALID PLAN (Unified Planning): {verdict}"
         return run
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -229,12 +267,14 @@ def summarize(runs: list[Run], planners: list[str], ours: list[str], n_tasks: in
     rows = ["| planner | solved | CPU s (common) | median CPU s | wall s (common) | "
             "median wall s | cost (common) |", "|---|---|---|---|---|---|---|"]
     stats: dict[str, tuple[float, float]] = {}
+    walls: dict[str, float] = {}
     for p in available:
         solved = sum(by[p, t].solved for t in tasks)
         cpu = [by[p, t].cpu for t in common]
         wall = [by[p, t].wall for t in common]
         cost = sum(by[p, t].cost or 0 for t in common)
         stats[p] = (sum(cpu), statistics.median(cpu) if cpu else 0.0)
+        walls[p] = sum(wall)
         rows.append(f"| {p} | {solved}/{n_tasks} | {sum(cpu):.2f} | "
                     f"{_fmt(statistics.median(cpu) if cpu else None)} | {sum(wall):.2f} | "
                     f"{_fmt(statistics.median(wall) if wall else None)} | {cost:g} |")
@@ -247,11 +287,18 @@ def summarize(runs: list[Run], planners: list[str], ours: list[str], n_tasks: in
             if p in ours or stats[p][0] == 0:
                 continue
             lines.append(f"{o} / {p}: summed CPU x{stats[o][0] / stats[p][0]:.2f}, median CPU "
-                         f"x{stats[o][1] / stats[p][1]:.2f}")
+                         f"x{stats[o][1] / stats[p][1]:.2f}, summed wall "
+                         f"x{walls[o] / walls[p]:.2f}" if walls[p] else "")
     for p in available:
         solo = [by[p, t] for t in tasks if by[p, t].solved]
         if solo:
             lines.append(f"{p}: CPU on all {len(solo)} tasks it solved {sum(r.cpu for r in solo):.2f} s")
+    checked = [r for r in runs if r.independent]
+    if checked:
+        verdicts = {v: sum(r.independent.split(":")[0] == v for r in checked)
+                    for v in ("valid", "invalid", "n/a")}
+        lines.append(f"Unified Planning's validator on {len(checked)} plans: "
+                     + ", ".join(f"{n} {v}" for v, n in verdicts.items()))
     bad = [r for r in runs if r.note.startswith("INVALID")]
     lines.append(f"invalid plans: {len(bad)}" + "".join(f"\n  {r.planner} {r.task}: {r.note}"
                                                          for r in bad))
@@ -281,8 +328,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--tasks", help="task numbers, e.g. 01-10 or 11,13,15 (default: all)")
     parser.add_argument("--domains", help="comma-separated domain folder names (default: all)")
     parser.add_argument("--time-limit", type=float, default=60.0, help="CPU s per task")
-    parser.add_argument("--ours", default="lama-first,optimal",
-                        help=f"our configurations ({', '.join(CONFIGS)})")
+    parser.add_argument("--ours", default="default,optimal",
+                        help=f"our configurations ({', '.join(OURS)}; default: no --config)")
+    parser.add_argument("--adl", action="store_true",
+                        help=f"the public ADL tasks of {ADL_BENCH.relative_to(REPO)}")
+    parser.add_argument("--independent", action="store_true",
+                        help="also validate every plan with Unified Planning's validator")
     parser.add_argument("--peers", default="fd-lama,fd-ff,pyperplan",
                         help=f"peers ({', '.join(PEERS)}); '' for none")
     parser.add_argument("--hash-seeds", default="0",
@@ -293,8 +344,8 @@ def main(argv: list[str] | None = None) -> int:
     ours = [c for c in args.ours.split(",") if c]
     peers = [p for p in args.peers.split(",") if p]
     for name in ours:
-        if name not in CONFIGS:
-            parser.error(f"unknown configuration {name!r}; valid choices: {', '.join(CONFIGS)}")
+        if name not in OURS:
+            parser.error(f"unknown configuration {name!r}; valid choices: {', '.join(OURS)}")
     for name in peers:
         if name not in PEERS:
             parser.error(f"unknown peer {name!r}; valid choices: {', '.join(PEERS)}")
@@ -308,7 +359,8 @@ def main(argv: list[str] | None = None) -> int:
             print(scaling([int(x) for x in args.scaling.split(",")], ours, peers,
                           args.time_limit, work))
             return 0
-        dirs = args.dirs or ([DEFAULT_BENCH] if DEFAULT_BENCH.exists() else [])
+        dirs = args.dirs or ([ADL_BENCH] if args.adl else
+                             [DEFAULT_BENCH] if DEFAULT_BENCH.exists() else [])
         if not dirs:
             parser.error("no benchmark directory given and ../shared/benchmarks/pddl/ is absent")
         tasks = find_tasks(dirs, task_numbers(args.tasks))
@@ -320,7 +372,7 @@ def main(argv: list[str] | None = None) -> int:
         mismatches = []
         for task in tasks:
             for planner in ours + peers:
-                r = run_one(planner, task, args.time_limit, work, seeds[0])
+                r = run_one(planner, task, args.time_limit, work, seeds[0], args.independent)
                 runs.append(r)
                 if planner in ours and len(seeds) > 1 and r.solved:
                     for seed in seeds[1:]:
@@ -329,7 +381,8 @@ def main(argv: list[str] | None = None) -> int:
                             mismatches.append(f"{planner} {task[0]} PYTHONHASHSEED={seed}")
                 print(f"{task[0]:<16} {planner:<16} {'ok ' if r.solved else '-- '} "
                       f"cpu {r.cpu:7.3f} wall {r.wall:7.3f} cost {_fmt(r.cost, 0):>5} "
-                      f"exp {r.expanded if r.expanded is not None else '-'} {r.note}", flush=True)
+                      f"exp {r.expanded if r.expanded is not None else '-'} {r.note}"
+                      f"{' [UP ' + r.independent + ']' if r.independent else ''}", flush=True)
         print()
         print(machine.summary())
         print(summarize(runs, ours + peers, ours, len(tasks)))
