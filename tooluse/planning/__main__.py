@@ -9,6 +9,7 @@ found, 2 bad input, 3 no plan exists, 4 time or memory limit reached.
 from __future__ import annotations
 
 import sys
+from collections.abc import Mapping
 from types import SimpleNamespace
 
 from tooluse.errors import ToolUseError
@@ -24,7 +25,8 @@ _VALUED = {
 }
 _FLAGS = {"--stats": "stats", "--json": "json"}
 _FLOATS = frozenset({"weight", "time_limit", "memory_limit"})
-_CHOICES = {"config": CONFIGS, "search": SEARCHES, "heuristic": HEURISTICS}
+_CHOICES: dict[str, Mapping[str, object]] = {"config": CONFIGS, "search": SEARCHES,
+                                           "heuristic": HEURISTICS}
 
 
 def _quick_args(argv: list[str]) -> SimpleNamespace | None:

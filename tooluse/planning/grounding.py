@@ -229,20 +229,20 @@ def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS,
             for a in s.adds:
                 push(substitute(a, full))
 
-    for atom in sorted(problem.init):
-        push(atom)
+    for init_atom in sorted(problem.init):
+        push(init_atom)
     for si, s in enumerate(schemas):
         if not s.pre.positive:
             emit(si, {})
     by_value: dict[tuple[str, int, str], list[tuple[str, ...]]] = {}
     while queue:
         tick()
-        atom = queue.popleft()
-        values = atom[1:]
-        done.setdefault(atom[0], []).append(values)
+        fact = queue.popleft()
+        values = fact[1:]
+        done.setdefault(fact[0], []).append(values)
         for k, v in enumerate(values):
-            by_value.setdefault((atom[0], k, v), []).append(values)
-        for si, trigger_args, rest in triggers.get(atom[0], ()):
+            by_value.setdefault((fact[0], k, v), []).append(values)
+        for si, trigger_args, rest in triggers.get(fact[0], ()):
             first = _match(trigger_args, values, {}, allowed_of[si])
             if first is None:
                 continue

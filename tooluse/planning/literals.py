@@ -26,7 +26,9 @@ Members = Mapping[str, Sequence[str]]
 
 def conj_literals(conj: Conj) -> Literals:
     """Split a conjunction into positive atoms, negative atoms and (in)equalities."""
-    pos, neg, eqs = [], [], []
+    pos: list[AtomFormula] = []
+    neg: list[AtomFormula] = []
+    eqs: list[tuple[str, str, bool]] = []
     for positive, pred, args in conj:
         if pred == EQUALITY:
             eqs.append((args[0], args[1], positive))

@@ -60,7 +60,7 @@ class Operator:
 
     schema: str
     args: tuple[str, ...]
-    cost: int = 1
+    cost: int | float = 1
     preconditions: frozenset[Atom] = field(default=frozenset(), compare=False, repr=False)
     add_effects: frozenset[Atom] = field(default=frozenset(), compare=False, repr=False)
     del_effects: frozenset[Atom] = field(default=frozenset(), compare=False, repr=False)

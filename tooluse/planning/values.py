@@ -12,6 +12,13 @@ with some fields changed.
 from __future__ import annotations
 
 from operator import itemgetter
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from typing import dataclass_transform
+else:
+    def dataclass_transform(**_options):  # type checkers only: nothing to do at run time
+        return lambda function: function
 
 __all__ = ["frozen", "field", "replace", "FrozenInstanceError"]
 
@@ -29,8 +36,8 @@ class _Field:
         self.default, self.factory, self.compare, self.repr = default, factory, compare, show
 
 
-def field(*, default=_MISSING, default_factory=None, compare: bool = True,
-          repr: bool = True):  # noqa: A002 - the dataclasses spelling
+def field(*, default: Any = _MISSING, default_factory: Any = None, compare: bool = True,
+          repr: bool = True) -> Any:  # noqa: A002 - the dataclasses spelling
     """A field with options, as :func:`dataclasses.field`."""
     return _Field(default, default_factory, compare, repr)
 
@@ -40,7 +47,8 @@ def _setattr(self, name, value):
                               f"{type(self).__name__}")
 
 
-def frozen(cls=None, *, eq: bool = True):
+@dataclass_transform(frozen_default=True, field_specifiers=(field,))
+def frozen(cls: Any = None, *, eq: bool = True) -> Any:
     """Make ``cls`` a frozen value class (see the module docstring)."""
 
     def wrap(cls):

@@ -134,7 +134,7 @@ class RelaxedTask:
         """Costs of reaching facts from ``state`` (a task state; complement facts are
         added here); stops once every goal fact is settled (``goals=()`` explores
         everything)."""
-        state = self.extend(state)
+        state = State(self.extend(state))
         if goals is None:
             is_goal, remaining = self.is_goal, len(self.goal)
         else:
@@ -158,7 +158,8 @@ class RelaxedTask:
         supporter = [-1] * n
         unsat = self.n_pre[:]
         acc = [0] * len(unsat)
-        add, op_cost, pre_of = self.add, self.op_cost, self.pre_of
+        add, pre_of = self.add, self.pre_of
+        op_cost: list[int] = self.op_cost  # type: ignore[assignment]  # integer costs here
         buckets: list[list[int]] = [[] for _ in range(64)]
         # cost 0: the state's facts; a group whose preconditions all hold fires at its cost
         fired = list(self.no_pre)

@@ -87,7 +87,7 @@ def _lazy_tiered(problem: SearchProblem, heuristic: Any, options: SearchOptions)
     is_goal, successors = problem.is_goal, problem.successors
     # on a task with derived predicates a successor costs a fixpoint: made when popped
     deferred = bool(getattr(problem, "axiom_layers", None))
-    apply = getattr(problem, "apply", None)
+    apply: Any = getattr(problem, "apply", None)
     while open_list:
         _h, (parent, op, state, hs, preferred) = open_list.pop()
         if parent is not None:
