@@ -142,3 +142,15 @@ def test_cli_exits_4_within_the_limits(tmp_path):
     assert proc.returncode == 4, proc.stderr
     assert proc.stderr.count("\n") == 1 and "limit" in proc.stderr
     assert time.perf_counter() - start < 5
+
+
+def test_parsed_problems_keep_the_budget_while_grounding(tmp_path):
+    # the scene path (tooluse plan/run WORLD) grounds a built problem with solve_problem
+    from tooluse.planning import solve_problem
+    domain_file, problem_file = _blowup(tmp_path)
+    domain = parse_domain(open(domain_file).read(), domain_file)
+    problem = parse_problem(open(problem_file).read(), problem_file, domain)
+    start = time.perf_counter()
+    with pytest.raises(LimitReached, match="while grounding"):
+        solve_problem(domain, problem, time_limit=1.0)
+    assert time.perf_counter() - start < 2.5

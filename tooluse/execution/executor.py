@@ -96,9 +96,9 @@ class _Planner:
     def plan(self, facts: frozenset[Atom]) -> PlannedTask:
         objects = self.scene.pddl_objects()
         problem = planning.make_problem(self.domain, self.scene.name, objects, facts, self.goal)
-        task = planning.ground(self.domain, problem)
         t0 = time.perf_counter()
-        plan = planning.plan(task, search=self.search, heuristic=self.heuristic, **self.limits)  # type: ignore[arg-type]
+        # the time and memory limits hold for grounding too
+        task, plan = planning.solve_problem(self.domain, problem, self.search, self.heuristic, **self.limits)  # type: ignore[arg-type]
         return PlannedTask(self.domain, problem, task, plan, facts, self.goal_text, time.perf_counter() - t0)
 
 

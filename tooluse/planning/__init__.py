@@ -12,7 +12,7 @@ Typical use::
 
 from __future__ import annotations
 
-from .api import CONFIGS, DEFAULT_CONFIG, Config, Plan, plan, solve_files
+from .api import CONFIGS, DEFAULT_CONFIG, Config, Plan, plan, solve_files, solve_problem
 from .exceptions import PDDLFileError, ProblemDefinitionError, UnknownPDDLName
 from .grounding import ground
 from .heuristics import HEURISTICS
@@ -27,7 +27,7 @@ __all__ = [
     "parse_domain", "parse_problem", "parse_goal", "make_problem", "write_problem",
     "SUPPORTED_REQUIREMENTS",
     "ground", "Task", "Operator", "State",
-    "SEARCHES", "HEURISTICS", "CONFIGS", "DEFAULT_CONFIG", "Config", "plan", "Plan", "SearchStats",
+    "SEARCHES", "HEURISTICS", "CONFIGS", "DEFAULT_CONFIG", "Config", "plan", "solve_problem", "Plan", "SearchStats",
     "write_plan", "read_plan", "validate_plan", "ValidationResult", "solve_files",
     "UnknownPDDLName", "PDDLFileError", "ProblemDefinitionError",
 ]

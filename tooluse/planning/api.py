@@ -13,13 +13,13 @@ from .exceptions import PDDLFileError
 from .grounding import ground
 from .limits import Budget
 from .heuristics import HEURISTICS, reachable_facts
-from .pddl.ast import format_atom
+from .pddl.ast import Domain, Problem, format_atom
 from .pddl.parser import parse_domain, parse_problem
 from .heuristics import ADMISSIBLE
 from .search import SEARCHES, USES_HEURISTIC, Progress, SearchOptions, SearchStats
 from .task import Operator, Task
 
-__all__ = ["Plan", "plan", "solve_files", "read_text", "explain_unreachable_goal", "CONFIGS",
+__all__ = ["Plan", "plan", "solve_files", "solve_problem", "read_text", "explain_unreachable_goal", "CONFIGS",
            "Config", "DEFAULT_CONFIG", "resolve_config"]
 
 
@@ -213,6 +213,23 @@ def read_text(path: str) -> str:
         raise PDDLFileError(path, f"not UTF-8 text ({exc.reason})") from exc
 
 
+def solve_problem(domain: Domain, problem: Problem, search: str | None = None,
+                  heuristic: str | None = None, time_limit: float | None = None,
+                  budget: Budget | None = None, **options: object) -> tuple[Task, Plan]:
+    """Ground and solve a parsed problem; ``options`` go to :func:`plan`. ``time_limit``
+    and ``options["memory_limit"]`` (or an already running ``budget``) hold for grounding,
+    building the task and the heuristic, and the search. The plan's ``times`` add
+    ``ground``."""
+    if budget is None:
+        budget = Budget(time_limit, options.get("memory_limit"))  # type: ignore[arg-type]
+    start = time.perf_counter()
+    task = ground(domain, problem, budget=budget)
+    grounded = time.perf_counter()
+    budget.check("grounding")
+    result = plan(task, search, heuristic, budget.remaining(), **options)  # type: ignore[arg-type]
+    return task, replace(result, times={"ground": grounded - start, **result.times})
+
+
 def solve_files(domain_path: str, problem_path: str, search: str | None = None,
                 heuristic: str | None = None, time_limit: float | None = None,
                 **options: object) -> tuple[Task, Plan]:
@@ -220,17 +237,11 @@ def solve_files(domain_path: str, problem_path: str, search: str | None = None,
     (``config``, ``memory_limit``, ``progress`` ...). The plan's ``times`` include
     ``parse`` and ``ground``; ``time_limit`` and ``memory_limit`` hold for every phase
     (parsing, normalizing, grounding, building the task and the heuristic, search)."""
-    memory_limit = options.get("memory_limit")
-    budget = Budget(time_limit, memory_limit)  # type: ignore[arg-type]
-    start = budget.start
+    budget = Budget(time_limit, options.get("memory_limit"))  # type: ignore[arg-type]
     domain = parse_domain(read_text(domain_path), domain_path)
     budget.check("parsing the domain")
     problem = parse_problem(read_text(problem_path), problem_path, domain)
     budget.check("parsing the problem")
     parsed = time.perf_counter()
-    task = ground(domain, problem, budget=budget)
-    grounded = time.perf_counter()
-    budget.check("grounding")
-    result = plan(task, search, heuristic, budget.remaining(), **options)  # type: ignore[arg-type]
-    times = {"parse": parsed - start, "ground": grounded - parsed, **result.times}
-    return task, replace(result, times=times)
+    task, result = solve_problem(domain, problem, search, heuristic, budget=budget, **options)
+    return task, replace(result, times={"parse": parsed - budget.start, **result.times})
