@@ -71,8 +71,8 @@ class RunOptions:
     faults: tuple[Fault, ...] = ()
     seed: int | None = None  # None: the scene's execution.seed
     physics: bool = False
-    search: str = "gbfs"
-    heuristic: str = "hff"
+    search: str | None = None  # None: the planner's default configuration (lama-first)
+    heuristic: str | None = None
     config: str | None = None  # a planning.CONFIGS name; replaces search and heuristic
     time_limit: float | None = None  # seconds per planner call
     memory_limit: float | None = None  # MiB of peak memory per planner call
@@ -90,8 +90,8 @@ def plan_scene(
     scene: Scene,
     goal: str | None = None,
     world: SimWorld | None = None,
-    search: str = "gbfs",
-    heuristic: str = "hff",
+    search: str | None = None,
+    heuristic: str | None = None,
     **limits: object,
 ) -> PlannedTask:
     """Perceive the scene's world, build the PDDL problem, plan.

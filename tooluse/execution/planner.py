@@ -40,7 +40,8 @@ class ScenePlanner:
     (``config``, ``time_limit``, ``memory_limit``, ``progress``).
     """
 
-    def __init__(self, scene: Scene, goal: str | None, search: str, heuristic: str, **limits: object) -> None:
+    def __init__(self, scene: Scene, goal: str | None, search: str | None, heuristic: str | None,
+                 **limits: object) -> None:
         self.scene, self.search, self.heuristic = scene, search, heuristic
         self.limits: dict[str, Any] = {k: v for k, v in limits.items() if v is not None}
         self.domain = planning.parse_domain(read_text(str(scene.domain)), str(scene.domain))
@@ -57,9 +58,11 @@ class ScenePlanner:
         return problem, planning.ground(self.domain, problem)
 
     def plan(self, facts: frozenset[Atom]) -> PlannedTask:
-        problem, task = self._ground(facts)
+        objects = self.scene.pddl_objects()
+        problem = planning.make_problem(self.domain, self.scene.name, objects, facts, self.goal)
         t0 = time.perf_counter()
-        plan = planning.plan(task, search=self.search, heuristic=self.heuristic, **self.limits)
+        # the time and memory limits hold for grounding too
+        task, plan = planning.solve_problem(self.domain, problem, self.search, self.heuristic, **self.limits)
         return PlannedTask(self.domain, problem, task, plan, facts, self.goal_text, time.perf_counter() - t0)
 
     def read(self, facts: frozenset[Atom], plan_file: str | Path) -> PlannedTask:

@@ -1,13 +1,14 @@
 """Lazy greedy best-first search with preferred operators (Fast Downward's ``lazy_greedy``).
 
 A successor is queued with its parent's h and evaluated only when popped, so a
-state's children are never all evaluated; preferred operators of the parent go
+state's children are never all evaluated (on a task with derived predicates the
+successor state itself is made only when popped); preferred operators of the parent go
 into a boosted second queue. A :class:`~..heuristics.base.MultiHeuristic`
 (``evaluate_all(state) -> (values, preferred)``) gets one queue (and one preferred
 queue) per value, as in LAMA; with ``preferred_kinds = k > 1``, ``preferred`` is a
 tuple of ``k`` sets and each kind gets its own preferred queues (all boosted). A
 :class:`~..heuristics.base.PathDependentHeuristic` is told each new transition
-(``notify(parent, state)``) before the state is evaluated.
+(``notify(parent, state)``) before the state is evaluated (the landmark count).
 """
 
 from __future__ import annotations
@@ -86,9 +87,14 @@ def _lazy_tiered(problem: SearchProblem, heuristic: MultiHeuristic,
     open_list = TieredOpenList(len(hs0), use_pref, kinds)
     open_list.push(hs0, (None, None, init, hs0, pref0))
     is_goal, successors = problem.is_goal, problem.successors
+    # on a task with derived predicates a successor costs a fixpoint: made when popped
+    deferred = bool(getattr(problem, "axiom_layers", None))
+    apply: Any = getattr(problem, "apply", None)
     while open_list:
         _h, (parent, op, state, hs, preferred) = open_list.pop()
         if parent is not None:
+            if state is None:
+                state = apply(op, parent)
             if state in parents:
                 continue
             parents[state] = (parent, op)
@@ -116,6 +122,11 @@ def _lazy_tiered(problem: SearchProblem, heuristic: MultiHeuristic,
                 for o in ops:
                     marks[id(o)] = marks.get(id(o), 0) | 1 << k
         get = marks.get
+        if deferred:
+            for succ_op in problem.applicable(state):  # type: ignore[attr-defined]
+                counters.generated += 1
+                open_list.push(hs, (state, succ_op, None, None, None), get(id(succ_op), 0))
+            continue
         for succ_op, succ in successors(state):
             counters.generated += 1
             if succ in parents:
