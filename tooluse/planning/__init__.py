@@ -12,8 +12,6 @@ Typical use::
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from .api import CONFIGS, DEFAULT_CONFIG, Config, Plan, plan, solve_files, solve_problem
 from .exceptions import PDDLFileError, ProblemDefinitionError, UnknownPDDLName
 from .grounding import ground
