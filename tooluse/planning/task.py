@@ -16,37 +16,13 @@ from typing import NewType
 from tooluse.errors import UnknownName
 
 from .pddl.ast import Atom, Domain, Problem, format_atom
+from .task_index import DeriveLayer, bits, derive_index, successor_index
 
 __all__ = ["State", "Operator", "Task", "bits"]
 
 _log = get_logger(__name__)
 
 State = NewType("State", int)
-
-
-def bits(mask: int) -> list[int]:
-    """Indices of the set bits of ``mask`` (``>= 0``), ascending.
-
-    A few set bits are peeled off one by one (lowest first); more are found with
-    ``str.find`` on the reversed binary text: linear in the mask's length, where
-    peeling every bit off a big integer is quadratic."""
-    if not mask:
-        return []
-    if mask.bit_count() <= 16:
-        out = []
-        while mask:
-            low = mask & -mask
-            out.append(low.bit_length() - 1)
-            mask ^= low
-        return out
-    text = bin(mask)[:1:-1]
-    out = []
-    append, find = out.append, text.find
-    i = find("1")
-    while i >= 0:
-        append(i)
-        i = find("1", i + 1)
-    return out
 
 
 @frozen
@@ -134,8 +110,8 @@ class Task:
     axiom_layers: tuple[tuple[tuple[int, int, int], ...], ...] = field(default=(), repr=False)
     derived_mask: int = field(default=0, repr=False)
     has_conditional_effects: bool = field(default=False, repr=False)
-    #: The axioms indexed for :meth:`derive` (see :func:`_derive_index`).
-    _derive_index: tuple["DeriveLayer", ...] = field(default=(), repr=False)
+    #: The axioms indexed for :meth:`derive` (see :func:`.task_index.derive_index`).
+    _derive_index: tuple[DeriveLayer, ...] = field(default=(), repr=False)
 
     @staticmethod
     def build(name: str, facts: Iterable[Atom], init: Iterable[Atom], goal: Iterable[Atom],
@@ -164,7 +140,7 @@ class Task:
                 mask(op.negative_preconditions), mask(op.add_effects), ~mask(op.del_effects),
                 cond))
         goal_set, neg_set = frozenset(goal), frozenset(negative_goal)
-        by_key, unkeyed = _successor_index(fact_list, ops)
+        by_key, unkeyed = successor_index(fact_list, ops)
         axiom_list = tuple(axioms)
         strata = strata or {}
         layers: dict[int, list[tuple[int, int, int]]] = {}
@@ -177,7 +153,7 @@ class Task:
         task = Task(name, fact_list, State(mask(init)), goal_set, neg_set, tuple(ops),
                     static_atoms, domain, problem, goal_contradictions, index, mask(goal_set),
                     mask(neg_set), dict(by_key), unkeyed, axiom_list, axiom_layers, derived,
-                    any(op.cond_masks for op in ops), _derive_index(axiom_layers))
+                    any(op.cond_masks for op in ops), derive_index(axiom_layers))
         if axiom_layers:
             object.__setattr__(task, "init", task.derive(task.init))
         return task
@@ -283,53 +259,3 @@ class Task:
     @property
     def goal_mask(self) -> int:
         return self._goal_mask
-
-
-DeriveLayer = tuple[tuple[tuple[int, int], ...], Mapping[int, int],
-                    Mapping[int, tuple[tuple[int, int, int], ...]], int]
-
-
-def _derive_index(layers: tuple[tuple[tuple[int, int, int], ...], ...]
-                  ) -> tuple[DeriveLayer, ...]:
-    """For :meth:`Task.derive`, per stratum: the rules without positive body facts
-    ``(head, neg)``; per fact, the heads of the rules whose whole body it is; the other
-    rules keyed by every one of their positive body facts; the mask of all key facts."""
-    out = []
-    for layer in layers:
-        free = []
-        implied: dict[int, int] = {}
-        keyed: dict[int, list[tuple[int, int, int]]] = {}
-        keymask = 0
-        for head, pre, neg in layer:
-            if not pre:
-                free.append((head, neg))
-                continue
-            keymask |= pre
-            if not neg and pre & (pre - 1) == 0:  # a single body fact
-                f = pre.bit_length() - 1
-                implied[f] = implied.get(f, 0) | head
-                continue
-            for f in bits(pre):
-                keyed.setdefault(f, []).append((head, pre, neg))
-        out.append((tuple(free), implied, {f: tuple(r) for f, r in keyed.items()}, keymask))
-    return tuple(out)
-
-
-def _successor_index(facts: tuple[Atom, ...], ops: list[Operator]
-                     ) -> tuple[tuple[tuple[int, tuple[Operator, ...]], ...], tuple[Operator, ...]]:
-    """Key each operator by one precondition fact, preferring facts of large predicates
-    (each of their facts is less likely to be true), so only operators whose key fact
-    holds are tested."""
-    per_predicate: dict[str, int] = {}
-    for f in facts:
-        per_predicate[f[0]] = per_predicate.get(f[0], 0) + 1
-    groups: dict[int, list[Operator]] = {}
-    unkeyed: list[Operator] = []
-    for op in ops:
-        pre = list(bits(op.pre_mask))
-        if not pre:
-            unkeyed.append(op)
-            continue
-        key = max(pre, key=lambda i: (per_predicate[facts[i][0]], -i))
-        groups.setdefault(key, []).append(op)
-    return tuple((k, tuple(v)) for k, v in sorted(groups.items())), tuple(unkeyed)
