@@ -91,7 +91,7 @@ def test_an_action_without_a_skill_stops_the_run_naming_it(tmp_path) -> None:  #
     from pathlib import Path
 
     text = Path("domain/tooluse.pddl").read_text(encoding="utf-8").rstrip()
-    grab = ("(:action grab :parameters (?s - screw ?p - place) :precondition (and (handempty) (at ?s ?p))"
+    grab = ("(:action grab :parameters (?s - screw ?p - region) :precondition (and (handempty) (at ?s ?p))"
             " :effect (and (holding ?s) (not (at ?s ?p)) (not (handempty)) (clear ?p)))")
     domain = tmp_path / "grab.pddl"
     start, end = text.index("(:action pick"), text.index("; Put what the hand holds")
