@@ -227,7 +227,7 @@ def solve_problem(domain: Domain, problem: Problem, search: str | None = None,
 
 def solve_files(domain_path: str, problem_path: str, search: str | None = None,
                 heuristic: str | None = None, time_limit: float | None = None,
-                **options: object) -> tuple[Task, Plan]:
+                **options: Any) -> tuple[Task, Plan]:
     """Read, ground and solve a domain/problem file pair; ``options`` go to :func:`plan`
     (``config``, ``memory_limit``, ``progress`` ...). The plan's ``times`` include
     ``parse`` and ``ground``; ``time_limit`` and ``memory_limit`` hold for every phase

@@ -140,7 +140,7 @@ def ground_effects(action: Action, binding: Mapping[str, str],
         elif isinstance(eff, When):
             if holds(eff.condition, b, atoms, members):
                 walk(eff.effect, b)
-        elif isinstance(eff, Not):
+        elif isinstance(eff, Not) and isinstance(eff.arg, AtomFormula):  # (the parser allows atoms only)
             dels.add(substitute(eff.arg, b))
         elif isinstance(eff, AtomFormula):
             adds.add(substitute(eff, b))

@@ -48,8 +48,8 @@ class LayeredFF:
     def evaluate(self, state: State, want_helpful: bool = True
                  ) -> tuple[float, frozenset[Operator]]:
         goal = self._goal
-        state = self._extend(state)
-        reached = state
+        state = State(self._extend(state))  # with the complement facts
+        reached: int = state
         blocks, achievers = self._blocks, self._achievers
         unreached = []
         blocked = 0

@@ -96,7 +96,7 @@ class HFFHeuristic:
     def _value(self, plan: list[int]) -> float:
         owner, op_cost = self._relaxed.owner, self._relaxed.op_cost
         seen = set()
-        total = 0
+        total: float = 0
         for g in plan:
             o = owner[g]
             if o >= 0 and o not in seen:

@@ -170,7 +170,8 @@ class LandmarkCountHeuristic:
         accepted yet whose predecessors all are."""
         if self._dead:
             return INF, ()
-        h, acc, state = self._value(state)
+        h, acc, extended = self._value(state)
+        state = State(extended)  # with the complement facts
         preferred: list[Operator] = []
         parents, ops = self._parents, self._ops
         for l in bits(self._lms & ~acc):

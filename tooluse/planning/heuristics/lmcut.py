@@ -99,7 +99,7 @@ class LMCutHeuristic:
         add, adders, pre_of = g.add, g.adders, g.pre_of
         zone, beyond, dead = self._zone, self._beyond, self._dead
         stamp = self._stamp
-        total = 0
+        total: float = 0
         exact = self._exact
         while hmax[goal]:
             stamp += 1

@@ -12,6 +12,7 @@ is settled at the end, from its preconditions.
 from __future__ import annotations
 
 import heapq
+from typing import cast
 
 from .lmcut_task import LMCutTask
 from .relaxed import INF
@@ -64,7 +65,8 @@ def explore_integer(g: LMCutTask, init: list[int]) -> Exploration:
     pcf = g.pcf0[:]
     unsat = g.n_pre[:]
     indeg = [0] * g.n_facts
-    single, multi, add, cost = g.single, g.multi, g.add, g.cost
+    single, multi, add = g.single, g.multi, g.add
+    cost = cast("list[int]", g.cost)  # this search is chosen only when every cost is an int
     for f in init:
         hmax[f] = 0
     buckets: list[list[int]] = [init[:]]

@@ -103,7 +103,7 @@ def types(file: str, section: SList) -> dict[str, str | None]:
     entries = typed_list(file, section.items[1:], False, ":types")
     for token, parents, node in entries:
         if len(parents) != 1:
-            raise sem(file, node, "a type cannot have an '(either' parent")
+            raise sem(file, node or token, "a type cannot have an '(either' parent")
         if token.text == ROOT_TYPE:
             raise sem(file, token, "type 'object' is the root and cannot have a parent")
         old = types.get(token.text)
@@ -114,7 +114,8 @@ def types(file: str, section: SList) -> dict[str, str | None]:
             types[token.text] = parents[0]
         types.setdefault(parents[0], ROOT_TYPE)  # a parent used before it is declared
     for token, _, _ in entries:  # cycles
-        seen, current = set(), token.text
+        seen: set[str] = set()
+        current: str | None = token.text
         while current is not None:
             if current in seen:
                 raise sem(file, token, f"type '{token.text}' is its own ancestor")
@@ -130,7 +131,7 @@ def objects(file: str, section: SList, domain: Domain, known: dict[str, str], wh
     result: dict[str, str] = {}
     for token, types, node in entries:
         if len(types) != 1:
-            raise sem(file, node, f"an object's type cannot be '(either' in {what}")
+            raise sem(file, node or token, f"an object's type cannot be '(either' in {what}")
         previous = result.get(token.text, known.get(token.text))
         if previous is not None and previous != types[0]:
             raise sem(file, token, f"object '{token.text}' declared with types '{previous}' "
@@ -176,11 +177,13 @@ def functions(file: str, section: SList, domain: Domain) -> dict[str, Predicate]
         params = tuple(TypedName(t.text, types, Loc(file, t.line, t.column)) for t, types, _ in entries)
         funcs[name] = Predicate(name, params, Loc(file, item.line, item.column))
         i += 1
-        if i < len(items) and isinstance(items[i], Token) and items[i].text == "-":
-            if i + 1 >= len(items) or not isinstance(items[i + 1], Token):
-                raise err(file, items[i], "expected 'number' after '-' in :functions")
-            if items[i + 1].text != "number":
-                raise sem(file, items[i + 1], f"function type '{items[i + 1].text}' needs the "
+        dash = items[i] if i < len(items) else None
+        if isinstance(dash, Token) and dash.text == "-":
+            kind = items[i + 1] if i + 1 < len(items) else None
+            if not isinstance(kind, Token):
+                raise err(file, dash, "expected 'number' after '-' in :functions")
+            if kind.text != "number":
+                raise sem(file, kind, f"function type '{kind.text}' needs the "
                                                f"requirement :object-fluents, which is not "
                                                f"supported (use 'number')")
             i += 2

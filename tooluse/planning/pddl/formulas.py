@@ -206,7 +206,7 @@ def _cost_value(lst: SList, scope: Scope) -> Increase:
         return Increase(number, scope.loc(lst))
     fname = value.head
     func = scope.domain.functions.get(fname) if fname is not None else None
-    if func is None:
+    if fname is None or func is None:
         raise UnknownPDDLName(scope.file, value.line, value.column, "function", fname or "(",
                               scope.domain.functions, scope.context)
     args = value.items[1:]
@@ -249,10 +249,10 @@ def parse_effect(node: SExpr, scope: Scope) -> Formula:
     if head == "not":
         if len(lst.items) != 2:
             raise scope.fail(lst, f"'not' takes 1 argument but got {len(lst.items) - 1}")
-        inner = _expect_list(scope, lst.items[1], "the atom under 'not'")
-        if inner.head == EQUALITY or inner.head in ("and", "not", "or", "forall", "when"):
-            raise scope.fail(inner, "only an atom can be deleted by an effect")
-        return Not(parse_atom(inner, scope), loc)
+        deleted = _expect_list(scope, lst.items[1], "the atom under 'not'")
+        if deleted.head == EQUALITY or deleted.head in ("and", "not", "or", "forall", "when"):
+            raise scope.fail(deleted, "only an atom can be deleted by an effect")
+        return Not(parse_atom(deleted, scope), loc)
     atom = parse_atom(lst, scope)
     if atom.predicate in scope.domain.derived_predicates:
         raise scope.fail(lst, f"derived predicate '{atom.predicate}' cannot be an effect")

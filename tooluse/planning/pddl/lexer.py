@@ -63,8 +63,10 @@ def tokenize(text: str) -> list[Token]:
             chunk = chunk[:cut]
         for match in _TOKEN.finditer(chunk):
             word = match.group()
-            if word == "(" or word == ")":
-                append(Token(word, word, line, match.start() + 1))
+            if word == "(":
+                append(Token("(", word, line, match.start() + 1))
+            elif word == ")":
+                append(Token(")", word, line, match.start() + 1))
             else:
                 append(Token("name", word if whole else word.lower(), line, match.start() + 1))
     return tokens

@@ -85,7 +85,7 @@ def _axiom(file: str, section: SList, domain: Domain) -> Axiom:
     head = section.items[1]
     name = head.head
     pred = domain.predicates.get(name) if name is not None else None
-    if pred is None:
+    if name is None or pred is None:
         raise UnknownPDDLName(file, head.line, head.column, "predicate", name or "(",
                               domain.predicates, "a :derived head")
     entries = typed_list(file, head.items[1:], True, f"the head of derived predicate '{name}'")
@@ -178,7 +178,8 @@ def parse_domain(text: str, filename: str = "<string>") -> Domain:
 def parse_problem(text: str, filename: str, domain: Domain) -> Problem:
     """Read a problem of ``domain``; errors name ``filename:line:column``."""
     root, name, sections = _root(filename, text, "problem")
-    domain_name, reqs = None, ()
+    domain_name: str | None = None
+    reqs: tuple[str, ...] = ()
     objects: dict[str, str] = {}
     init: set[Atom] = set()
     goal = None
@@ -251,7 +252,7 @@ def _numeric_init(file: str, item: SList, scope: Scope) -> tuple[tuple[str, ...]
         raise sem(file, item, "expected '(= (function obj ...) number)' in :init")
     fterm, value = item.items[1], item.items[2]
     fname = fterm.head
-    if fname != TOTAL_COST and fname not in scope.domain.functions:
+    if fname is None or (fname != TOTAL_COST and fname not in scope.domain.functions):
         raise UnknownPDDLName(file, fterm.line, fterm.column, "function", fname or "(",
                               scope.domain.functions, ":init")
     args = []
@@ -272,7 +273,7 @@ def _numeric_init(file: str, item: SList, scope: Scope) -> tuple[tuple[str, ...]
 
 def _init_atom(file: str, item: SExpr, scope: Scope) -> Atom:
     head = item.head if isinstance(item, SList) else None
-    if head is None:
+    if head is None or not isinstance(item, SList):
         raise err(file, item, f"expected an atom like '(pred obj ...)' in :init but found "
                                f"{item.describe()}")
     if head in SECTION_KEYWORDS:
