@@ -44,6 +44,7 @@ __all__ = [
     "UnreachablePose",
     "JointLimitViolation",
     "CollisionError",
+    "LineCollision",
     "ExecutionError",
     "NoTransitPath",
     "OutputError",
@@ -165,6 +166,17 @@ class CollisionError(MotionError):
     def __init__(self, body_a: str, body_b: str, depth: float = 0.0) -> None:
         self.body_a, self.body_b, self.depth = body_a, body_b, depth
         super().__init__(f"collision between '{body_a}' and '{body_b}' (depth {depth:.4g} m)")
+
+
+class LineCollision(MotionError):
+    """A dry run on the kinematic copy found that a motion would touch something, before it started."""
+
+    def __init__(self, motion: str, body_a: str, body_b: str, depth: float = 0.0) -> None:
+        self.motion, self.body_a, self.body_b, self.depth = motion, body_a, body_b, depth
+        super().__init__(
+            f"{motion} would collide: '{body_a}' touches '{body_b}' (depth {depth:.4g} m), found by its dry "
+            "run on the kinematic copy before the motion started"
+        )
 
 
 class ExecutionError(ToolUseError):

@@ -41,6 +41,7 @@ class KinematicCopy:
         if held is not None:
             joint, T_world_held = held
             T_tip_held = np.linalg.inv(self._source.T_world_tip()) @ T_world_held
+            saved = joint.getPositions()  # (put back bit for bit: a transform round trip is not)
         worst: Contact | None = None
         try:
             for q in qs:
@@ -53,5 +54,5 @@ class KinematicCopy:
                     break
         finally:
             if held is not None:
-                joint.setTransform(iso(T_world_held))
+                joint.setPositions(saved)
         return worst

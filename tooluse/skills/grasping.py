@@ -1,6 +1,7 @@
 """Taking and putting down objects: shared by pick, grasp-tool, place, return-tool.
 
-Grasp: come down onto the object's grip frame along the approach axis, weld
+The free turn about the object's axis is chosen for clearance
+(:func:`tooluse.skills.turns.clear_about_z`). Grasp: come down onto the object's grip frame along the approach axis, weld
 it to the hand (the simulator makes its tip the controlled frame), lift. Put down: carry the
 held object over the place, lower it upright until its tip is just above the
 table, unweld, retreat along the approach axis.
@@ -13,7 +14,8 @@ import numpy as np
 from tooluse.scene import Scene
 from tooluse.sim import HAND
 from tooluse.skills.base import SkillContext
-from tooluse.skills.moves import best_about_z, move_line, offset_along_z, transit_to
+from tooluse.skills.moves import move_line, offset_along_z, transit_to
+from tooluse.skills.turns import clear_about_z
 
 __all__ = ["grasp_object", "put_down", "object_frames", "CLEARANCE"]
 
@@ -34,9 +36,11 @@ def grasp_object(ctx: SkillContext, name: str, support: str = "table") -> None:
     ex = ctx.scene.execution
     T_object_grip, _ = object_frames(ctx.scene, name)
     T_tcp = ctx.arm.forward(ctx.q())
-    T_grip = best_about_z(T_tcp, ctx.world.T_world(name) @ T_object_grip)
+    stroke = [(HAND, name), (name, support)]
+    T_grip = clear_about_z(ctx, T_tcp, ctx.world.T_world(name) @ T_object_grip, ex.approach_distance,
+                           allowed=stroke)
     transit_to(ctx, offset_along_z(T_grip, -ex.approach_distance))
-    move_line(ctx, T_grip, allowed=[(HAND, name), (name, support)], speed_scale=0.5)
+    move_line(ctx, T_grip, allowed=stroke, speed_scale=0.5)
     ctx.world.grasp(name)  # the arm now controls the object's tip
     # what the object rests on or touches as it is taken (table, block, a screw head)
     touching = [(c.body_a, c.body_b) for c in ctx.world.collisions_now() if c.body_a == name]
@@ -54,7 +58,7 @@ def put_down(ctx: SkillContext, name: str, place: str) -> None:
     T_world_object = np.eye(4)
     T_world_object[:3, 3] = [region.center[0], region.center[1], ctx.scene.table.top_z + CLEARANCE]
     T_tip_now = ctx.arm.forward(ctx.q())
-    T_goal = best_about_z(T_tip_now, T_world_object @ T_object_tip)
+    T_goal = clear_about_z(ctx, T_tip_now, T_world_object @ T_object_tip, ex.approach_distance)
     transit_to(ctx, offset_along_z(T_goal, -ex.approach_distance))
     move_line(ctx, T_goal, speed_scale=0.5)
     ctx.world.release()  # the arm now controls the TCP

@@ -30,9 +30,10 @@ from dataclasses import replace
 import numpy as np
 
 from tooluse.motion import LinePath, MotionResult, ScrewPath, follow_path, move_joints
-from tooluse.errors import UnreachablePose
+from tooluse.errors import LineCollision, UnreachablePose
 from tooluse.motion.ik import IKParams, solve_ik
 from tooluse.motion.line_planning import PlannedPath, plan_path
+from tooluse.sim import Contact
 from tooluse.skills.base import Pairs, SkillContext
 
 __all__ = [
@@ -77,7 +78,7 @@ def move_line(
     arm, p = ctx.arm, ctx.params
     q0 = arm.positions()
     path = LinePath(arm.forward(q0), T_world_goal, p.linear_speed * speed_scale, p.angular_speed * speed_scale)
-    planned = dry_run_line(ctx, path) if stop_when is None else None
+    planned = dry_run_line(ctx, path, allowed) if stop_when is None else None
     if planned is None:
         result = follow_path(arm, q0, path, p, on_step=_runner(ctx, allowed), stop_when=stop_when)
     else:
@@ -128,34 +129,68 @@ def offset_along_z(T: np.ndarray, distance: float) -> np.ndarray:
     return out
 
 
-def dry_run_line(ctx: SkillContext, path: LinePath) -> PlannedPath | None:
-    """Follow ``path`` on the kinematic copy (coarser steps) first.
+def dry_follow(ctx: SkillContext, q0: np.ndarray, path: LinePath | PlannedPath) -> tuple[MotionResult, list[np.ndarray]]:
+    """Follow ``path`` (a line, or a planned line with its posture) on the kinematic copy from
+    ``q0`` at the dry run's coarser steps; the result and every configuration it passed."""
+    p = ctx.params
+    dry = replace(p, dt=p.dt * DRY_RUN_STRIDE, max_settle_steps=max(1, p.max_settle_steps // DRY_RUN_STRIDE),
+                  position_tolerance=max(p.position_tolerance, 1e-3),
+                  orientation_tolerance=max(p.orientation_tolerance, 1e-2))
+    qs = [np.array(q0, dtype=float)]
+
+    def record(q: np.ndarray) -> bool:  # (as stop_when: the copy integrates exactly as without it)
+        qs.append(np.array(q, dtype=float))
+        return False
+
+    copy = ctx.world.kinematic_copy()
+    if isinstance(path, PlannedPath):
+        return follow_path(copy, q0, path.path, dry, stop_when=record, posture=path.posture), qs
+    return follow_path(copy, q0, path, dry, stop_when=record), qs
+
+
+def line_contact(ctx: SkillContext, qs: list[np.ndarray], allowed: Pairs) -> Contact | None:
+    """The deepest contact not in ``allowed`` of the copy (and what it holds) along ``qs``."""
+    return ctx.world.path_collision(np.asarray(qs), ctx.world.expand_allowed(allowed))
+
+
+def dry_run_line(ctx: SkillContext, path: LinePath, allowed: Pairs = ()) -> PlannedPath | None:
+    """Follow ``path`` on the kinematic copy (coarser steps) first, with collision checks.
 
     Returns ``None`` when the plain line works (on the line within
     ``LINE_DEVIATION_LIMIT``), else the planned line (:func:`plan_path`) to follow
-    instead; raises UnreachablePose when neither follows the line.
+    instead; raises UnreachablePose when neither follows the line, and LineCollision
+    (naming the bodies) when the line that would be followed touches anything but
+    the ``allowed`` pairs, both before the arm moves.
     """
-    p = ctx.params
-    dry = replace(p, dt=p.dt * DRY_RUN_STRIDE, max_settle_steps=max(1, p.max_settle_steps // DRY_RUN_STRIDE))
-    copy = ctx.world.kinematic_copy()
-    q0 = copy.positions()
-    dry = replace(dry, position_tolerance=max(p.position_tolerance, 1e-3),
-                  orientation_tolerance=max(p.orientation_tolerance, 1e-2))
+    q0 = ctx.world.kinematic_copy().positions()
+    planned: PlannedPath | None = None
     try:
-        result = follow_path(copy, q0, path, dry)
+        result, qs = dry_follow(ctx, q0, path)
     except UnreachablePose as exc:
         why: str = str(exc)
     else:
-        if result.max_path_deviation_m <= LINE_DEVIATION_LIMIT:
-            return None
         why = f"it strays {result.max_path_deviation_m * 1000:.1f} mm from the line"
+        if result.max_path_deviation_m <= LINE_DEVIATION_LIMIT:
+            _raise_on_contact(ctx, qs, allowed, "the straight line")
+            return None
     try:
         planned = plan_path(ctx.world.kinematic_copy(), q0, path)
     except UnreachablePose:
         _log.info("the plain line fails (%s) and no joint chain follows it", why)
         raise
     _log.info("the plain line fails (%s): following a planned joint chain instead", why)
+    try:
+        _, qs = dry_follow(ctx, q0, planned)
+    except UnreachablePose:
+        qs = []  # (the chain's own check found it reachable; the run's tolerances decide)
+    _raise_on_contact(ctx, qs, allowed, "the planned line")
     return planned
+
+
+def _raise_on_contact(ctx: SkillContext, qs: list[np.ndarray], allowed: Pairs, what: str) -> None:
+    hit = line_contact(ctx, qs, allowed) if qs else None
+    if hit is not None:
+        raise LineCollision(what, hit.body_a, hit.body_b, hit.depth)
 
 
 def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> bool:

@@ -1,0 +1,110 @@
+"""The free turn about a symmetric axis, chosen for clearance.
+
+A screw's shaft when it is picked or put down, a round handle when the tool is
+grasped, a hole's axis when a screw goes in: the target frame may turn freely
+about its own z. Each candidate turn is *dry-run* on the kinematic copy before
+the arm moves: goal selection for the approach pose (``approach`` back along
+z, seeded at the current joints, as the transit does), that configuration free
+of contact, and the stroke from it along z to ``depth`` past the target
+(coarse resolved-rate steps, with the held object carried along), free of
+every contact but the stroke's ``allowed`` pairs.
+
+- The least-turn candidate (:func:`tooluse.skills.moves.best_about_z`) is tried
+  first and kept unless its dry run finds a contact: a scene it served keeps its
+  motion exactly. (A candidate whose dry run cannot be judged, no configuration
+  found or a line the plain loop does not follow, is kept too: execution then
+  has its lift-cross-lower transit and its planned lines, as before.)
+- Otherwise ``TURN_SAMPLES`` turns evenly spaced from it are dry-run, and of
+  those found clear the one with the largest *turn margin* wins: the angle to
+  the nearest sampled turn that is not clear, i.e. how far the turn (a hand
+  that slips, an object that stands turned) may be off and still clear the
+  obstacle; ties go to the least turning. The margin is measured with the same
+  collision checks the choice needs anyway; a metric one (an FCL distance, or
+  the largest growth of the robot side that finds no contact) would cost a
+  distance query with the allowed pairs filtered out at every configuration of
+  every candidate.
+- When no sampled turn is clear, the least turn is kept and the motion's own
+  dry run (:func:`tooluse.skills.moves.dry_run_line`) names the bodies before it
+  starts.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import numpy as np
+
+from tooluse.errors import UnreachablePose
+from tooluse.motion import LinePath
+from tooluse.motion.ik import solve_ik
+from tooluse.skills.base import Pairs, SkillContext
+from tooluse.skills.moves import TRANSIT_IK, best_about_z, dry_follow, line_contact, offset_along_z
+
+__all__ = ["clear_about_z", "turn_verdict", "TURN_SAMPLES"]
+
+_log = logging.getLogger(__name__)
+
+#: Candidate turns about the symmetric axis when the least turn is not clear (evenly spaced).
+TURN_SAMPLES = 12
+
+
+def turned_about_z(T: np.ndarray, angle: float) -> np.ndarray:
+    """``T`` turned by ``angle`` about its own z axis."""
+    c, s = math.cos(angle), math.sin(angle)
+    out = T.copy()
+    out[:3, :3] = T[:3, :3] @ np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    return out
+
+
+def turn_verdict(ctx: SkillContext, T_world_target: np.ndarray, approach: float, depth: float,
+                 allowed: Pairs) -> tuple[bool | None, str]:
+    """Dry-run one candidate: ``(True, "")`` clear, ``(False, why)`` a contact, ``(None, why)``
+    not judged (no configuration at the approach pose, or the stroke not followed)."""
+    T_above = offset_along_z(T_world_target, -approach)
+    copy = ctx.world.kinematic_copy()
+    ik = solve_ik(copy, T_above, ctx.q(), TRANSIT_IK)
+    if not ik.success:
+        return None, "no configuration at the approach pose"
+    hit = line_contact(ctx, [ik.q], ())
+    if hit is not None:
+        return False, f"at the approach pose '{hit.body_a}' touches '{hit.body_b}'"
+    p = ctx.params
+    path = LinePath(copy.forward(ik.q), offset_along_z(T_world_target, depth), p.linear_speed, p.angular_speed)
+    try:
+        _, qs = dry_follow(ctx, ik.q, path)
+    except UnreachablePose as exc:
+        return None, f"the stroke is not followed ({exc})"
+    hit = line_contact(ctx, qs, allowed)
+    if hit is not None:
+        return False, f"on the stroke '{hit.body_a}' touches '{hit.body_b}'"
+    return True, ""
+
+
+def clear_about_z(ctx: SkillContext, T_world_current: np.ndarray, T_world_target: np.ndarray,
+                  approach: float, depth: float = 0.0, allowed: Pairs = ()) -> np.ndarray:
+    """``T_world_target`` turned about its own z so that the approach from ``approach`` back
+    along z and the stroke to ``depth`` past it are clear (the module docstring's rule)."""
+    allowed = tuple(allowed)
+    least = best_about_z(T_world_current, T_world_target)
+    clear, why = turn_verdict(ctx, least, approach, depth, allowed)
+    if clear is not False:
+        return least
+    step = 2 * math.pi / TURN_SAMPLES
+    ok = [False] + [turn_verdict(ctx, turned_about_z(least, k * step), approach, depth, allowed)[0] is True
+                    for k in range(1, TURN_SAMPLES)]
+    if not any(ok):
+        _log.info("no turn about the axis is clear (least turn: %s); keeping the least turn", why)
+        return least
+
+    def ring(i: int, j: int) -> int:  # samples between i and j around the circle
+        return min(abs(i - j), TURN_SAMPLES - abs(i - j))
+
+    blocked = [j for j in range(TURN_SAMPLES) if not ok[j]]
+    best = max((k for k in range(TURN_SAMPLES) if ok[k]),
+               key=lambda k: (min(ring(k, j) for j in blocked), -ring(k, 0)))
+    margin = min(ring(best, j) for j in blocked) * step
+    turn = (best if best <= TURN_SAMPLES // 2 else best - TURN_SAMPLES) * step
+    _log.info("the least turn is not clear (%s): turned %+.0f deg more (clear %.0f deg either way)",
+              why, math.degrees(turn), math.degrees(margin - step))
+    return turned_about_z(least, turn)
