@@ -10,7 +10,10 @@ contacts against the pairs the skill allows, and calling the recorder hook.
   reference, the line is planned instead (:func:`tooluse.motion.redundancy.plan_path`:
   a joint chain inside the ranges along the whole line, the null space then
   tracks it); a line no chain follows fails before the arm moves, with an
-  UnreachablePose saying how far along it got.
+  UnreachablePose saying how far along it got. The configurations the dry run
+  passes are checked for collisions (the motion's allowed pairs only, the held
+  object carried along): a contact fails the line before it starts, with a
+  LineCollision naming the bodies.
 - Free-space transits go in joint space when they can: goal selection
   (:func:`tooluse.motion.solve_ik`, seeded at the current joints) picks the
   configuration, the straight joint path to it is checked for collisions on
