@@ -2,7 +2,8 @@
 
 The scenes of issue 14 where the least turn about a symmetric axis collides: the LWA-4D's
 fingers hit a second screw 3 cm away along the finger axis (picking), a finger hits the block
-at a 20° tilted hole (inserting), the Panda hand hits the block standing near the tray.
+at a 20° tilted hole (inserting), the Panda hand hits the block standing near the tray
+(picking) and the screwdriver in its rack when the block stands near it (inserting).
 """
 
 from __future__ import annotations
@@ -95,18 +96,28 @@ def test_the_turn_choice_keeps_the_least_turn_when_it_is_clear():
     assert np.array_equal(chosen, best_about_z(T_tcp, target))
 
 
-def test_a_tilted_hole_is_entered_at_a_clear_turn(tmp_path):
-    t = math.radians(20)
-    ctx = context(write_scene(tmp_path, (HOLE_AXIS, f"axis = [{math.sin(t):.6f}, 0.0, {-math.cos(t):.6f}]")))
+def check_insert_turn(ctx: SkillContext, blocker: str) -> None:
+    """After the pick, the least turn at the hole collides with ``blocker``; the insert runs
+    at a clear turn and the screw is seated."""
     SKILLS["pick"](ctx, "screw1", "tray1")
     ex, spec = ctx.scene.execution, ctx.scene.hole("hole1")
     T_hole = ctx.world.T_world("block1") @ spec.T_block_hole()
     least = best_about_z(ctx.arm.forward(ctx.q()), T_hole)
     clear, why = turn_verdict(ctx, least, ex.approach_distance, ex.insert_depth, [("screw1", "block1")])
-    assert clear is False and "block1" in why
+    assert clear is False and blocker in why
     SKILLS["insert"](ctx, "screw1", "hole1")
     SKILLS["release"](ctx, "screw1", "hole1")
     assert ctx.world.seated_in.get("screw1") == "hole1"
+
+
+def test_a_tilted_hole_is_entered_at_a_clear_turn(tmp_path):
+    t = math.radians(20)
+    scene = write_scene(tmp_path, (HOLE_AXIS, f"axis = [{math.sin(t):.6f}, 0.0, {-math.cos(t):.6f}]"))
+    check_insert_turn(context(scene), "block1")
+
+
+def test_a_hole_near_the_rack_is_entered_at_a_clear_turn_panda(tmp_path):
+    check_insert_turn(context(panda_scene(tmp_path, "[0.45, -0.11, 0.025]")), "driver1")
 
 
 def test_a_line_dry_run_finds_the_collision(tmp_path):
