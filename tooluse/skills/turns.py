@@ -10,11 +10,16 @@ of contact, and the stroke from it along z to ``depth`` past the target
 every contact but the stroke's ``allowed`` pairs.
 
 - The least-turn candidate (:func:`tooluse.skills.moves.best_about_z`) is tried
-  first and kept unless its dry run finds a contact: a scene it served keeps its
-  motion exactly. (A candidate whose dry run cannot be judged, no configuration
-  found or a line the plain loop does not follow, is kept too: execution then
-  has its lift-cross-lower transit and its planned lines, as before.)
-- Otherwise ``TURN_SAMPLES`` turns evenly spaced from it are dry-run, and of
+  first, with the ``MARGIN_SAMPLES`` sampled turns on either side of it (30°
+  apart), and kept when none of their dry runs finds a contact: a scene where
+  the least turn is clear with that margin keeps its motion exactly. (A
+  candidate whose dry run cannot be judged, no configuration found or a line the
+  plain loop does not follow, does not count as blocked here: execution then has
+  its lift-cross-lower transit and its planned lines, as before.) The margin
+  guards against what the dry run does not see: its steps are four control
+  periods apart, and an object may stand turned a little from where it is
+  perceived.
+- Otherwise all ``TURN_SAMPLES`` turns evenly spaced from it are dry-run, and of
   those found clear the one with the largest *turn margin* wins: the angle to
   the nearest sampled turn that is not clear, i.e. how far the turn (a hand
   that slips, an object that stands turned) may be off and still clear the
@@ -41,12 +46,14 @@ from tooluse.motion.ik import solve_ik
 from tooluse.skills.base import Pairs, SkillContext
 from tooluse.skills.moves import TRANSIT_IK, best_about_z, dry_follow, line_contact, offset_along_z
 
-__all__ = ["clear_about_z", "turn_verdict", "TURN_SAMPLES"]
+__all__ = ["clear_about_z", "turn_verdict", "turned_about_z", "TURN_SAMPLES", "MARGIN_SAMPLES"]
 
 _log = logging.getLogger(__name__)
 
 #: Candidate turns about the symmetric axis when the least turn is not clear (evenly spaced).
 TURN_SAMPLES = 12
+#: The least turn is kept when it and this many samples on either side of it are clear.
+MARGIN_SAMPLES = 1
 
 
 def turned_about_z(T: np.ndarray, angle: float) -> np.ndarray:
@@ -85,26 +92,33 @@ def clear_about_z(ctx: SkillContext, T_world_current: np.ndarray, T_world_target
                   approach: float, depth: float = 0.0, allowed: Pairs = ()) -> np.ndarray:
     """``T_world_target`` turned about its own z so that the approach from ``approach`` back
     along z and the stroke to ``depth`` past it are clear (the module docstring's rule)."""
-    allowed = tuple(allowed)
+    allowed, n = tuple(allowed), TURN_SAMPLES
     least = best_about_z(T_world_current, T_world_target)
-    clear, why = turn_verdict(ctx, least, approach, depth, allowed)
-    if clear is not False:
+    step = 2 * math.pi / n
+    verdicts: dict[int, tuple[bool | None, str]] = {}
+
+    def verdict(k: int) -> bool | None:  # sample k: the least turn turned by k steps
+        if k not in verdicts:
+            verdicts[k] = turn_verdict(ctx, turned_about_z(least, k * step) if k else least,
+                                       approach, depth, allowed)
+        return verdicts[k][0]
+
+    near = [0] + [k for j in range(1, MARGIN_SAMPLES + 1) for k in (j, n - j)]
+    if all(verdict(k) is not False for k in near):
         return least
-    step = 2 * math.pi / TURN_SAMPLES
-    ok = [False] + [turn_verdict(ctx, turned_about_z(least, k * step), approach, depth, allowed)[0] is True
-                    for k in range(1, TURN_SAMPLES)]
+    ok = [verdict(k) is True or (k == 0 and verdict(k) is None) for k in range(n)]
     if not any(ok):
-        _log.info("no turn about the axis is clear (least turn: %s); keeping the least turn", why)
+        _log.info("no turn about the axis is clear (least turn: %s); keeping the least turn", verdicts[0][1])
         return least
 
     def ring(i: int, j: int) -> int:  # samples between i and j around the circle
-        return min(abs(i - j), TURN_SAMPLES - abs(i - j))
+        return min(abs(i - j), n - abs(i - j))
 
-    blocked = [j for j in range(TURN_SAMPLES) if not ok[j]]
-    best = max((k for k in range(TURN_SAMPLES) if ok[k]),
-               key=lambda k: (min(ring(k, j) for j in blocked), -ring(k, 0)))
-    margin = min(ring(best, j) for j in blocked) * step
-    turn = (best if best <= TURN_SAMPLES // 2 else best - TURN_SAMPLES) * step
-    _log.info("the least turn is not clear (%s): turned %+.0f deg more (clear %.0f deg either way)",
-              why, math.degrees(turn), math.degrees(margin - step))
+    blocked = [j for j in range(n) if not ok[j]]
+    best = max((k for k in range(n) if ok[k]), key=lambda k: (min(ring(k, j) for j in blocked), -ring(k, 0)))
+    turn = (best if best <= n // 2 else best - n) * step
+    why = next(w for k in near for c, w in [verdicts[k]] if c is False)
+    _log.info("the least turn is not clear by %.0f deg (%s): turned %+.0f deg more (nearest turn not "
+              "clear: %.0f deg away)", math.degrees(MARGIN_SAMPLES * step), why, math.degrees(turn),
+              math.degrees(min(ring(best, j) for j in blocked) * step))
     return turned_about_z(least, turn)
