@@ -21,7 +21,7 @@ from tooluse.sim import HAND, SimWorld
 from tooluse.skills import SKILLS, SkillContext
 from tooluse.skills.grasping import object_frames
 from tooluse.skills.moves import best_about_z, move_line, offset_along_z, transit_to
-from tooluse.skills.turns import clear_about_z, turn_verdict
+from tooluse.skills.turns import clear_about_z, turn_verdict, widest_clear
 
 SCREW2 = """
 [[screw]]
@@ -133,3 +133,11 @@ def test_a_line_dry_run_finds_the_collision(tmp_path):
     assert np.array_equal(ctx.q(), q_before) and ctx.world.time == t_before  # the arm did not move
     # the same line with the contact allowed is dry-run clear and runs
     move_line(ctx, least, allowed=[(HAND, "screw1"), ("screw1", "table"), (HAND, "screw2")])
+
+
+def test_widest_clear_takes_the_middle_of_the_widest_clear_arc():
+    ok = [False, True, True, True, True, True, False, True, True, False, False, False]
+    assert widest_clear(ok) == (3, 3)  # 1..5 clear: 3 is three samples from 0 and from 6
+    # a tie between two turns as far from any blocked one: the one nearer the least turn
+    assert widest_clear([False, True, True, False, True, True, False, True, True, False, True, True]) == (1, 1)
+    assert widest_clear([True, False] + [False] * 10) == (0, 1)

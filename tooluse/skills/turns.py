@@ -46,7 +46,7 @@ from tooluse.motion.ik import solve_ik
 from tooluse.skills.base import Pairs, SkillContext
 from tooluse.skills.moves import TRANSIT_IK, best_about_z, dry_follow, line_contact, offset_along_z
 
-__all__ = ["clear_about_z", "turn_verdict", "turned_about_z", "TURN_SAMPLES", "MARGIN_SAMPLES"]
+__all__ = ["clear_about_z", "turn_verdict", "turned_about_z", "widest_clear", "TURN_SAMPLES", "MARGIN_SAMPLES"]
 
 _log = logging.getLogger(__name__)
 
@@ -88,6 +88,21 @@ def turn_verdict(ctx: SkillContext, T_world_target: np.ndarray, approach: float,
     return True, ""
 
 
+def widest_clear(ok: list[bool]) -> tuple[int, int]:
+    """Of samples evenly spaced on a circle (``ok[k]``: sample k is clear; at least one is and
+    one is not), the clear one farthest from any that is not, and that distance in samples;
+    ties go to the one nearest sample 0."""
+    n = len(ok)
+
+    def ring(i: int, j: int) -> int:  # samples between i and j around the circle
+        return min(abs(i - j), n - abs(i - j))
+
+    blocked = [j for j in range(n) if not ok[j]]
+    margin = {k: min(ring(k, j) for j in blocked) for k in range(n) if ok[k]}
+    best = max(margin, key=lambda k: (margin[k], -ring(k, 0)))
+    return best, margin[best]
+
+
 def clear_about_z(ctx: SkillContext, T_world_current: np.ndarray, T_world_target: np.ndarray,
                   approach: float, depth: float = 0.0, allowed: Pairs = ()) -> np.ndarray:
     """``T_world_target`` turned about its own z so that the approach from ``approach`` back
@@ -111,14 +126,10 @@ def clear_about_z(ctx: SkillContext, T_world_current: np.ndarray, T_world_target
         _log.info("no turn about the axis is clear (least turn: %s); keeping the least turn", verdicts[0][1])
         return least
 
-    def ring(i: int, j: int) -> int:  # samples between i and j around the circle
-        return min(abs(i - j), n - abs(i - j))
-
-    blocked = [j for j in range(n) if not ok[j]]
-    best = max((k for k in range(n) if ok[k]), key=lambda k: (min(ring(k, j) for j in blocked), -ring(k, 0)))
+    best, margin = widest_clear(ok)
     turn = (best if best <= n // 2 else best - n) * step
     why = next(w for k in near for c, w in [verdicts[k]] if c is False)
     _log.info("the least turn is not clear by %.0f deg (%s): turned %+.0f deg more (nearest turn not "
               "clear: %.0f deg away)", math.degrees(MARGIN_SAMPLES * step), why, math.degrees(turn),
-              math.degrees(min(ring(best, j) for j in blocked) * step))
+              math.degrees(margin * step))
     return turned_about_z(least, turn)
