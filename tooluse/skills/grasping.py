@@ -1,6 +1,7 @@
 """Taking and putting down objects: shared by pick, grasp-tool, place, return-tool.
 
-Grasp: come down onto the object's grip frame along the approach axis, weld
+The free turn about the object's axis is chosen for clearance
+(:func:`tooluse.skills.turns.clear_about_z`). Grasp: come down onto the object's grip frame along the approach axis, weld
 it to the hand (the simulator makes its tip the controlled frame), lift. Put down: carry the
 held object over the place, lower it upright until its tip is just above the
 region's support surface (the table, a stand, a shelf board: tooluse.scene.supports),
@@ -15,7 +16,8 @@ from tooluse.scene import Scene
 from tooluse.scene.supports import PUT_DOWN_CLEARANCE, RESTING_TOLERANCE, region_support, support_under
 from tooluse.sim import HAND
 from tooluse.skills.base import SkillContext
-from tooluse.skills.moves import best_about_z, move_line, offset_along_z, transit_to
+from tooluse.skills.moves import move_line, offset_along_z, transit_to
+from tooluse.skills.turns import clear_about_z
 
 __all__ = ["grasp_object", "put_down", "object_frames", "CLEARANCE"]
 
@@ -41,9 +43,11 @@ def grasp_object(ctx: SkillContext, name: str, support: str | None = None) -> No
         support = "table" if under is None else under.name
     T_object_grip, _ = object_frames(ctx.scene, name)
     T_tcp = ctx.arm.forward(ctx.q())
-    T_grip = best_about_z(T_tcp, ctx.world.T_world(name) @ T_object_grip)
+    stroke = [(HAND, name), (name, support)]
+    T_grip = clear_about_z(ctx, T_tcp, ctx.world.T_world(name) @ T_object_grip, ex.approach_distance,
+                           allowed=stroke)
     transit_to(ctx, offset_along_z(T_grip, -ex.approach_distance))
-    move_line(ctx, T_grip, allowed=[(HAND, name), (name, support)], speed_scale=0.5)
+    move_line(ctx, T_grip, allowed=stroke, speed_scale=0.5)
     ctx.world.grasp(name)  # the arm now controls the object's tip
     # what the object rests on or touches as it is taken (table, block, a screw head)
     touching = [(c.body_a, c.body_b) for c in ctx.world.collisions_now() if c.body_a == name]
@@ -63,7 +67,7 @@ def put_down(ctx: SkillContext, name: str, place: str) -> None:
     top_z = ctx.scene.table.top_z if support is None else support.z
     T_world_object[:3, 3] = [region.center[0], region.center[1], top_z + CLEARANCE]
     T_tip_now = ctx.arm.forward(ctx.q())
-    T_goal = best_about_z(T_tip_now, T_world_object @ T_object_tip)
+    T_goal = clear_about_z(ctx, T_tip_now, T_world_object @ T_object_tip, ex.approach_distance)
     transit_to(ctx, offset_along_z(T_goal, -ex.approach_distance))
     move_line(ctx, T_goal, speed_scale=0.5)
     ctx.world.release()  # the arm now controls the TCP
