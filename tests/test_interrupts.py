@@ -68,7 +68,7 @@ def test_before_the_run_folder_nothing_is_left(tmp_path: Path, point: str, code:
     # made and locked, nothing run yet: a report saying so
     ("tooluse.execution.outputs:RunFolder._lock=TERM", 143, ["report.json"]),
     # planning: no trajectory exists yet
-    ("tooluse.planning:plan=INT", 130, ["report.json"]),
+    ("tooluse.planning:solve_problem=INT", 130, ["report.json"]),
     # in the middle of the pick (its 40th control step)
     (f"{REC}.record#40=HUP", 129, ALL_FILES),
 ])

@@ -116,12 +116,15 @@ def test_fact_diff_lists_both_directions_as_pddl() -> None:
     assert missing == ["(holding a)"] and unexpected == ["(handempty)"]
 
 
-def test_a_step_applies_when_any_branch_of_a_disjunctive_precondition_does() -> None:
+def test_a_disjunctive_precondition_is_judged_as_the_task_judges_it() -> None:
+    """``(imply (open) ...)`` is compiled into a derived predicate (no operator copies): the
+    monitor, on atom sets, must say a step applies exactly when the grounded task does."""
     from tests.planning.conftest import load_task
 
-    briefcase = load_task("briefcase.pddl", "briefcase-p1.pddl")  # (imply (open) ...) -> branches
+    briefcase = load_task("briefcase.pddl", "briefcase-p1.pddl")
     names = [o.name for o in briefcase.operators]
-    assert len(names) > len(set(names))  # some steps do have several ground branches
+    assert len(names) == len(set(names))  # one operator per ground action
+    assert briefcase.axioms  # the disjunction became derived facts
     state = briefcase.init
     for op in plan(briefcase, "gbfs", "hff").actions:
         atoms = briefcase.atoms(state) | briefcase.static_atoms
