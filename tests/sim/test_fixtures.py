@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from tests.helpers import write_scene
-from tooluse.errors import CollisionError
+from tooluse.errors import CollisionError, LineCollision
 from tooluse.execution import control_params
 from tooluse.motion import solve_ik
 from tooluse.scene import load_scene
@@ -74,13 +74,15 @@ def test_a_dry_run_sees_the_fixture_before_the_arm_moves(tmp_path: Path) -> None
     assert plain.path_collision(qs) is None
 
 
-def test_the_skills_line_motion_stops_at_the_fixture(tmp_path: Path) -> None:
+def test_the_skills_line_motion_is_refused_before_it_reaches_the_fixture(tmp_path: Path) -> None:
+    """The line's dry run on the kinematic copy sees the fixture: the arm does not move."""
     world = board_world(tmp_path)
     ctx = SkillContext(world, world.scene, control_params(world.scene))
-    with pytest.raises(CollisionError) as err:
+    q0 = world.arm.positions().copy()
+    with pytest.raises(LineCollision) as err:
         move_line(ctx, lowered(world, 0.10))
     assert err.value.body_b == "board1"
-    assert world.arm.T_world_tip()[2, 3] > 0.19 + 0.01  # stopped above the board's top (0.20)
+    assert np.array_equal(world.arm.positions(), q0) and world.time == 0.0
 
 
 def test_a_held_tool_hits_a_fixture(tmp_path: Path) -> None:
@@ -100,7 +102,7 @@ size = [0.01, 0.12, 0.10]
     assert world.T_world("driver1")[2, 3] < 0.05  # the tool's shaft reaches below the wall's top, the hand not
     T = world.arm.forward(world.arm.positions())
     T[0, 3] += 0.10  # sideways through the wall
-    with pytest.raises(CollisionError) as err:
+    with pytest.raises(LineCollision) as err:  # found by the line's dry run, before it moves
         move_line(ctx, T)
     assert (err.value.body_a, err.value.body_b) == ("driver1", "wall1")
 
