@@ -98,3 +98,51 @@ def test_a_reference_model_takes_every_query_away_from_the_measured_joints() -> 
     assert len(arm.asked) >= result.steps
     for q in arm.asked:
         assert any(np.array_equal(q, m) for m in measured)
+
+
+def test_follow_joint_reference_with_the_quintic_is_move_joints() -> None:
+    """move_joints is the joint follower on the quintic reference, step for step."""
+    from tooluse.motion import follow_joint_reference
+
+    arm = ToyArm()
+    goal = Q_READY + np.array([0.4, -0.3, 0.2, -0.5, 0.1, 0.3, -0.2])
+    duration = quintic_duration(goal - Q_READY, arm.velocity_limits, PARAMS.dt)
+
+    class Quintic:
+        def __init__(self) -> None:
+            self.duration = duration
+
+        def sample(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+            s, ds = quintic(t / duration)
+            return Q_READY + s * (goal - Q_READY), (ds / duration) * (goal - Q_READY)
+
+    rec_a, rec_b = StepRecorder(Q_READY), StepRecorder(Q_READY)
+    a = move_joints(arm, Q_READY, goal, PARAMS, on_step=rec_a)
+    b = follow_joint_reference(arm, Q_READY, Quintic(), PARAMS, on_step=rec_b)
+    np.testing.assert_array_equal(np.array(rec_a.qdots), np.array(rec_b.qdots))
+    assert a.steps == b.steps and a.max_path_deviation_m == b.max_path_deviation_m
+
+
+def test_follow_joint_reference_tracks_a_timed_polyline_within_limits() -> None:
+    """A planned transit's piecewise-straight path is followed at its corners, within the limits."""
+    from tooluse.motion import follow_joint_reference
+    from tooluse.transit import time_parametrize
+
+    arm = ToyArm()
+    corner = Q_READY + np.array([0.5, 0.0, 0.0, -0.4, 0.0, 0.0, 0.0])
+    goal = corner + np.array([0.0, -0.3, 0.3, 0.0, 0.2, 0.0, 0.0])
+    timed = time_parametrize([Q_READY, corner, goal], arm.velocity_limits, 4.0, fraction=0.9)
+    rec = StepRecorder(Q_READY)
+    result = follow_joint_reference(arm, Q_READY, timed, PARAMS, on_step=rec)
+    assert np.max(np.abs(result.q - goal)) <= PARAMS.joint_tolerance
+    qdots, qs = np.array(rec.qdots), np.array(rec.qs)
+    assert np.all(np.abs(qdots) <= arm.velocity_limits * (1 + 1e-9))
+    # the arm passes the corner (the reference stops there), and stays near the reference
+    assert np.min(np.abs(qs - corner).max(axis=1)) < 1e-3
+    for k in range(0, len(qs), 10):
+        q_ref, _ = timed.sample((k + 1) * PARAMS.dt)
+        assert np.abs(qs[k] - q_ref).max() < 0.02
+    assert timed.duration <= result.sim_time_s <= timed.duration + 0.5
+    # joint accelerations stay near the time law's (4 rad/s² · 0.9), not the step changes of a jump
+    acc = np.abs(np.diff(qdots, axis=0)) / PARAMS.dt
+    assert np.percentile(acc, 99) < 6.0

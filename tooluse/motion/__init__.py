@@ -9,7 +9,7 @@ from tooluse.motion.controller import ResolvedRateParams, rate_step
 from tooluse.motion.exceptions import MotionInputError
 from tooluse.motion.follow import OnStep, StopWhen, follow_path
 from tooluse.motion.ik import IKParams, IKResult, configuration_cost, limit_clearance, solve_ik
-from tooluse.motion.joint_moves import move_joints, quintic
+from tooluse.motion.joint_moves import JointReference, follow_joint_reference, move_joints, quintic
 from tooluse.motion.limits import (
     JointLimits,
     centering_gradient,
@@ -30,6 +30,7 @@ __all__ = [
     "IKParams",
     "IKResult",
     "JointLimits",
+    "JointReference",
     "KinematicModel",
     "LinePath",
     "MotionInputError",
@@ -43,6 +44,7 @@ __all__ = [
     "configuration_cost",
     "damped_pinv",
     "damping_lambda2",
+    "follow_joint_reference",
     "follow_path",
     "limit_clearance",
     "limit_proximity_weights",
