@@ -86,3 +86,17 @@ def test_bad_seed_and_target_are_refused(arm: ToyArm) -> None:
         solve_ik(arm, np.eye(4), np.zeros(3))
     with pytest.raises(MotionInputError, match="4x4 target"):
         solve_ik(arm, np.eye(3), Q_READY)
+
+
+def test_solutions_are_distinct_cheapest_first_and_all_solve(arm: ToyArm) -> None:
+    T = arm.forward(np.array([1.0, 1.0, -1.0, 1.5, 0.5, 1.0, -0.5]))
+    r = solve_ik(arm, T, Q_READY, IKParams(min_solutions=4, clear_margin=0.0))
+    assert r.success and len(r.solutions) >= 2
+    np.testing.assert_array_equal(r.solutions[0], r.q)
+    costs = [configuration_cost(q, Q_READY, arm.lower, arm.upper) for q in r.solutions]
+    assert costs == sorted(costs)
+    for i, q in enumerate(r.solutions):
+        assert np.linalg.norm(arm.forward(q)[:3, 3] - T[:3, 3]) < 1e-3
+        for other in r.solutions[:i]:
+            assert np.abs(q - other).max() > 1e-3
+    assert solve_ik(arm, T, Q_READY, IKParams(max_attempts=1, max_iterations=1)).solutions == ()

@@ -46,6 +46,9 @@ __all__ = ["IKParams", "IKResult", "configuration_cost", "limit_clearance", "sol
 
 logger = logging.getLogger(__name__)
 
+#: Two solutions closer than this (rad, max norm) count as one in ``IKResult.solutions``.
+_SAME_SOLUTION = 1e-3
+
 
 @dataclass(frozen=True)
 class IKParams:
@@ -102,6 +105,8 @@ class IKResult(NamedTuple):
     attempts: int
     cost: float
     """:func:`configuration_cost` of ``q`` (``inf`` when not solved)."""
+    solutions: tuple[NDArray[np.float64], ...] = ()
+    """Every distinct solution found, cheapest first (``q`` is the first); empty when not solved."""
 
 
 def limit_clearance(q: ArrayLike, lower: ArrayLike, upper: ArrayLike) -> float:
@@ -199,6 +204,7 @@ def solve_ik(
     forward, jacobian = model.forward, model.jacobian
     best: IKResult | None = None
     closest = (seed, math.inf, math.inf, math.inf)
+    found: list[tuple[float, NDArray[np.float64]]] = []
     solutions = 0
     iterations = 0
     attempt = 0
@@ -219,13 +225,19 @@ def solve_ik(
             continue
         solutions += 1
         cost = configuration_cost(q, seed, lower, upper, p.seed_weight)
+        same = [k for k, (_, other) in enumerate(found) if float(np.abs(q - other).max()) <= _SAME_SOLUTION]
+        if not same:
+            found.append((cost, q))
+        elif cost < found[same[0]][0]:
+            found[same[0]] = (cost, q)
         if best is None or cost < best.cost:
             best = IKResult(q, True, perr, oerr, iterations, attempt, cost)
         if solutions >= p.min_solutions and limit_clearance(best.q, lower, upper) >= p.clear_margin:
             break
     if best is not None:
         logger.debug("solve_ik: %d solutions in %d attempts, %d iterations", solutions, attempt, iterations)
-        return best._replace(iterations=iterations, attempts=attempt)
+        found.sort(key=lambda cq: cq[0])
+        return best._replace(iterations=iterations, attempts=attempt, solutions=tuple(q for _, q in found))
     q, perr, oerr, _ = closest
     logger.debug("solve_ik: no solution in %d attempts (closest %.3g m, %.3g rad)", attempt, perr, oerr)
     return IKResult(q, False, perr, oerr, iterations, attempt, math.inf)

@@ -18,7 +18,7 @@ from tooluse.scene import Scene
 from tooluse.sim import Contact
 from tooluse.snapshot import Snapshot
 
-__all__ = ["SkillArm", "SkillWorld", "SkillContext", "MotionStats"]
+__all__ = ["SkillArm", "SkillWorld", "SkillContext", "MotionStats", "TransitRecord"]
 
 Pairs = Iterable[tuple[str, str]]
 
@@ -69,6 +69,18 @@ class SkillWorld(Protocol):
     def seat_screw(self, screw: str, hole: str) -> None: ...
 
 
+@dataclass(frozen=True)
+class TransitRecord:
+    """One free-space transit: how it was found and how long it was."""
+
+    planner: str  # "straight joint segment", "OMPL RRTConnect" or "lift / cross / lower"
+    planning_time_s: float  # goal selection, collision checks and planning (wall-clock)
+    length_rad: float  # joint path length the arm travelled (L2 per control step, summed)
+    planned_length_rad: float | None  # the planned joint path's L2 length (None: not planned)
+    goals: int  # IK solutions offered as goals
+    waypoints: int  # corners of the planned joint path (start and goal included; 0: none)
+
+
 @dataclass
 class MotionStats:
     """Accumulated over the motions of one skill."""
@@ -79,6 +91,7 @@ class MotionStats:
     orientation_error_rad: float = 0.0
     max_path_deviation_m: float = 0.0
     ratchet_strokes: int = 0
+    transits: list[TransitRecord] = field(default_factory=list)
 
     def add(self, result: MotionResult) -> None:
         self.iterations += int(result.steps)

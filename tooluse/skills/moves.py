@@ -11,29 +11,39 @@ contacts against the pairs the skill allows, and calling the recorder hook.
   a joint chain inside the ranges along the whole line, the null space then
   tracks it); a line no chain follows fails before the arm moves, with an
   UnreachablePose saying how far along it got.
-- Free-space transits go in joint space when they can: goal selection
-  (:func:`tooluse.motion.solve_ik`, seeded at the current joints) picks the
-  configuration, the straight joint path to it is checked for collisions on
-  the kinematic copy, and a quintic joint move (speed-limited, zero velocity
-  and acceleration at both ends) executes it. When that path collides (or no
-  configuration is found) the transit lifts to the safe height, crosses over
-  and goes down in straight lines instead.
+- Free-space transits go in joint space: goal selection
+  (:func:`tooluse.motion.solve_ik`, seeded at the current joints) gives several
+  configurations, the cheapest first. When the straight joint path to the
+  cheapest is free on the kinematic copy, a quintic joint move (speed-limited,
+  zero velocity and acceleration at both ends) executes it. Otherwise OMPL's
+  RRTConnect (:func:`tooluse.transit.plan_transit`) plans on the kinematic copy
+  (arm, hand and held object, the skill's allowed pairs) to any of the
+  configurations, shortcuts the path, and the arm follows it with a rest-to-rest
+  time law within the speed and acceleration limits
+  (:func:`tooluse.motion.follow_joint_reference`). Only when no configuration is
+  found or OMPL finds no path does the transit lift to the safe height, cross
+  over and go down in straight lines (the last resort). Each transit is recorded
+  (:class:`tooluse.skills.base.TransitRecord`: planner, planning time, length).
 """
 
 from __future__ import annotations
 
 import logging
 import math
-from collections.abc import Callable
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import replace
 
 import numpy as np
 
-from tooluse.motion import LinePath, MotionResult, ScrewPath, follow_path, move_joints
-from tooluse.errors import UnreachablePose
+from tooluse.errors import NoTransitPath, UnreachablePose
+from tooluse.motion import LinePath, MotionResult, ScrewPath, follow_joint_reference, follow_path, move_joints
 from tooluse.motion.ik import IKParams, solve_ik
+from tooluse.motion.joint_moves import PLAN_VELOCITY_FRACTION
 from tooluse.motion.line_planning import PlannedPath, plan_path
-from tooluse.skills.base import Pairs, SkillContext
+from tooluse.skills.base import Pairs, SkillContext, TransitRecord
+from tooluse.transit import TransitPlan, plan_transit, time_parametrize
 
 __all__ = [
     "move_line",
@@ -53,6 +63,22 @@ DRY_RUN_STRIDE = 4
 LINE_DEVIATION_LIMIT = 2e-3
 #: Goal selection for transits: up to 3 solutions, the cheapest (far from limits, near q).
 TRANSIT_IK = IKParams(min_solutions=3, max_attempts=60)
+#: OMPL transits: planning budget per try (s).
+TRANSIT_TIME_LIMIT = 2.0
+#: Independent RRTConnect runs per plan; the shortest shortcut path is kept.
+TRANSIT_ATTEMPTS = 2
+#: RRTConnect's longest edge (rad, L2): short edges keep the paths near the straight line.
+TRANSIT_MAX_STEP = 0.25
+#: Edge resolutions (rad, L2) OMPL plans at, coarse first; a plan is kept only when its
+#: path is also free when checked every ``TRANSIT_FINE_CHECK`` (else the next, finer one).
+TRANSIT_RESOLUTIONS = (0.02, 0.005)
+#: The planned path is checked at states this far apart (rad, L2) before the arm moves:
+#: no body point moves more than ``TRANSIT_FINE_CHECK/2 · ‖R‖₂`` between checked states
+#: (``R_j``: the point's distance from joint j's axis; ≈ 1.5 mm for these arms' ‖R‖₂ < 1.5 m).
+TRANSIT_FINE_CHECK = 0.002
+#: The arm models carry no acceleration limits (URDF has none): a planned transit lets
+#: each joint reach its speed limit in this many seconds.
+TRANSIT_RAMP_S = 0.25
 
 
 def _runner(ctx: SkillContext, allowed: Pairs) -> Callable[[np.ndarray, float], np.ndarray]:
@@ -158,40 +184,122 @@ def dry_run_line(ctx: SkillContext, path: LinePath) -> PlannedPath | None:
     return planned
 
 
-def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> bool:
-    """Go to ``T_world_goal`` in joint space if a collision-free joint path is found (else False)."""
+def _path_free(ctx: SkillContext, waypoints: np.ndarray, pairs: frozenset[frozenset[str]], step: float) -> bool:
+    """Every configuration on the straight segments, at most ``step`` apart (rad, L2), is free."""
+    for a, b in zip(waypoints, waypoints[1:]):
+        n = max(2, math.ceil(float(np.linalg.norm(b - a)) / step) + 1)
+        if ctx.world.path_collision(a + np.linspace(0.0, 1.0, n)[:, None] * (b - a), pairs) is not None:
+            return False
+    return True
+
+
+def _plan_around(ctx: SkillContext, q0: np.ndarray, goals: tuple[np.ndarray, ...],
+                 pairs: frozenset[frozenset[str]]) -> TransitPlan:
+    """OMPL's plan from ``q0`` to one of ``goals`` whose path passes the fine check."""
     world = ctx.world
+    copy = world.kinematic_copy()
+
+    def is_valid(q: np.ndarray) -> bool:
+        return world.path_collision([q], pairs) is None
+
+    error: NoTransitPath | None = None
+    for resolution in TRANSIT_RESOLUTIONS:
+        try:
+            plan = plan_transit(q0, list(goals), copy.lower, copy.upper, is_valid,
+                                time_limit=TRANSIT_TIME_LIMIT, resolution=resolution,
+                                attempts=TRANSIT_ATTEMPTS, max_step=TRANSIT_MAX_STEP)
+        except NoTransitPath as exc:
+            error = exc
+            continue
+        if _path_free(ctx, plan.waypoints, pairs, TRANSIT_FINE_CHECK):
+            return plan
+        _log.info("transit planned at %.3g rad touches between its checked states; planning finer", resolution)
+    raise error or NoTransitPath("OMPL RRTConnect", "no path passed the fine check", TRANSIT_TIME_LIMIT)
+
+
+def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> TransitRecord | None:
+    """Go to ``T_world_goal`` in joint space along a collision-free joint path (None: none found).
+
+    The straight joint path to the cheapest IK solution when it is free (a quintic
+    move), else an OMPL path to any of the solutions, followed with a rest-to-rest
+    time law within the speed and acceleration limits.
+    """
+    world = ctx.world
+    t0 = time.perf_counter()
     copy = world.kinematic_copy()
     q0 = ctx.q()
     ik = solve_ik(copy, T_world_goal, q0, TRANSIT_IK)
     if not ik.success:
-        return False
+        return None
     delta = ik.q - q0
     n = max(2, math.ceil(float(np.abs(delta).max()) / TRANSIT_CHECK_STEP) + 1)
     qs = q0 + np.linspace(0.0, 1.0, n)[:, None] * delta
     pairs = world.expand_allowed(allowed)
-    if world.path_collision(qs, pairs) is not None:
-        return False
-    # the executing arm is asked only at the measured joints (its pose is already known
-    # there after each step); the reference configurations go to the kinematic copy
-    result = move_joints(ctx.arm, q0, ik.q, ctx.params, on_step=_runner(ctx, allowed),
-                         reference=world.kinematic_copy())
+    goals = len(ik.solutions)
+    if world.path_collision(qs, pairs) is None:
+        planning = time.perf_counter() - t0
+        # the executing arm is asked only at the measured joints (its pose is already known
+        # there after each step); the reference configurations go to the kinematic copy
+        result = move_joints(ctx.arm, q0, ik.q, ctx.params, on_step=_runner(ctx, allowed),
+                             reference=world.kinematic_copy())
+        record = TransitRecord("straight joint segment", planning, 0.0, float(np.linalg.norm(delta)), goals, 2)
+    else:
+        try:
+            plan = _plan_around(ctx, q0, ik.solutions, pairs)
+        except NoTransitPath as exc:
+            _log.info("joint transit: %s", exc)
+            return None
+        planning = time.perf_counter() - t0
+        vmax = np.asarray(copy.velocity_limits, dtype=float)
+        timed = time_parametrize(plan.waypoints, vmax, vmax / TRANSIT_RAMP_S, fraction=PLAN_VELOCITY_FRACTION)
+        _log.info("transit: %s, %d waypoints, %.3f rad, %.2f s planning", plan.planner, len(plan.waypoints),
+                  plan.length, planning)
+        result = follow_joint_reference(ctx.arm, q0, timed, ctx.params, on_step=_runner(ctx, allowed),
+                                        reference=world.kinematic_copy())
+        record = TransitRecord(plan.planner, planning, 0.0, plan.length, goals, len(plan.waypoints))
     ctx.stats.add(result)
     # finish on the exact pose (the joint move ends within its joint tolerance)
     move_line(ctx, T_world_goal, allowed)
-    return True
+    return record
+
+
+@contextmanager
+def _metered(ctx: SkillContext) -> Iterator[list[float]]:
+    """Sum the joint path length (L2 per control step) the arm travels inside the block."""
+    inner, last, total = ctx.on_step, [ctx.q()], [0.0]
+
+    def on_step() -> None:
+        q = ctx.q()
+        total[0] += float(np.linalg.norm(q - last[0]))
+        last[0] = q
+        inner()
+
+    ctx.on_step = on_step
+    try:
+        yield total
+    finally:
+        ctx.on_step = inner
 
 
 def transit_to(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> None:
-    """Go to ``T_world_goal`` through free space: in joint space when the path is
-    collision-free (:func:`joint_transit`), else lift straight up to the safe
-    height, cross over, then go down.
+    """Go to ``T_world_goal`` through free space: in joint space (:func:`joint_transit`),
+    else, as a last resort, lift straight up to the safe height, cross over, then go down.
 
     The safe height is ``lift_height`` above the table plus the goal's own
     height above the table, so held objects clear the blocks and the rack.
+    The transit is appended to ``ctx.stats.transits``.
     """
-    if joint_transit(ctx, T_world_goal, allowed):
-        return
+    t0 = time.perf_counter()
+    with _metered(ctx) as travelled:
+        record = joint_transit(ctx, T_world_goal, allowed)
+        if record is None:
+            planning = time.perf_counter() - t0
+            _lift_cross_lower(ctx, T_world_goal, allowed)
+            record = TransitRecord("lift / cross / lower", planning, 0.0, None, 0, 0)
+    ctx.stats.transits.append(replace(record, length_rad=travelled[0]))
+
+
+def _lift_cross_lower(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs) -> None:
     ex = ctx.scene.execution
     T_now = ctx.arm.forward(ctx.arm.positions())
     safe_z = max(T_now[2, 3], T_world_goal[2, 3], ctx.scene.table.top_z + ex.lift_height)

@@ -42,6 +42,10 @@ __all__ = ["TransitPlan", "path_length", "plan_transit"]
 logger = logging.getLogger(__name__)
 
 PLANNER_NAME = "OMPL RRTConnect"
+#: OMPL's samplers draw from one process-wide seed, set (once, before the first
+#: sample) to this: the same sequence of planning calls gives the same plans.
+OMPL_SEED = 1
+_seeded = [False]
 IsValid = Callable[[NDArray[np.float64]], bool]
 
 
@@ -89,11 +93,18 @@ def plan_transit(
     time_limit: float = 1.0,
     resolution: float = 0.02,
     simplify: bool = True,
+    attempts: int = 1,
+    max_step: float | None = None,
 ) -> TransitPlan:
     """Plan from ``start`` to one of ``goals`` through valid configurations.
 
     A straight joint segment to a goal is tried first (no sampling when the way is
-    free). Raises :class:`NoTransitPath` with the reason when the start is invalid,
+    free). ``attempts`` independent RRTConnect runs (each with ``time_limit``) are
+    shortcut and the shortest path kept: one run's path, even shortcut, can wind
+    far around an obstacle another run passes closely. ``max_step`` (rad, L2) is
+    RRTConnect's range, the longest edge one extension adds (None: OMPL's default,
+    a fifth of the space's extent): short steps keep the trees near the straight
+    line, so a path around a small obstacle stays close to it. Raises :class:`NoTransitPath` with the reason when the start is invalid,
     no goal is valid, or no path was found within ``time_limit`` seconds.
     """
     lo, hi = as_bounds(lower, upper)
@@ -123,7 +134,16 @@ def plan_transit(
             w = np.vstack([q0, qs[i]])
             length = path_length(w)
             return TransitPlan(w, i, "straight joint segment", time.perf_counter() - t0, length, length, calls[0])
-    raw, path, goal_index = _rrt_connect(q0, [qs[i] for i in valid_goals], lo, hi, counted, time_limit, resolution, simplify)
+    if max_step is not None and not (max_step > 0 and np.isfinite(max_step)):
+        raise ValueError(f"max_step must be a positive angle in radians, got {max_step!r}")
+    if not (isinstance(attempts, int) and attempts >= 1):
+        raise ValueError(f"attempts must be a positive whole number, got {attempts!r}")
+    raw, path, goal_index = 0.0, None, -1
+    for _ in range(attempts):
+        r, p, g = _rrt_connect(q0, [qs[i] for i in valid_goals], lo, hi, counted, time_limit, resolution, simplify,
+                               max_step)
+        if p is not None and (path is None or path_length(p) < path_length(path)):
+            raw, path, goal_index = r, p, g
     if path is None:
         raise NoTransitPath(PLANNER_NAME, "no collision-free path found in time", time_limit)
     return TransitPlan(
@@ -140,6 +160,7 @@ def _rrt_connect(
     time_limit: float,
     resolution: float,
     simplify: bool,
+    max_step: float | None,
 ) -> tuple[float, NDArray[np.float64] | None, int]:
     from ompl import base as ob
     from ompl import geometric as og
@@ -171,6 +192,8 @@ def _rrt_connect(
                 goal_states.addState(s)
             pdef.setGoal(goal_states)
             planner = og.RRTConnect(si)
+            if max_step is not None:
+                planner.setRange(float(max_step))
             planner.setProblemDefinition(pdef)
             planner.setup()
             held += [pdef, goal_states, planner]
@@ -217,6 +240,9 @@ class _ompl_log_to_logging:
         self.handler = ou.OutputHandlerFile(self.path)
         ou.useOutputHandler(self.handler)
         ou.setLogLevel(ou.LOG_INFO)
+        if not _seeded[0]:
+            ou.RNG.setSeed(OMPL_SEED)
+            _seeded[0] = True
 
     def __exit__(self, *exc: object) -> None:
         from ompl import util as ou
