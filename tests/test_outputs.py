@@ -55,7 +55,12 @@ def test_a_real_report_has_exactly_the_documented_fields(run_with_a_replan) -> N
     # every record's keys are exactly its fields (report_from_dict refuses others), and the
     # options written are the documented ones
     assert set(raw["options"]) == {"max_replans", "physics", "search", "heuristic", "config",
-                                   "time_limit", "memory_limit"}
+                                   "time_limit", "memory_limit", "plan_file"}
+    # every transit is recorded with its planner, planning time and joint path length
+    transits = [t for step in report.steps for t in step.transits]
+    assert transits and {t.planner for t in transits} <= {
+        "straight joint segment", "OMPL RRTConnect", "lift / cross / lower"}
+    assert all(t.length_rad > 0 and t.planning_time_s > 0 for t in transits)
 
 
 @pytest.mark.slow
@@ -80,7 +85,7 @@ def _minimal() -> dict:  # type: ignore[type-arg]
         final_facts=(), objects={}, metrics=RunMetrics(
             0, 0, 0, 0.0, {}, {}, {}, 0, math.inf), error=None, error_type=None, exit_code=0,
         planning_time_s=0.0, sim_time_s=0.0, wall_time_s=0.0, replans=(), faults=(), seed=None,
-        options={}, versions={}, machine=Machine("cpu", 2, "Linux"),
+        options={}, files=(), notes=(), versions={}, machine=Machine("cpu", 2, "Linux"),
     ).to_dict()))
 
 

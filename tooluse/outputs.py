@@ -21,7 +21,7 @@ from typing import Any, Union, get_args, get_origin, get_type_hints
 from tooluse.errors import InputError, format_choices
 
 __all__ = [
-    "Report", "StepRecord", "RunMetrics", "ObjectPose", "ReplanRecord", "FaultRecord",
+    "Report", "StepRecord", "TransitRecord", "RunMetrics", "ObjectPose", "ReplanRecord", "FaultRecord",
     "Machine", "TRAJECTORY_ARRAYS", "load_report", "report_from_dict", "field_rows",
     "markdown_table", "trajectory_markdown",
 ]
@@ -30,6 +30,23 @@ __all__ = [
 def _doc(text: str, **kwargs: Any) -> Any:
     """A dataclass field with its description (the docs' table reads it)."""
     return dataclasses.field(metadata={"doc": text}, **kwargs)
+
+
+@dataclasses.dataclass(frozen=True)
+class TransitRecord:
+    """One free-space transit of the arm (to above a tray, a hole, a rack, ...)."""
+
+    planner: str = _doc("how the path was found: `straight joint segment` (the straight joint path to the "
+                        "cheapest IK solution was free), `OMPL RRTConnect` (planned around what is in the "
+                        "way, then shortcut) or `lift / cross / lower` (the last resort when OMPL finds "
+                        "no path)")
+    planning_time_s: float = _doc("wall-clock seconds of goal selection, collision checks and planning")
+    length_rad: float = _doc("joint path length the arm travelled (rad, L2 per control step, summed; "
+                             "the final line onto the exact pose included)")
+    planned_length_rad: float | None = _doc("the planned joint path's length (rad, L2; null for `lift / "
+                                            "cross / lower`)")
+    goals: int = _doc("IK solutions of the goal pose offered as goal configurations")
+    waypoints: int = _doc("corners of the planned joint path, start and goal included (0: not planned)")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -48,6 +65,7 @@ class StepRecord:
     error: str | None = _doc("why the motion failed (`UnreachablePose`, collision, ...), or null")
     facts_missing: tuple[str, ...] = _doc("expected effects that were not perceived after the action")
     facts_unexpected: tuple[str, ...] = _doc("perceived facts the action did not predict")
+    transits: tuple[TransitRecord, ...] = _doc("the action's free-space transits, in order")
 
 
 @dataclasses.dataclass(frozen=True)

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 from tooluse.files import write_atomically
 from tooluse.geometry import quaternion_wxyz_from_matrix
 from tooluse.machine_info import machine, package_versions
+from tooluse.outputs import TransitRecord
 
 if TYPE_CHECKING:
     from tooluse.sim import SimWorld
@@ -38,6 +39,7 @@ class StepReport:
     error: str | None = None
     facts_missing: list[str] = field(default_factory=list)
     facts_unexpected: list[str] = field(default_factory=list)
+    transits: list[TransitRecord] = field(default_factory=list)
 
     def fill(self, outcome: MotionStats, sim_time_s: float, wall_time_s: float) -> None:
         """Copy a skill's MotionStats and the step's timings."""
@@ -47,6 +49,7 @@ class StepReport:
         self.iterations = outcome.iterations
         self.ratchet_strokes = outcome.ratchet_strokes
         self.max_path_deviation_m = outcome.max_path_deviation_m
+        self.transits = list(outcome.transits)
 
 
 @dataclass

@@ -14,6 +14,7 @@ from typing import Protocol
 import numpy as np
 
 from tooluse.motion import KinematicModel, MotionResult, ResolvedRateParams
+from tooluse.outputs import TransitRecord
 from tooluse.scene import Scene
 from tooluse.sim import Contact
 from tooluse.snapshot import Snapshot
@@ -67,18 +68,6 @@ class SkillWorld(Protocol):
     def catching_hole(self, screw: str) -> str | None: ...
 
     def seat_screw(self, screw: str, hole: str) -> None: ...
-
-
-@dataclass(frozen=True)
-class TransitRecord:
-    """One free-space transit: how it was found and how long it was."""
-
-    planner: str  # "straight joint segment", "OMPL RRTConnect" or "lift / cross / lower"
-    planning_time_s: float  # goal selection, collision checks and planning (wall-clock)
-    length_rad: float  # joint path length the arm travelled (L2 per control step, summed)
-    planned_length_rad: float | None  # the planned joint path's L2 length (None: not planned)
-    goals: int  # IK solutions offered as goals
-    waypoints: int  # corners of the planned joint path (start and goal included; 0: none)
 
 
 @dataclass

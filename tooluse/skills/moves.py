@@ -23,7 +23,7 @@ contacts against the pairs the skill allows, and calling the recorder hook.
   (:func:`tooluse.motion.follow_joint_reference`). Only when no configuration is
   found or OMPL finds no path does the transit lift to the safe height, cross
   over and go down in straight lines (the last resort). Each transit is recorded
-  (:class:`tooluse.skills.base.TransitRecord`: planner, planning time, length).
+  (:class:`tooluse.outputs.TransitRecord`: planner, planning time, length).
 """
 
 from __future__ import annotations
