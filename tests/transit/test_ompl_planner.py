@@ -104,3 +104,20 @@ def test_a_process_that_planned_exits_with_clean_stdout_and_stderr() -> None:
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout == "" and out.stderr == ""
+
+
+def test_max_step_bounds_each_edge_and_more_attempts_keep_a_valid_path() -> None:
+    """RRTConnect's range (``max_step``) bounds every edge it adds; the kept path is valid."""
+    start, goal = np.full(N, -1.5), np.full(N, 1.5)
+    start[1] = goal[1] = 0.0
+    raw = plan_transit(start, [goal], LO, HI, padded_wall, time_limit=5.0, resolution=RESOLUTION,
+                       simplify=False, max_step=0.3)
+    steps = np.linalg.norm(np.diff(raw.waypoints, axis=0), axis=1)
+    assert len(raw.waypoints) > 10 and np.all(steps <= 0.3 + 1e-9)
+    best = plan_transit(start, [goal], LO, HI, padded_wall, time_limit=5.0, resolution=RESOLUTION,
+                        attempts=3, max_step=0.3)
+    assert segments_valid(best.waypoints, wall, step=0.001)
+    assert best.length == pytest.approx(path_length(best.waypoints))
+    for bad in ({"attempts": 0}, {"attempts": 1.5}, {"max_step": 0.0}, {"max_step": float("nan")}):
+        with pytest.raises(ValueError):
+            plan_transit(start, [goal], LO, HI, padded_wall, **bad)  # type: ignore[arg-type]

@@ -230,6 +230,8 @@ def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = 
     q0 = ctx.q()
     ik = solve_ik(copy, T_world_goal, q0, TRANSIT_IK)
     if not ik.success:
+        _log.info("joint transit: no IK solution (closest %.3g m, %.3g rad off)", ik.position_error_m,
+                  ik.orientation_error_rad)
         return None
     delta = ik.q - q0
     n = max(2, math.ceil(float(np.abs(delta).max()) / TRANSIT_CHECK_STEP) + 1)

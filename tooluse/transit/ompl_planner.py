@@ -104,8 +104,9 @@ def plan_transit(
     far around an obstacle another run passes closely. ``max_step`` (rad, L2) is
     RRTConnect's range, the longest edge one extension adds (None: OMPL's default,
     a fifth of the space's extent): short steps keep the trees near the straight
-    line, so a path around a small obstacle stays close to it. Raises :class:`NoTransitPath` with the reason when the start is invalid,
-    no goal is valid, or no path was found within ``time_limit`` seconds.
+    line, so a path around a small obstacle stays close to it. Raises
+    :class:`NoTransitPath` with the reason when the start is invalid, no goal is
+    valid, or no path was found within ``time_limit`` seconds.
     """
     lo, hi = as_bounds(lower, upper)
     q0 = as_configuration(start, lo, hi, "start")
@@ -116,6 +117,10 @@ def plan_transit(
         raise ValueError(f"time_limit must be a positive number of seconds, got {time_limit!r}")
     if not (resolution > 0 and np.isfinite(resolution)):
         raise ValueError(f"resolution must be a positive angle in radians, got {resolution!r}")
+    if max_step is not None and not (max_step > 0 and np.isfinite(max_step)):
+        raise ValueError(f"max_step must be a positive angle in radians, got {max_step!r}")
+    if not (isinstance(attempts, int) and attempts >= 1):
+        raise ValueError(f"attempts must be a positive whole number, got {attempts!r}")
 
     calls = [0]
 
@@ -134,10 +139,6 @@ def plan_transit(
             w = np.vstack([q0, qs[i]])
             length = path_length(w)
             return TransitPlan(w, i, "straight joint segment", time.perf_counter() - t0, length, length, calls[0])
-    if max_step is not None and not (max_step > 0 and np.isfinite(max_step)):
-        raise ValueError(f"max_step must be a positive angle in radians, got {max_step!r}")
-    if not (isinstance(attempts, int) and attempts >= 1):
-        raise ValueError(f"attempts must be a positive whole number, got {attempts!r}")
     raw, path, goal_index = 0.0, None, -1
     for _ in range(attempts):
         r, p, g = _rrt_connect(q0, [qs[i] for i in valid_goals], lo, hi, counted, time_limit, resolution, simplify,

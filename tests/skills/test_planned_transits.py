@@ -1,0 +1,85 @@
+"""Transits planned around obstacles in real DART runs (skills and executor, not only the planner)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tests.skills.conftest import WORLDS, prepared
+from tooluse.errors import CollisionError, NoTransitPath
+from tooluse.execution import run_scene
+from tooluse.scene import load_scene
+from tooluse.skills import SKILLS
+from tooluse.skills import moves
+
+POST = WORLDS / "post_between.toml"
+
+
+@pytest.mark.slow
+def test_a_run_plans_the_transit_around_the_post_and_succeeds(tmp_path: Path) -> None:
+    report = run_scene(load_scene(POST), out_dir=tmp_path)
+    assert report.success and report.metrics.collisions == 0 and not report.replans
+    insert = next(s for s in report.steps if s.action.startswith("(insert"))
+    (transit,) = insert.transits
+    assert transit.planner == "OMPL RRTConnect" and transit.waypoints >= 3 and transit.goals >= 2
+    assert transit.planning_time_s > 0 and transit.length_rad >= transit.planned_length_rad - 1e-3
+    # the post stands where the straight joint path would have gone: a planned transit
+    # is never the straight segment, and each is recorded
+    assert all(t.planner != "lift / cross / lower" for s in report.steps for t in s.transits)
+
+
+def test_without_the_planner_the_transit_hits_the_post(monkeypatch) -> None:
+    """What the transit did before it was planned: lift, cross and lower runs the hand into the post."""
+
+    def no_plan(*args, **kwargs):  # type: ignore[no-untyped-def]
+        raise NoTransitPath("OMPL RRTConnect", "switched off for this test", 1.0)
+
+    ctx = prepared("insert", POST)
+    monkeypatch.setattr(moves, "_plan_around", no_plan)
+    with pytest.raises(CollisionError, match="post1"):
+        SKILLS["insert"](ctx, "screw1", "hole1")
+    assert [t.planner for t in ctx.stats.transits] == []  # the transit did not finish
+
+
+def test_the_planned_transit_stays_clear_of_the_post_with_the_held_screw() -> None:
+    """Every executed configuration of the transit, checked again on the kinematic copy with
+    the held screw: none touches anything, and the arm went around the post, not through it."""
+    ctx = prepared("insert", POST)
+    spec = ctx.scene.hole("hole1")
+    T_hole = ctx.world.T_world(spec.block) @ spec.T_block_hole()
+    T_goal = moves.offset_along_z(moves.best_about_z(ctx.arm.forward(ctx.q()), T_hole),
+                                  -ctx.scene.execution.approach_distance)
+    qs: list[np.ndarray] = [ctx.q().copy()]
+    inner = ctx.on_step
+
+    def record() -> None:
+        qs.append(ctx.q().copy())
+        inner()
+
+    ctx.on_step = record
+    straight = np.linspace(0.0, 1.0, 200)[:, None]
+    record_ = moves.joint_transit(ctx, T_goal)
+    assert record_ is not None and record_.planner == "OMPL RRTConnect"
+    assert ctx.world.held == "screw1" and len(qs) > 100
+    assert ctx.world.path_collision(np.array(qs)) is None
+    # the straight joint segment between the same ends is not free (the post is in the way)
+    q0, q1 = qs[0], qs[-1]
+    assert ctx.world.path_collision(q0 + straight * (q1 - q0)) is not None
+
+
+@pytest.mark.slow
+def test_tooluse_run_keeps_stderr_clean_of_ompl_and_nanobind(tmp_path: Path) -> None:
+    out = subprocess.run(
+        [sys.executable, "-m", "tooluse", "run", str(POST), "--out", str(tmp_path / "run")],
+        capture_output=True, text=True, timeout=600,
+    )
+    assert out.returncode == 0, out.stderr
+    for noise in ("nanobind", "leaked", "OMPL", "Info:", "Warning:", "RRTConnect"):
+        assert noise not in out.stderr, noise
+    # stderr holds the progress lines only
+    lines = out.stderr.strip().splitlines()
+    assert lines and all(line.startswith("[") and "/8] (" in line for line in lines), out.stderr
