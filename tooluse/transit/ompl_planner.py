@@ -14,15 +14,17 @@ most ``r_j`` from joint ``j``'s axis then moves at most ``resolution/2 · ‖r�
 between a checked state and the nearest unchecked one: pad the validity check by
 that much (or more) to make the whole path, not only its checked states, free.
 
-OMPL's Python objects form reference cycles with the validity callable; left to
-the interpreter's shutdown they make nanobind print "leaked instance" lines on
-stderr. Every planning call therefore releases what it built before returning
-(:func:`_release`). OMPL's own log lines are routed through :mod:`logging`.
+OMPL's Python objects left alive until the interpreter's shutdown make nanobind
+print "leaked instance" lines on stderr. Every planning call therefore releases
+what it built before returning (:func:`_release`: the validity callable replaced,
+every reference dropped, so reference counting frees them at once; a plan leaves
+no cycles for the garbage collector, measured with ``gc.collect()`` returning 0,
+so no collection is forced: one costs about 0.1 s in a run's process).
+OMPL's own log lines are routed through :mod:`logging`.
 """
 
 from __future__ import annotations
 
-import gc
 import logging
 import os
 import tempfile
@@ -219,10 +221,9 @@ def _rrt_connect(
 
 
 def _release(si: Any, held: list[object]) -> None:
-    """Break the callable's cycle and drop OMPL's objects now, not at shutdown."""
+    """Drop the callable and OMPL's objects now, not at shutdown."""
     si.setStateValidityChecker(_always_valid)
     held.clear()
-    gc.collect()
 
 
 def _always_valid(_state: object) -> bool:
@@ -249,8 +250,7 @@ class _ompl_log_to_logging:
         from ompl import util as ou
 
         ou.restorePreviousOutputHandler()
-        del self.handler  # flushes and closes the file
-        gc.collect()
+        del self.handler  # its last reference: flushes and closes the file
         try:
             with open(self.path, encoding="utf-8", errors="replace") as f:
                 for line in f:
