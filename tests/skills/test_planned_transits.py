@@ -66,6 +66,11 @@ def test_the_planned_transit_stays_clear_of_the_post_with_the_held_screw() -> No
     assert record_ is not None and record_.planner == "OMPL RRTConnect"
     assert ctx.world.held == "screw1" and len(qs) > 100
     assert ctx.world.path_collision(np.array(qs)) is None
+    # and the arm and hand kept the padding (less the tracking's last 1 mm) from the post;
+    # only pairs within it at the ends are exempt, and the post is not among them
+    near = moves._within_padding(ctx, [qs[0], qs[-1]], frozenset(), moves.TRANSIT_PADDING)
+    assert not any("post1" in pair for pair in near)
+    assert ctx.world.path_collision(np.array(qs), frozenset(), moves.TRANSIT_PADDING - 1e-3, near) is None
     # the straight joint segment between the same ends is not free (the post is in the way)
     q0, q1 = qs[0], qs[-1]
     assert ctx.world.path_collision(q0 + straight * (q1 - q0)) is not None

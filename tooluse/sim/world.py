@@ -100,12 +100,21 @@ class SimWorld:
         """The kinematic copy at the arm's joints, controlling the same frame (IK, dry runs)."""
         return self.copy.at(self.arm.positions())
 
-    def path_collision(self, qs: Iterable[np.ndarray], allowed: Iterable[frozenset[str]] = ()) -> Contact | None:
+    def path_collision(self, qs: Iterable[np.ndarray], allowed: Iterable[frozenset[str]] = (),
+                       padding: float = 0.0, unpadded: frozenset[frozenset[str]] = frozenset()) -> Contact | None:
         """Dry run on the kinematic copy: the deepest contact (not in ``allowed``) of the arm,
-        and what it holds, at any of the configurations ``qs``; ``None`` if there is none."""
+        and what it holds, at any of the configurations ``qs``; ``None`` if there is none.
+        ``padding`` (m): also refuse the arm's and hand's shapes grown by that much touching
+        anything (kinematic worlds; ignored where :attr:`can_pad` is false), except the
+        pairs in ``unpadded``."""
         held = self.held if self.held not in self.seated_in else None  # (a seated screw stays)
         load = None if held is None else (self.bodies[held].getParentJoint(), self.T_world(held))
-        return self.copy.path_collision(qs, allowed, load)
+        return self.copy.path_collision(qs, allowed, load, padding if self.can_pad else 0.0, unpadded)
+
+    @property
+    def can_pad(self) -> bool:
+        """Whether :meth:`path_collision` applies a padding (kinematic worlds)."""
+        return self.copy.can_pad()
 
     def step(self, qdot: np.ndarray, dt: float, allowed: Iterable[frozenset[str]] = ()) -> np.ndarray:
         """Command joint velocities for one step; return the measured joint positions. Raises

@@ -69,13 +69,20 @@ TRANSIT_TIME_LIMIT = 2.0
 TRANSIT_ATTEMPTS = 2
 #: RRTConnect's longest edge (rad, L2): short edges keep the paths near the straight line.
 TRANSIT_MAX_STEP = 0.25
-#: Edge resolutions (rad, L2) OMPL plans at, coarse first; a plan is kept only when its
-#: path is also free when checked every ``TRANSIT_FINE_CHECK`` (else the next, finer one).
-TRANSIT_RESOLUTIONS = (0.02, 0.005)
-#: The planned path is checked at states this far apart (rad, L2) before the arm moves:
-#: no body point moves more than ``TRANSIT_FINE_CHECK/2 · ‖R‖₂`` between checked states
-#: (``R_j``: the point's distance from joint j's axis; ≈ 1.5 mm for these arms' ‖R‖₂ < 1.5 m).
+#: Planned transits keep the arm's and hand's shapes this far (m) from everything else
+#: (``path_collision(padding=...)``, kinematic worlds): the shortcut paths hug obstacles.
+TRANSIT_PADDING = 0.01
+#: (padding m, edge resolution rad L2) OMPL plans with, in order. Padded: between checked
+#: states a body point moves at most ``resolution/2 · ‖R‖₂`` (R_j: its distance from joint
+#: j's axis, ‖R‖₂ < 1.5 m for these arms), 7.5 mm at 0.01 rad, less than the padding, so
+#: the true shapes stay clear between them too. Unpadded (when the start or every goal is
+#: within the padding of something, or no padded path is found): the path must also be free
+#: when checked every ``TRANSIT_FINE_CHECK``.
+TRANSIT_TRIES = ((TRANSIT_PADDING, 0.01), (0.0, 0.02))
+#: Unpadded plans are checked at states this far apart (rad, L2) before the arm moves (a
+#: contact found nowhere is then at most ``TRANSIT_FINE_CHECK/2 · ‖R‖₂`` ≈ 1.5 mm deep).
 TRANSIT_FINE_CHECK = 0.002
+_MAX_NEAR_PAIRS = 20
 #: The arm models carry no acceleration limits (URDF has none): a planned transit lets
 #: each joint reach its speed limit in this many seconds.
 TRANSIT_RAMP_S = 0.25
@@ -193,28 +200,49 @@ def _path_free(ctx: SkillContext, waypoints: np.ndarray, pairs: frozenset[frozen
     return True
 
 
+def _within_padding(ctx: SkillContext, qs: list[np.ndarray], pairs: frozenset[frozenset[str]],
+                    padding: float) -> frozenset[frozenset[str]]:
+    """The body pairs whose padded shapes touch at any of ``qs`` (true contacts excluded)."""
+    near: set[frozenset[str]] = set()
+    for q in qs:
+        for _ in range(_MAX_NEAR_PAIRS):
+            c = ctx.world.path_collision([q], pairs, padding, frozenset(near))
+            if c is None or c.depth > 0.0:
+                break
+            near.add(frozenset((c.body_a, c.body_b)))
+    return frozenset(near)
+
+
 def _plan_around(ctx: SkillContext, q0: np.ndarray, goals: tuple[np.ndarray, ...],
                  pairs: frozenset[frozenset[str]]) -> TransitPlan:
-    """OMPL's plan from ``q0`` to one of ``goals`` whose path passes the fine check."""
+    """OMPL's plan from ``q0`` to one of ``goals``: padded if it can be, else fine-checked."""
     world = ctx.world
     copy = world.kinematic_copy()
-
-    def is_valid(q: np.ndarray) -> bool:
-        return world.path_collision([q], pairs) is None
-
     error: NoTransitPath | None = None
-    for resolution in TRANSIT_RESOLUTIONS:
+    for padding, resolution in TRANSIT_TRIES:
+        if padding > 0.0 and not getattr(world, "can_pad", False):
+            continue
+        # pairs already within the padding at the start or a goal (the approach poses are
+        # near what the skills touch) are checked unpadded along the whole path
+        near = _within_padding(ctx, [q0, *goals], pairs, padding) if padding > 0.0 else frozenset()
+
+        def is_valid(q: np.ndarray, padding: float = padding, near: frozenset[frozenset[str]] = near) -> bool:
+            return world.path_collision([q], pairs, padding, near) is None
+
         try:
             plan = plan_transit(q0, list(goals), copy.lower, copy.upper, is_valid,
                                 time_limit=TRANSIT_TIME_LIMIT, resolution=resolution,
                                 attempts=TRANSIT_ATTEMPTS, max_step=TRANSIT_MAX_STEP)
         except NoTransitPath as exc:
+            _log.info("transit with %.3g m padding: %s", padding, exc.reason)
             error = exc
             continue
-        if _path_free(ctx, plan.waypoints, pairs, TRANSIT_FINE_CHECK):
+        if padding > 0.0 or _path_free(ctx, plan.waypoints, pairs, TRANSIT_FINE_CHECK):
             return plan
-        _log.info("transit planned at %.3g rad touches between its checked states; planning finer", resolution)
-    raise error or NoTransitPath("OMPL RRTConnect", "no path passed the fine check", TRANSIT_TIME_LIMIT)
+        _log.info("unpadded transit touches between its checked states")
+        error = NoTransitPath(plan.planner, "the unpadded path touches between its checked states",
+                              TRANSIT_TIME_LIMIT)
+    raise error or NoTransitPath("OMPL RRTConnect", "no planning tried", TRANSIT_TIME_LIMIT)
 
 
 def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> TransitRecord | None:
