@@ -65,8 +65,10 @@ LINE_DEVIATION_LIMIT = 2e-3
 TRANSIT_IK = IKParams(min_solutions=3, max_attempts=60)
 #: OMPL transits: planning budget per try (s).
 TRANSIT_TIME_LIMIT = 2.0
-#: Independent RRTConnect runs per plan; the shortest shortcut path is kept.
-TRANSIT_ATTEMPTS = 2
+#: Independent RRTConnect runs per plan, the shortest shortcut path kept: one, and more
+#: (up to this many) while the best is longer than ``TRANSIT_DETOUR`` × the straight distance.
+TRANSIT_ATTEMPTS = 3
+TRANSIT_DETOUR = 1.5
 #: RRTConnect's longest edge (rad, L2): short edges keep the paths near the straight line.
 TRANSIT_MAX_STEP = 0.25
 #: Planned transits keep the arm's and hand's shapes this far (m) from everything else
@@ -200,6 +202,28 @@ def _path_free(ctx: SkillContext, waypoints: np.ndarray, pairs: frozenset[frozen
     return True
 
 
+def _shortest_plan(q0: np.ndarray, goals: tuple[np.ndarray, ...], lower: np.ndarray, upper: np.ndarray,
+                   is_valid: Callable[[np.ndarray], bool], resolution: float) -> TransitPlan:
+    """One RRTConnect plan, and more while the best one detours (see ``TRANSIT_DETOUR``)."""
+    straight = min(float(np.linalg.norm(g - q0)) for g in goals)
+    best: TransitPlan | None = None
+    t0 = time.perf_counter()
+    for _ in range(TRANSIT_ATTEMPTS):
+        try:
+            plan = plan_transit(q0, list(goals), lower, upper, is_valid, time_limit=TRANSIT_TIME_LIMIT,
+                                resolution=resolution, max_step=TRANSIT_MAX_STEP)
+        except NoTransitPath:
+            if best is None:
+                raise
+            break
+        if best is None or plan.length < best.length:
+            best = plan
+        if best.length <= TRANSIT_DETOUR * straight:
+            break
+    assert best is not None
+    return replace(best, planning_time_s=time.perf_counter() - t0)
+
+
 def _within_padding(ctx: SkillContext, qs: list[np.ndarray], pairs: frozenset[frozenset[str]],
                     padding: float) -> frozenset[frozenset[str]]:
     """The body pairs whose padded shapes touch at any of ``qs`` (true contacts excluded)."""
@@ -230,9 +254,7 @@ def _plan_around(ctx: SkillContext, q0: np.ndarray, goals: tuple[np.ndarray, ...
             return world.path_collision([q], pairs, padding, near) is None
 
         try:
-            plan = plan_transit(q0, list(goals), copy.lower, copy.upper, is_valid,
-                                time_limit=TRANSIT_TIME_LIMIT, resolution=resolution,
-                                attempts=TRANSIT_ATTEMPTS, max_step=TRANSIT_MAX_STEP)
+            plan = _shortest_plan(q0, goals, copy.lower, copy.upper, is_valid, resolution)
         except NoTransitPath as exc:
             _log.info("transit with %.3g m padding: %s", padding, exc.reason)
             error = exc
