@@ -77,9 +77,9 @@ TRANSIT_PADDING = 0.01
 #: (padding m, edge resolution rad L2) OMPL plans with, in order. Padded: between checked
 #: states a body point moves at most ``resolution/2 · ‖R‖₂`` (R_j: its distance from joint
 #: j's axis, ‖R‖₂ < 1.5 m for these arms), 7.5 mm at 0.01 rad, less than the padding, so
-#: the true shapes stay clear between them too. Unpadded (when the start or every goal is
-#: within the padding of something, or no padded path is found): the path must also be free
-#: when checked every ``TRANSIT_FINE_CHECK``.
+#: the true shapes stay clear between them too (pairs within the padding at the start or a
+#: goal are checked unpadded). Unpadded (physics worlds, or no padded path found): the path
+#: must also be free when checked every ``TRANSIT_FINE_CHECK``.
 TRANSIT_TRIES = ((TRANSIT_PADDING, 0.01), (0.0, 0.02))
 #: Unpadded plans are checked at states this far apart (rad, L2) before the arm moves (a
 #: contact found nowhere is then at most ``TRANSIT_FINE_CHECK/2 · ‖R‖₂`` ≈ 1.5 mm deep).
