@@ -85,6 +85,9 @@ TRANSIT_TRIES = ((TRANSIT_PADDING, 0.01), (0.0, 0.02))
 #: contact found nowhere is then at most ``TRANSIT_FINE_CHECK/2 · ‖R‖₂`` ≈ 1.5 mm deep).
 TRANSIT_FINE_CHECK = 0.002
 _MAX_NEAR_PAIRS = 20
+#: A pair within the padding at the start or a goal is checked unpadded only within this
+#: joint distance (rad, L2) of that end; such plans also get the fine check.
+TRANSIT_END_RADIUS = 0.15
 #: The arm models carry no acceleration limits (URDF has none): a planned transit lets
 #: each joint reach its speed limit in this many seconds.
 TRANSIT_RAMP_S = 0.25
@@ -247,10 +250,13 @@ def _plan_around(ctx: SkillContext, q0: np.ndarray, goals: tuple[np.ndarray, ...
         if padding > 0.0 and not getattr(world, "can_pad", False):
             continue
         # pairs already within the padding at the start or a goal (the approach poses are
-        # near what the skills touch) are checked unpadded along the whole path
-        near = _within_padding(ctx, [q0, *goals], pairs, padding) if padding > 0.0 else frozenset()
+        # near what the skills touch) are checked unpadded near that end only
+        ends = [(q, _within_padding(ctx, [q], pairs, padding)) for q in (q0, *goals)] if padding > 0.0 else []
+        ends = [(q, near) for q, near in ends if near]
 
-        def is_valid(q: np.ndarray, padding: float = padding, near: frozenset[frozenset[str]] = near) -> bool:
+        def is_valid(q: np.ndarray, padding: float = padding,
+                     ends: list[tuple[np.ndarray, frozenset[frozenset[str]]]] = ends) -> bool:
+            near = frozenset().union(*(n for e, n in ends if float(np.linalg.norm(q - e)) <= TRANSIT_END_RADIUS))
             return world.path_collision([q], pairs, padding, near) is None
 
         try:
@@ -259,7 +265,7 @@ def _plan_around(ctx: SkillContext, q0: np.ndarray, goals: tuple[np.ndarray, ...
             _log.info("transit with %.3g m padding: %s", padding, exc.reason)
             error = exc
             continue
-        if padding > 0.0 or _path_free(ctx, plan.waypoints, pairs, TRANSIT_FINE_CHECK):
+        if (padding > 0.0 and not ends) or _path_free(ctx, plan.waypoints, pairs, TRANSIT_FINE_CHECK):
             return plan
         _log.info("unpadded transit touches between its checked states")
         error = NoTransitPath(plan.planner, "the unpadded path touches between its checked states",
