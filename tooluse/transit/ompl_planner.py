@@ -44,10 +44,10 @@ __all__ = ["TransitPlan", "path_length", "plan_transit"]
 logger = logging.getLogger(__name__)
 
 PLANNER_NAME = "OMPL RRTConnect"
-#: OMPL's samplers draw from one process-wide seed, set (once, before the first
-#: sample) to this: the same sequence of planning calls gives the same plans.
+#: OMPL's samplers draw their seeds from one process-wide generator, set to this seed
+#: at the start of every planning call: the same call gives the same plan.
 OMPL_SEED = 1
-_seeded = [False]
+_RESEED_NOTE = "Random number generation already started"
 IsValid = Callable[[NDArray[np.float64]], bool]
 
 
@@ -242,9 +242,11 @@ class _ompl_log_to_logging:
         self.handler = ou.OutputHandlerFile(self.path)
         ou.useOutputHandler(self.handler)
         ou.setLogLevel(ou.LOG_INFO)
-        if not _seeded[0]:
-            ou.RNG.setSeed(OMPL_SEED)
-            _seeded[0] = True
+        # every call starts OMPL's seed generator afresh, so the samplers and the simplifier
+        # it makes draw the same numbers: a call's plan depends on its inputs only (OMPL
+        # logs that reseeding after the first samples is not deterministic across threads;
+        # that line is dropped, see __exit__)
+        ou.RNG.setSeed(OMPL_SEED)
 
     def __exit__(self, *exc: object) -> None:
         from ompl import util as ou
@@ -254,6 +256,8 @@ class _ompl_log_to_logging:
         try:
             with open(self.path, encoding="utf-8", errors="replace") as f:
                 for line in f:
+                    if _RESEED_NOTE in line:
+                        continue
                     level = logging.WARNING if line.startswith(("Warning", "Error")) else logging.DEBUG
                     logger.log(level, "OMPL %s", line.rstrip())
         finally:
