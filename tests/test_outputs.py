@@ -57,6 +57,11 @@ def test_a_real_report_has_exactly_the_documented_fields(run_with_a_replan) -> N
     assert set(raw["options"]) == {"max_replans", "physics", "search", "heuristic", "config",
                                    "time_limit", "memory_limit", "plan_file"}
     assert raw["files"][-1] == "report.json" and {"trajectory.npz", "summary.png"} <= set(raw["files"])
+    # every transit is recorded with its planner, planning time and joint path length
+    transits = [t for step in report.steps for t in step.transits]
+    assert transits and {t.planner for t in transits} <= {
+        "straight joint segment", "OMPL RRTConnect", "lift / cross / lower"}
+    assert all(t.length_rad > 0 and t.planning_time_s > 0 for t in transits)
 
 
 @pytest.mark.slow

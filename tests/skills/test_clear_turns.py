@@ -20,7 +20,8 @@ from tooluse.scene import load_scene
 from tooluse.sim import HAND, SimWorld
 from tooluse.skills import SKILLS, SkillContext
 from tooluse.skills.grasping import object_frames
-from tooluse.skills.moves import best_about_z, move_line, offset_along_z, transit_to
+from tooluse.skills.moves import best_about_z, move_line, offset_along_z
+from tooluse.skills.transits import transit_to
 from tooluse.skills.turns import clear_about_z, turn_verdict, widest_clear
 
 SCREW2 = """

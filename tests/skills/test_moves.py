@@ -7,7 +7,8 @@ import pytest
 
 from tooluse.errors import UnreachablePose
 from tooluse.geometry import orientation_error, position_error
-from tooluse.skills.moves import dry_run_line, joint_transit, move_line
+from tooluse.skills.moves import dry_run_line, move_line
+from tooluse.skills.transits import joint_transit
 from tooluse.motion import LinePath
 
 

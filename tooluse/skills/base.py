@@ -14,11 +14,12 @@ from typing import Protocol
 import numpy as np
 
 from tooluse.motion import KinematicModel, MotionResult, ResolvedRateParams
+from tooluse.outputs import TransitRecord
 from tooluse.scene import Scene
 from tooluse.sim import Contact
 from tooluse.snapshot import Snapshot
 
-__all__ = ["SkillArm", "SkillWorld", "SkillContext", "MotionStats"]
+__all__ = ["SkillArm", "SkillWorld", "SkillContext", "MotionStats", "TransitRecord"]
 
 Pairs = Iterable[tuple[str, str]]
 
@@ -54,7 +55,8 @@ class SkillWorld(Protocol):
         """The arm's kinematic copy at its joints, for goal selection and dry runs."""
         ...
 
-    def path_collision(self, qs: np.ndarray, allowed: frozenset[frozenset[str]] = ...) -> Contact | None: ...
+    def path_collision(self, qs: Iterable[np.ndarray], allowed: Iterable[frozenset[str]] = ...,
+                       padding: float = ..., unpadded: frozenset[frozenset[str]] = ...) -> Contact | None: ...
 
     def grasp(self, name: str) -> np.ndarray: ...
 
@@ -79,6 +81,7 @@ class MotionStats:
     orientation_error_rad: float = 0.0
     max_path_deviation_m: float = 0.0
     ratchet_strokes: int = 0
+    transits: list[TransitRecord] = field(default_factory=list)
 
     def add(self, result: MotionResult) -> None:
         self.iterations += int(result.steps)

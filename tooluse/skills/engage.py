@@ -9,7 +9,8 @@ screw (the screw is a ScrewJoint body of the block by now).
 import numpy as np
 
 from tooluse.skills.base import SkillContext
-from tooluse.skills.moves import best_about_z, move_line, offset_along_z, transit_to
+from tooluse.skills.moves import best_about_z, move_line, offset_along_z
+from tooluse.skills.transits import transit_to
 from tooluse.skills.wrist import unwind, wrist_range
 
 FLIP = np.diag([1.0, -1.0, -1.0, 1.0])  # turns a frame's +z around (about its x axis)

@@ -16,7 +16,8 @@ from tooluse.scene import Scene
 from tooluse.scene.supports import PUT_DOWN_CLEARANCE, RESTING_TOLERANCE, region_support, support_under
 from tooluse.sim import HAND
 from tooluse.skills.base import SkillContext
-from tooluse.skills.moves import move_line, offset_along_z, transit_to
+from tooluse.skills.moves import move_line, offset_along_z
+from tooluse.skills.transits import transit_to
 from tooluse.skills.turns import clear_about_z
 
 __all__ = ["grasp_object", "put_down", "object_frames", "CLEARANCE"]

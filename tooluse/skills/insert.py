@@ -7,7 +7,8 @@ chosen for clearance (:func:`tooluse.skills.turns.clear_about_z`).
 """
 
 from tooluse.skills.base import SkillContext
-from tooluse.skills.moves import move_line, offset_along_z, transit_to
+from tooluse.skills.moves import move_line, offset_along_z
+from tooluse.skills.transits import transit_to
 from tooluse.skills.turns import clear_about_z
 
 

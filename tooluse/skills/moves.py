@@ -7,22 +7,15 @@ contacts against the pairs the skill allows, and calling the recorder hook.
 - Straight lines (approach, insertion, retreat) are first *dry-run* on the
   world's kinematic copy. When the plain resolved-rate line fails there (a
   joint blocks it) or strays more than ``LINE_DEVIATION_LIMIT`` from its
-  reference, the line is planned instead (:func:`tooluse.motion.redundancy.plan_path`:
+  reference, the line is planned instead (:func:`tooluse.motion.line_planning.plan_path`:
   a joint chain inside the ranges along the whole line, the null space then
   tracks it); a line no chain follows fails before the arm moves, with an
   UnreachablePose saying how far along it got. The configurations the dry run
   passes are checked for collisions (the motion's allowed pairs only, the held
   object carried along): a contact fails the line before it starts, with a
   LineCollision naming the bodies.
-- Free-space transits go in joint space when they can: goal selection
-  (:func:`tooluse.motion.solve_ik`, seeded at the current joints) picks the
-  configuration, the straight joint path to it is checked for collisions on
-  the kinematic copy, and a quintic joint move (speed-limited, zero velocity
-  and acceleration at both ends) executes it. When that path collides (or no
-  configuration is found) the transit lifts to the safe height, crosses over
-  and goes down in straight lines instead.
+- Free-space transits: :mod:`tooluse.skills.transits`.
 """
-
 from __future__ import annotations
 
 import logging
@@ -32,9 +25,8 @@ from dataclasses import replace
 
 import numpy as np
 
-from tooluse.motion import LinePath, MotionResult, ScrewPath, follow_path, move_joints
 from tooluse.errors import LineCollision, UnreachablePose
-from tooluse.motion.ik import IKParams, solve_ik
+from tooluse.motion import LinePath, MotionResult, ScrewPath, follow_path
 from tooluse.motion.line_planning import PlannedPath, plan_path
 from tooluse.sim import Contact
 from tooluse.skills.base import Pairs, SkillContext
@@ -42,24 +34,24 @@ from tooluse.skills.base import Pairs, SkillContext
 __all__ = [
     "move_line",
     "move_screw",
-    "transit_to",
+    "step_runner",
     "best_about_z",
     "offset_along_z",
+    "dry_follow",
+    "dry_run_line",
+    "line_contact",
 ]
 
 _log = logging.getLogger(__name__)
 
-#: Joint-space transits are checked for collisions every this many radians (max norm).
-TRANSIT_CHECK_STEP = 0.01
 #: The dry run of a line uses this many control periods per step.
 DRY_RUN_STRIDE = 4
 #: A dry-run line that strays farther than this from its reference (m) is planned instead.
 LINE_DEVIATION_LIMIT = 2e-3
-#: Goal selection for transits: up to 3 solutions, the cheapest (far from limits, near q).
-TRANSIT_IK = IKParams(min_solutions=3, max_attempts=60)
 
 
-def _runner(ctx: SkillContext, allowed: Pairs) -> Callable[[np.ndarray, float], np.ndarray]:
+def step_runner(ctx: SkillContext, allowed: Pairs) -> Callable[[np.ndarray, float], np.ndarray]:
+    """The ``on_step`` of the skills' motions: a step of the world with the allowed pairs, then the recorder."""
     pairs = ctx.world.expand_allowed(allowed)
 
     def on_step(qdot: np.ndarray, dt: float) -> np.ndarray:
@@ -83,9 +75,9 @@ def move_line(
     path = LinePath(arm.forward(q0), T_world_goal, p.linear_speed * speed_scale, p.angular_speed * speed_scale)
     planned = dry_run_line(ctx, path, allowed) if stop_when is None else None
     if planned is None:
-        result = follow_path(arm, q0, path, p, on_step=_runner(ctx, allowed), stop_when=stop_when)
+        result = follow_path(arm, q0, path, p, on_step=step_runner(ctx, allowed), stop_when=stop_when)
     else:
-        result = follow_path(arm, q0, planned.path, p, on_step=_runner(ctx, allowed),
+        result = follow_path(arm, q0, planned.path, p, on_step=step_runner(ctx, allowed),
                              posture=planned.posture)
     ctx.stats.add(result)
     return result
@@ -105,7 +97,7 @@ def move_screw(
     arm = ctx.arm
     q0 = arm.positions()
     path = ScrewPath(arm.forward(q0), axis_point, axis_dir, angle, pitch, angular_speed)
-    result = follow_path(arm, q0, path, ctx.params, on_step=_runner(ctx, allowed), stop_when=stop_when)
+    result = follow_path(arm, q0, path, ctx.params, on_step=step_runner(ctx, allowed), stop_when=stop_when)
     ctx.stats.add(result)
     return result
 
@@ -194,52 +186,3 @@ def _raise_on_contact(ctx: SkillContext, qs: list[np.ndarray], allowed: Pairs, w
     hit = line_contact(ctx, qs, allowed) if qs else None
     if hit is not None:
         raise LineCollision(what, hit.body_a, hit.body_b, hit.depth)
-
-
-def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> bool:
-    """Go to ``T_world_goal`` in joint space if a collision-free joint path is found (else False)."""
-    world = ctx.world
-    copy = world.kinematic_copy()
-    q0 = ctx.q()
-    ik = solve_ik(copy, T_world_goal, q0, TRANSIT_IK)
-    if not ik.success:
-        return False
-    delta = ik.q - q0
-    n = max(2, math.ceil(float(np.abs(delta).max()) / TRANSIT_CHECK_STEP) + 1)
-    qs = q0 + np.linspace(0.0, 1.0, n)[:, None] * delta
-    pairs = world.expand_allowed(allowed)
-    if world.path_collision(qs, pairs) is not None:
-        return False
-    # the executing arm is asked only at the measured joints (its pose is already known
-    # there after each step); the reference configurations go to the kinematic copy
-    result = move_joints(ctx.arm, q0, ik.q, ctx.params, on_step=_runner(ctx, allowed),
-                         reference=world.kinematic_copy())
-    ctx.stats.add(result)
-    # finish on the exact pose (the joint move ends within its joint tolerance)
-    move_line(ctx, T_world_goal, allowed)
-    return True
-
-
-def transit_to(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> None:
-    """Go to ``T_world_goal`` through free space: in joint space when the path is
-    collision-free (:func:`joint_transit`), else lift straight up to the safe
-    height, cross over, then go down.
-
-    The safe height is ``lift_height`` above the table plus the goal's own
-    height above the table, so held objects clear the blocks and the rack.
-    """
-    if joint_transit(ctx, T_world_goal, allowed):
-        return
-    ex = ctx.scene.execution
-    T_now = ctx.arm.forward(ctx.arm.positions())
-    safe_z = max(T_now[2, 3], T_world_goal[2, 3], ctx.scene.table.top_z + ex.lift_height)
-    up = T_now.copy()
-    up[2, 3] = safe_z
-    if np.linalg.norm(up[:3, 3] - T_now[:3, 3]) > 1e-4:
-        # contacts present before the lift (e.g. after a fault) are left behind by it
-        touching = [(c.body_a, c.body_b) for c in ctx.world.collisions_now(ctx.world.expand_allowed(allowed))]
-        move_line(ctx, up, [*allowed, *touching])
-    over = T_world_goal.copy()
-    over[2, 3] = safe_z
-    move_line(ctx, over, allowed)
-    move_line(ctx, T_world_goal, allowed)

@@ -44,7 +44,8 @@ from tooluse.errors import UnreachablePose
 from tooluse.motion import LinePath
 from tooluse.motion.ik import solve_ik
 from tooluse.skills.base import Pairs, SkillContext
-from tooluse.skills.moves import TRANSIT_IK, best_about_z, dry_follow, line_contact, offset_along_z
+from tooluse.skills.moves import best_about_z, dry_follow, line_contact, offset_along_z
+from tooluse.skills.transits import TRANSIT_IK
 
 __all__ = ["clear_about_z", "turn_verdict", "turned_about_z", "widest_clear", "TURN_SAMPLES", "MARGIN_SAMPLES"]
 

@@ -14,15 +14,17 @@ most ``r_j`` from joint ``j``'s axis then moves at most ``resolution/2 · ‖r�
 between a checked state and the nearest unchecked one: pad the validity check by
 that much (or more) to make the whole path, not only its checked states, free.
 
-OMPL's Python objects form reference cycles with the validity callable; left to
-the interpreter's shutdown they make nanobind print "leaked instance" lines on
-stderr. Every planning call therefore releases what it built before returning
-(:func:`_release`). OMPL's own log lines are routed through :mod:`logging`.
+OMPL's Python objects left alive until the interpreter's shutdown make nanobind
+print "leaked instance" lines on stderr. Every planning call therefore releases
+what it built before returning (:func:`_release`: the validity callable replaced,
+every reference dropped, so reference counting frees them at once; a plan leaves
+no cycles for the garbage collector, measured with ``gc.collect()`` returning 0,
+so no collection is forced: one costs about 0.1 s in a run's process).
+OMPL's own log lines are routed through :mod:`logging`.
 """
 
 from __future__ import annotations
 
-import gc
 import logging
 import os
 import tempfile
@@ -42,6 +44,10 @@ __all__ = ["TransitPlan", "path_length", "plan_transit"]
 logger = logging.getLogger(__name__)
 
 PLANNER_NAME = "OMPL RRTConnect"
+#: OMPL's samplers draw their seeds from one process-wide generator, set to this seed
+#: at the start of every planning call: the same call gives the same plan.
+OMPL_SEED = 1
+_RESEED_NOTE = "Random number generation already started"
 IsValid = Callable[[NDArray[np.float64]], bool]
 
 
@@ -89,12 +95,20 @@ def plan_transit(
     time_limit: float = 1.0,
     resolution: float = 0.02,
     simplify: bool = True,
+    attempts: int = 1,
+    max_step: float | None = None,
 ) -> TransitPlan:
     """Plan from ``start`` to one of ``goals`` through valid configurations.
 
     A straight joint segment to a goal is tried first (no sampling when the way is
-    free). Raises :class:`NoTransitPath` with the reason when the start is invalid,
-    no goal is valid, or no path was found within ``time_limit`` seconds.
+    free). ``attempts`` independent RRTConnect runs (each with ``time_limit``) are
+    shortcut and the shortest path kept: one run's path, even shortcut, can wind
+    far around an obstacle another run passes closely. ``max_step`` (rad, L2) is
+    RRTConnect's range, the longest edge one extension adds (None: OMPL's default,
+    a fifth of the space's extent): short steps keep the trees near the straight
+    line, so a path around a small obstacle stays close to it. Raises
+    :class:`NoTransitPath` with the reason when the start is invalid, no goal is
+    valid, or no path was found within ``time_limit`` seconds.
     """
     lo, hi = as_bounds(lower, upper)
     q0 = as_configuration(start, lo, hi, "start")
@@ -105,6 +119,10 @@ def plan_transit(
         raise ValueError(f"time_limit must be a positive number of seconds, got {time_limit!r}")
     if not (resolution > 0 and np.isfinite(resolution)):
         raise ValueError(f"resolution must be a positive angle in radians, got {resolution!r}")
+    if max_step is not None and not (max_step > 0 and np.isfinite(max_step)):
+        raise ValueError(f"max_step must be a positive angle in radians, got {max_step!r}")
+    if not (isinstance(attempts, int) and attempts >= 1):
+        raise ValueError(f"attempts must be a positive whole number, got {attempts!r}")
 
     calls = [0]
 
@@ -123,7 +141,12 @@ def plan_transit(
             w = np.vstack([q0, qs[i]])
             length = path_length(w)
             return TransitPlan(w, i, "straight joint segment", time.perf_counter() - t0, length, length, calls[0])
-    raw, path, goal_index = _rrt_connect(q0, [qs[i] for i in valid_goals], lo, hi, counted, time_limit, resolution, simplify)
+    raw, path, goal_index = 0.0, None, -1
+    for _ in range(attempts):
+        r, p, g = _rrt_connect(q0, [qs[i] for i in valid_goals], lo, hi, counted, time_limit, resolution, simplify,
+                               max_step)
+        if p is not None and (path is None or path_length(p) < path_length(path)):
+            raw, path, goal_index = r, p, g
     if path is None:
         raise NoTransitPath(PLANNER_NAME, "no collision-free path found in time", time_limit)
     return TransitPlan(
@@ -140,6 +163,7 @@ def _rrt_connect(
     time_limit: float,
     resolution: float,
     simplify: bool,
+    max_step: float | None,
 ) -> tuple[float, NDArray[np.float64] | None, int]:
     from ompl import base as ob
     from ompl import geometric as og
@@ -171,6 +195,8 @@ def _rrt_connect(
                 goal_states.addState(s)
             pdef.setGoal(goal_states)
             planner = og.RRTConnect(si)
+            if max_step is not None:
+                planner.setRange(float(max_step))
             planner.setProblemDefinition(pdef)
             planner.setup()
             held += [pdef, goal_states, planner]
@@ -195,10 +221,9 @@ def _rrt_connect(
 
 
 def _release(si: Any, held: list[object]) -> None:
-    """Break the callable's cycle and drop OMPL's objects now, not at shutdown."""
+    """Drop the callable and OMPL's objects now, not at shutdown."""
     si.setStateValidityChecker(_always_valid)
     held.clear()
-    gc.collect()
 
 
 def _always_valid(_state: object) -> bool:
@@ -217,16 +242,22 @@ class _ompl_log_to_logging:
         self.handler = ou.OutputHandlerFile(self.path)
         ou.useOutputHandler(self.handler)
         ou.setLogLevel(ou.LOG_INFO)
+        # every call starts OMPL's seed generator afresh, so the samplers and the simplifier
+        # it makes draw the same numbers: a call's plan depends on its inputs only (OMPL
+        # logs that reseeding after the first samples is not deterministic across threads;
+        # that line is dropped, see __exit__)
+        ou.RNG.setSeed(OMPL_SEED)
 
     def __exit__(self, *exc: object) -> None:
         from ompl import util as ou
 
         ou.restorePreviousOutputHandler()
-        del self.handler  # flushes and closes the file
-        gc.collect()
+        del self.handler  # its last reference: flushes and closes the file
         try:
             with open(self.path, encoding="utf-8", errors="replace") as f:
                 for line in f:
+                    if _RESEED_NOTE in line:
+                        continue
                     level = logging.WARNING if line.startswith(("Warning", "Error")) else logging.DEBUG
                     logger.log(level, "OMPL %s", line.rstrip())
         finally:
