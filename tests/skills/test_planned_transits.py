@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from tests.skills.conftest import WORLDS, prepared
-from tooluse.errors import CollisionError, NoTransitPath
+from tooluse.errors import LineCollision, NoTransitPath
 from tooluse.execution import run_scene
 from tooluse.scene import load_scene
 from tooluse.skills import SKILLS
@@ -33,14 +33,15 @@ def test_a_run_plans_the_transit_around_the_post_and_succeeds(tmp_path: Path) ->
 
 
 def test_without_the_planner_the_transit_hits_the_post(monkeypatch) -> None:
-    """What the transit did before it was planned: lift, cross and lower runs the hand into the post."""
+    """What the transit did before it was planned: lift, cross and lower would run the hand into the
+    post (its line's dry run finds the contact before the arm moves)."""
 
     def no_plan(*args, **kwargs):  # type: ignore[no-untyped-def]
         raise NoTransitPath("OMPL RRTConnect", "switched off for this test", 1.0)
 
     ctx = prepared("insert", POST)
     monkeypatch.setattr(transits, "plan_transit", no_plan)  # OMPL finds nothing
-    with pytest.raises(CollisionError, match="post1"):
+    with pytest.raises(LineCollision, match="post1"):  # found by the fallback's line dry run
         SKILLS["insert"](ctx, "screw1", "hole1")
     assert [t.planner for t in ctx.stats.transits] == []  # the transit did not finish
 
