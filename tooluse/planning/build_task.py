@@ -63,30 +63,7 @@ def build_task(domain: Domain, problem: Problem, schemas: list[Schema], goal: li
                 raw_ops: list[tuple[int, tuple[str, ...]]], reached: set[Atom],
                 static_atoms: frozenset[Atom], fluent_preds: set[str], start: float,
                 tick: Callable[[], None] = lambda: None) -> Task:
-    contradictions: list[str] = []
-    goal_pos: set[Atom] = set()
-    goal_neg: set[Atom] = set()
-    if not goal:
-        contradictions.append("the goal formula is false whatever the state")
-        goal = [()]
-    goal_literals = conj_literals(goal[0])
-    pos_goal, neg_goal, eq_goal = (goal_literals.positive, goal_literals.negative,
-                                   goal_literals.equalities)
-    for a in pos_goal:
-        g = substitute(a, {})
-        if g[0] in fluent_preds or g not in static_atoms:
-            goal_pos.add(g)
-    for a in neg_goal:
-        g = substitute(a, {})
-        if g[0] not in fluent_preds and g in static_atoms:
-            contradictions.append(f"goal requires (not {format_atom(g)}) but {format_atom(g)} "
-                                  f"is a static fact of the initial state")
-        elif g in reached:
-            goal_neg.add(g)
-    for left, right, equal in eq_goal:
-        if (left == right) != equal:
-            text = f"(= {left} {right})" if equal else f"(not (= {left} {right}))"
-            contradictions.append(f"goal requires {text}, which is false")
+    goal_pos, goal_neg, contradictions = _ground_goal(goal, reached, static_atoms, fluent_preds)
     fluents = {a for a in reached if a[0] in fluent_preds}
     facts = sorted(fluents | goal_pos)
     fact_set = set(facts)
@@ -113,34 +90,8 @@ def build_task(domain: Domain, problem: Problem, schemas: list[Schema], goal: li
                 seen_axioms.add(key)
                 axioms.append(key)
             continue
-        adds: set[Atom] = set()
-        dels: set[Atom] = set()
-        conditional: dict[tuple[frozenset[Atom], frozenset[Atom]], tuple[set[Atom], set[Atom]]] = {}
-        for condition, positive, predicate, eargs in effects_of[si]:
-            if condition:
-                cond = _ground_condition(condition, binding, fluent_preds, static_atoms,
-                                         reached, fact_set)
-                if cond is None:
-                    continue
-            else:
-                cond = _UNCONDITIONAL
-            atom = (predicate, *[get(a, a) for a in eargs])
-            if not positive and atom not in fact_set:
-                continue
-            if cond is _UNCONDITIONAL or cond == _UNCONDITIONAL:
-                (adds if positive else dels).add(atom)
-            else:
-                entry = conditional.setdefault(cond, (set(), set()))
-                entry[0 if positive else 1].add(atom)
-        dels -= adds
-        cond_effects: tuple[tuple[frozenset[Atom], frozenset[Atom], frozenset[Atom],
-                                  frozenset[Atom]], ...] = ()
-        if conditional:
-            cond_effects = tuple(
-                (cpre, cneg, frozenset(cadd - adds), frozenset(cdel - adds))
-                for (cpre, cneg), (cadd, cdel) in sorted(
-                    conditional.items(), key=lambda kv: (sorted(kv[0][0]), sorted(kv[0][1]))))
-            cond_effects = tuple(c for c in cond_effects if c[2] or c[3])
+        adds, dels, cond_effects = _ground_effects(effects_of[si], binding, fluent_preds,
+                                                   static_atoms, reached, fact_set)
         if not dels and not cond_effects and adds <= pre:
             continue  # changes no state (e.g. drive t x x): never useful in a plan
         ops.append(Operator(s.name, args, _cost(s, binding, problem), pre, frozenset(adds),
@@ -157,6 +108,76 @@ def build_task(domain: Domain, problem: Problem, schemas: list[Schema], goal: li
     _log.info("grounded %s: %d facts, %d operators, %d axioms in %.3fs", problem.name,
               len(facts), len(ops), len(axioms), time.perf_counter() - start)
     return task
+
+
+def _ground_goal(goal: list[Conj], reached: set[Atom], static_atoms: frozenset[Atom],
+                 fluent_preds: set[str]) -> tuple[set[Atom], set[Atom], list[str]]:
+    """The goal's fluent ``(positive, negative)`` atoms, and why it is false if it must be (a
+    false formula, a negated static fact, a false equality)."""
+    contradictions: list[str] = []
+    goal_pos: set[Atom] = set()
+    goal_neg: set[Atom] = set()
+    if not goal:
+        contradictions.append("the goal formula is false whatever the state")
+        goal = [()]
+    goal_literals = conj_literals(goal[0])
+    pos_goal, neg_goal, eq_goal = (goal_literals.positive, goal_literals.negative,
+                                   goal_literals.equalities)
+    for a in pos_goal:
+        g = substitute(a, {})
+        if g[0] in fluent_preds or g not in static_atoms:
+            goal_pos.add(g)
+    for a in neg_goal:
+        g = substitute(a, {})
+        if g[0] not in fluent_preds and g in static_atoms:
+            contradictions.append(f"goal requires (not {format_atom(g)}) but {format_atom(g)} "
+                                  f"is a static fact of the initial state")
+        elif g in reached:
+            goal_neg.add(g)
+    for left, right, equal in eq_goal:
+        if (left == right) != equal:
+            text = f"(= {left} {right})" if equal else f"(not (= {left} {right}))"
+            contradictions.append(f"goal requires {text}, which is false")
+    return goal_pos, goal_neg, contradictions
+
+
+def _ground_effects(effects: list[tuple[Conj, bool, str, tuple[str, ...]]], binding: dict[str, str],
+                    fluent_preds: set[str], static_atoms: frozenset[Atom], reached: set[Atom],
+                    fact_set: set[Atom]) -> tuple[set[Atom], set[Atom], tuple[tuple[frozenset[Atom],
+                    frozenset[Atom], frozenset[Atom], frozenset[Atom]], ...]]:
+    """One operator's ``(adds, deletes, conditional effects)`` under ``binding``: deletes of
+    facts that never hold are dropped, an add wins over a delete, and each conditional effect
+    is ``(condition+, condition-, adds, deletes)``, sorted by its condition."""
+    get = binding.get
+    adds: set[Atom] = set()
+    dels: set[Atom] = set()
+    conditional: dict[tuple[frozenset[Atom], frozenset[Atom]], tuple[set[Atom], set[Atom]]] = {}
+    for condition, positive, predicate, eargs in effects:
+        if condition:
+            cond = _ground_condition(condition, binding, fluent_preds, static_atoms,
+                                     reached, fact_set)
+            if cond is None:
+                continue
+        else:
+            cond = _UNCONDITIONAL
+        atom = (predicate, *[get(a, a) for a in eargs])
+        if not positive and atom not in fact_set:
+            continue
+        if cond is _UNCONDITIONAL or cond == _UNCONDITIONAL:
+            (adds if positive else dels).add(atom)
+        else:
+            entry = conditional.setdefault(cond, (set(), set()))
+            entry[0 if positive else 1].add(atom)
+    dels -= adds
+    cond_effects: tuple[tuple[frozenset[Atom], frozenset[Atom], frozenset[Atom],
+                              frozenset[Atom]], ...] = ()
+    if conditional:
+        cond_effects = tuple(
+            (cpre, cneg, frozenset(cadd - adds), frozenset(cdel - adds))
+            for (cpre, cneg), (cadd, cdel) in sorted(
+                conditional.items(), key=lambda kv: (sorted(kv[0][0]), sorted(kv[0][1]))))
+        cond_effects = tuple(c for c in cond_effects if c[2] or c[3])
+    return adds, dels, cond_effects
 
 
 def _dedupe_operators(ops: list[Operator]) -> list[Operator]:

@@ -41,70 +41,83 @@ def _setattr(self, name, value):
                               f"{type(self).__name__}")
 
 
+def _read_fields(cls):
+    """The class's fields in order, their defaults (``(is a factory, value)``), and the
+    fields compared and shown; :func:`field` markers are removed from the class."""
+    names = tuple(cls.__dict__.get("__annotations__", {}))
+    defaults: dict[str, tuple[bool, object]] = {}
+    compare, shown = [], []
+    for n in names:
+        v = cls.__dict__.get(n, _MISSING)
+        if isinstance(v, _Field):
+            if v.default is not _MISSING:
+                defaults[n] = (False, v.default)
+            elif v.factory is not None:
+                defaults[n] = (True, v.factory)
+            if v.compare:
+                compare.append(n)
+            if v.repr:
+                shown.append(n)
+            delattr(cls, n)
+        else:
+            if v is not _MISSING:
+                defaults[n] = (False, v)
+            compare.append(n)
+            shown.append(n)
+    return names, defaults, compare, shown
+
+
+def _make_init(cls_name, names, specs):
+    """The ``__init__`` of a frozen class: positional, then keyword fields, then defaults."""
+    count = len(names)
+
+    def __init__(self, *args, **kwargs):
+        given = len(args)
+        if given > count:
+            raise TypeError(f"{cls_name}() takes {count} arguments but "
+                            f"{given} were given")
+        d = self.__dict__
+        d.update(zip(names, args))
+        if given == count:
+            if kwargs:  # every field was given positionally: the rest are unexpected
+                raise TypeError(f"{cls_name}() got unexpected arguments "
+                                f"{', '.join(sorted(kwargs))}")
+            return
+        for n, spec in specs[given:]:
+            if n in kwargs:
+                d[n] = kwargs.pop(n)
+            else:
+                if spec is None:
+                    raise TypeError(f"{cls_name}() missing argument '{n}'")
+                d[n] = spec[1]() if spec[0] else spec[1]
+        if kwargs:
+            raise TypeError(f"{cls_name}() got unexpected arguments "
+                            f"{', '.join(sorted(kwargs))}")
+
+    return __init__
+
+
+def _key_getter(key_names):
+    """The compared fields as a tuple, read in C (``itemgetter`` of one name gives no tuple)."""
+    if len(key_names) >= 2:
+        return itemgetter(*key_names)
+    return (lambda d: (d[key_names[0]],)) if key_names else (lambda d: ())
+
+
 @dataclass_transform(frozen_default=True, field_specifiers=(field,))
 def frozen(cls: Any = None, *, eq: bool = True) -> Any:
     """Make ``cls`` a frozen value class (see the module docstring); type checkers see it
     as a frozen dataclass."""
 
     def wrap(cls):
-        names = tuple(cls.__dict__.get("__annotations__", {}))
-        defaults: dict[str, tuple[bool, object]] = {}
-        compare, shown = [], []
-        for n in names:
-            v = cls.__dict__.get(n, _MISSING)
-            if isinstance(v, _Field):
-                if v.default is not _MISSING:
-                    defaults[n] = (False, v.default)
-                elif v.factory is not None:
-                    defaults[n] = (True, v.factory)
-                if v.compare:
-                    compare.append(n)
-                if v.repr:
-                    shown.append(n)
-                delattr(cls, n)
-            else:
-                if v is not _MISSING:
-                    defaults[n] = (False, v)
-                compare.append(n)
-                shown.append(n)
-        count = len(names)
-        specs = tuple((n, defaults.get(n)) for n in names)
-
-        def __init__(self, *args, **kwargs):
-            given = len(args)
-            if given > count:
-                raise TypeError(f"{cls.__name__}() takes {count} arguments but "
-                                f"{given} were given")
-            d = self.__dict__
-            d.update(zip(names, args))
-            if given == count:
-                if kwargs:  # every field was given positionally: the rest are unexpected
-                    raise TypeError(f"{cls.__name__}() got unexpected arguments "
-                                    f"{', '.join(sorted(kwargs))}")
-                return
-            for n, spec in specs[given:]:
-                if n in kwargs:
-                    d[n] = kwargs.pop(n)
-                else:
-                    if spec is None:
-                        raise TypeError(f"{cls.__name__}() missing argument '{n}'")
-                    d[n] = spec[1]() if spec[0] else spec[1]
-            if kwargs:
-                raise TypeError(f"{cls.__name__}() got unexpected arguments "
-                                f"{', '.join(sorted(kwargs))}")
+        names, defaults, compare, shown = _read_fields(cls)
+        __init__ = _make_init(cls.__name__, names, tuple((n, defaults.get(n)) for n in names))
 
         def __repr__(self):
             inner = ", ".join(f"{n}={self.__dict__[n]!r}" for n in shown)
             return f"{cls.__name__}({inner})"
 
-        key_names = tuple(compare)
-
-        # the compared fields as a tuple, read in C (``itemgetter`` of one name gives no tuple)
-        if len(key_names) >= 2:
-            getter = itemgetter(*key_names)
-        else:
-            getter = (lambda d: (d[key_names[0]],)) if key_names else (lambda d: ())
-
+        getter = _key_getter(tuple(compare))
         cls.__init__ = __init__
         cls.__setattr__ = _setattr
         cls.__delattr__ = _setattr

@@ -157,6 +157,43 @@ def _join(schema: _Schema, remaining: list[AtomFormula], binding: dict[str, str]
             yield from _join(schema, rest, extended, reached, allowed, by_value)
 
 
+def _allowed_values(s: _Schema, members: Mapping[str, frozenset[str]]) -> dict[str, frozenset[str]]:
+    """Parameter -> the objects of its type(s)."""
+    allowed: dict[str, frozenset[str]] = {}
+    for name, types in zip(s.params, s.param_types):
+        allowed[name] = frozenset().union(*(members.get(t, frozenset()) for t in types))
+    return allowed
+
+
+def _triggers(schemas: list[_Schema]) -> dict[str, list[tuple[int, tuple[str, ...], list[AtomFormula]]]]:
+    """Predicate -> (schema, the triggering atom's arguments, the other positive atoms)."""
+    triggers: dict[str, list[tuple[int, tuple[str, ...], list[AtomFormula]]]] = {}
+    for si, s in enumerate(schemas):
+        for ai, atom in enumerate(s.pre.positive):
+            rest = list(s.pre.positive[:ai] + s.pre.positive[ai + 1:])
+            triggers.setdefault(atom.predicate, []).append((si, atom.args, rest))
+    return triggers
+
+
+def _full_bindings(s: _Schema, binding: dict[str, str], allowed: Mapping[str, frozenset[str]]
+                   ) -> Iterable[dict[str, str]]:
+    """``binding`` extended by every combination of the objects of its free parameters."""
+    free = [p for p in s.params if p not in binding]
+    if free:
+        domains = [sorted(allowed[p]) for p in free]
+        return ({**binding, **dict(zip(free, values))} for values in itertools.product(*domains))
+    return (binding,)  # every parameter bound by the preconditions (``full`` is only read)
+
+
+def _static_preconditions_hold(s: _Schema, full: Mapping[str, str], fluent_preds: set[str],
+                               static_atoms: frozenset[Atom]) -> bool:
+    """The equalities hold and no negated static precondition is an initial fact."""
+    if any((full.get(l, l) == full.get(r, r)) != eq for l, r, eq in s.pre.equalities):
+        return False
+    return not any(a.predicate not in fluent_preds and substitute(a, full) in static_atoms
+                   for a in s.pre.negative)
+
+
 def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS,
            budget: Budget | None = None) -> Task:
     """Ground ``problem`` of ``domain`` into a compact :class:`Task`.
@@ -177,18 +214,8 @@ def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS,
     fluent_preds = {e.predicate for s in schemas for e in s.effects}
     static_atoms = frozenset(a for a in problem.init if a[0] not in fluent_preds)
 
-    allowed_of: list[dict[str, frozenset[str]]] = []
-    for s in schemas:
-        allowed: dict[str, frozenset[str]] = {}
-        for name, types in zip(s.params, s.param_types):
-            allowed[name] = frozenset().union(*(members.get(t, frozenset()) for t in types))
-        allowed_of.append(allowed)
-    # predicate -> (schema, the triggering atom's arguments, the other positive atoms)
-    triggers: dict[str, list[tuple[int, tuple[str, ...], list[AtomFormula]]]] = {}
-    for si, s in enumerate(schemas):
-        for ai, atom in enumerate(s.pre.positive):
-            rest = list(s.pre.positive[:ai] + s.pre.positive[ai + 1:])
-            triggers.setdefault(atom.predicate, []).append((si, atom.args, rest))
+    allowed_of = [_allowed_values(s, members) for s in schemas]
+    triggers = _triggers(schemas)
 
     reached: set[Atom] = set()
     done: dict[str, list[tuple[str, ...]]] = {}
@@ -203,23 +230,13 @@ def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS,
 
     def emit(si: int, binding: dict[str, str]) -> None:
         s = schemas[si]
-        free = [p for p in s.params if p not in binding]
-        if free:
-            domains = [sorted(allowed_of[si][p]) for p in free]
-            fulls: Iterable[dict[str, str]] = (
-                {**binding, **dict(zip(free, values))} for values in itertools.product(*domains))
-        else:  # every parameter bound by the preconditions (``full`` is only read)
-            fulls = (binding,)
-        for full in fulls:
+        for full in _full_bindings(s, binding, allowed_of[si]):
             tick()
             args = tuple([full[p] for p in s.params])
             if (si, args) in seen_bindings:
                 continue
             seen_bindings.add((si, args))
-            if any((full.get(l, l) == full.get(r, r)) != eq for l, r, eq in s.pre.equalities):
-                continue
-            if any(a.predicate not in fluent_preds and substitute(a, full) in static_atoms
-                   for a in s.pre.negative):
+            if not _static_preconditions_hold(s, full, fluent_preds, static_atoms):
                 continue
             raw_ops.append((si, args))
             if len(raw_ops) > max_operators:

@@ -208,6 +208,64 @@ def _make_gif_writer(base: Any) -> Any:
     return SharedPaletteGifWriter
 
 
+def _check_frame_count(duration: float, fps: float, speed: float) -> None:
+    """Refuse a video of more than :data:`MAX_FRAMES` frames (naming the --speed that fits)."""
+    n_frames = duration * fps / speed + 2
+    if n_frames > MAX_FRAMES:
+        raise InputError(f"--speed {speed:g}: the video of {duration:.3g} s at {fps:g} fps "
+                         f"would have {n_frames:.3g} frames, more than {MAX_FRAMES}; use a larger --speed "
+                         f"(at least {duration * fps / (MAX_FRAMES - 2):.3g}) or a lower --fps")
+
+
+def _view_box(frames: list[Any], tcp: np.ndarray, aspect: float) -> tuple[np.ndarray, np.ndarray]:
+    """The centre and span of the image plane that holds every frame's polygons and the TCP
+    path, with a margin, widened to the frame's aspect ratio."""
+    pts = np.concatenate([np.concatenate(v) for v, _ in frames] + [tcp])
+    lo, hi = pts.min(0), pts.max(0)
+    centre, span = (lo + hi) / 2, (hi - lo) * 1.12 + 0.02
+    span = np.array([max(span[0], span[1] * aspect), max(span[1], span[0] / aspect)])
+    return centre, span
+
+
+def _figure(plt: Any, size: tuple[int, int], centre: np.ndarray, span: np.ndarray) -> tuple[Any, Any]:
+    """The figure of ``size`` pixels and its scene axes (above the timeline strip) over the view box."""
+    w_px, h_px = size
+    fig = plt.figure(figsize=(w_px / 100, h_px / 100), dpi=100)
+    ax = fig.add_axes((0.0, 0.06, 1.0, 0.94))
+    ax.set_xlim(centre[0] - span[0] / 2, centre[0] + span[0] / 2)
+    ax.set_ylim(centre[1] - span[1] / 2, centre[1] + span[1] / 2)
+    ax.set_aspect("equal")
+    ax.axis("off")
+    fig.patch.set_facecolor("#f4f4f0")
+    return fig, ax
+
+
+def _draw_places(ax: Any, scene: Any, cam: Any) -> None:
+    """Each place region as a dashed outline on its support, with its name."""
+    for place in scene.places:
+        c, s = np.array(place.center), np.array(place.size) / 2
+        foot = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1], [-1, -1]]) * s[:2] + c[:2]
+        support = region_support(scene, place)
+        z = (scene.table.top_z if support is None else support.z) + 0.001
+        xy = cam.project(np.column_stack([foot, np.full(5, z)]))
+        ax.plot(xy[:, 0], xy[:, 1], ls="--", lw=0.8, color="#6b5a45", zorder=1.5)
+        ax.text(xy[0, 0], xy[0, 1], place.name, fontsize=7, color="#4a3f30", zorder=1.5, va="top")
+
+
+def _draw_timeline(fig: Any, run: RunData, t: np.ndarray) -> Any:
+    """The strip of the plan's actions along the run's time; returns its moving marker."""
+    strip = fig.add_axes((0.02, 0.012, 0.96, 0.035))
+    strip.set_xlim(t[0], t[-1])
+    strip.set_ylim(0, 1)
+    strip.axis("off")
+    ai = run.traj["action_index"]
+    for a in range(len(run.actions)):
+        rows = np.flatnonzero(ai == a)
+        if rows.size:
+            strip.axvspan(t[rows[0]], t[rows[-1]], color=_ACTION_COLORS[a % len(_ACTION_COLORS)], lw=0)
+    return strip.axvline(t[0], color="black", lw=2.0)
+
+
 def render_run(
     run: RunData,
     out: str | Path,
@@ -236,11 +294,7 @@ def render_run(
     run.check_matches(replay.arm.n_dofs, replay.object_names, scene.file)
     t = run.traj["time"]
     speed = options.speed if options.speed is not None else auto_speed(float(t[-1] - t[0]))
-    n_frames = float(t[-1] - t[0]) * options.fps / speed + 2
-    if n_frames > MAX_FRAMES:
-        raise InputError(f"--speed {speed:g}: the video of {float(t[-1] - t[0]):.3g} s at {options.fps:g} fps "
-                         f"would have {n_frames:.3g} frames, more than {MAX_FRAMES}; use a larger --speed "
-                         f"(at least {float(t[-1] - t[0]) * options.fps / (MAX_FRAMES - 2):.3g}) or a lower --fps")
+    _check_frame_count(float(t[-1] - t[0]), options.fps, speed)
     idx = frame_indices(t, options.fps, speed)
     cam = _Camera(options.azimuth_deg, options.elevation_deg)
 
@@ -253,28 +307,9 @@ def render_run(
         frames.append(_frame_polys(blocks + replay.moving_shapes(), cam))
     tcp = cam.project(run.traj["tcp_xyz"])
 
-    pts = np.concatenate([np.concatenate(v) for v, _ in frames] + [tcp])
-    lo, hi = pts.min(0), pts.max(0)
-    centre, span = (lo + hi) / 2, (hi - lo) * 1.12 + 0.02
-    aspect = w_px / h_px
-    span = np.array([max(span[0], span[1] * aspect), max(span[1], span[0] / aspect)])
-
-    fig = plt.figure(figsize=(w_px / 100, h_px / 100), dpi=100)
-    ax = fig.add_axes((0.0, 0.06, 1.0, 0.94))
-    ax.set_xlim(centre[0] - span[0] / 2, centre[0] + span[0] / 2)
-    ax.set_ylim(centre[1] - span[1] / 2, centre[1] + span[1] / 2)
-    ax.set_aspect("equal")
-    ax.axis("off")
-    fig.patch.set_facecolor("#f4f4f0")
+    fig, ax = _figure(plt, (w_px, h_px), *_view_box(frames, tcp, w_px / h_px))
     ax.add_collection(PolyCollection(table_verts, facecolors=table_cols, edgecolors="none", zorder=1))
-    for place in scene.places:
-        c, s = np.array(place.center), np.array(place.size) / 2
-        foot = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1], [-1, -1]]) * s[:2] + c[:2]
-        support = region_support(scene, place)
-        z = (scene.table.top_z if support is None else support.z) + 0.001
-        xy = cam.project(np.column_stack([foot, np.full(5, z)]))
-        ax.plot(xy[:, 0], xy[:, 1], ls="--", lw=0.8, color="#6b5a45", zorder=1.5)
-        ax.text(xy[0, 0], xy[0, 1], place.name, fontsize=7, color="#4a3f30", zorder=1.5, va="top")
+    _draw_places(ax, scene, cam)
     ax.plot(tcp[:, 0], tcp[:, 1], lw=0.6, color="#1f77b4", alpha=0.25, zorder=1.6)
     bodies = PolyCollection([], edgecolors="#00000040", linewidths=0.4, zorder=2)
     ax.add_collection(bodies)
@@ -285,16 +320,7 @@ def render_run(
     ax.text(0.985, 0.935, f"{scene.name}, {speed:.3g}x real time", transform=ax.transAxes, fontsize=7,
             va="top", ha="right", color="#555555", zorder=5)
 
-    strip = fig.add_axes((0.02, 0.012, 0.96, 0.035))
-    strip.set_xlim(t[0], t[-1])
-    strip.set_ylim(0, 1)
-    strip.axis("off")
-    ai = run.traj["action_index"]
-    for a in range(len(run.actions)):
-        rows = np.flatnonzero(ai == a)
-        if rows.size:
-            strip.axvspan(t[rows[0]], t[rows[-1]], color=_ACTION_COLORS[a % len(_ACTION_COLORS)], lw=0)
-    marker = strip.axvline(t[0], color="black", lw=2.0)
+    marker = _draw_timeline(fig, run, t)
 
     n_actions = len(run.actions)
     n = len(idx)

@@ -47,6 +47,12 @@ class LayeredFF:
 
     def evaluate(self, state: State, want_helpful: bool = True
                  ) -> tuple[float, frozenset[Operator]]:
+        """``(h, helpful operators)`` of ``state``: the layered graph forward, the relaxed plan
+        backwards, then FF's helpful actions (skipped unless ``want_helpful``).
+
+        A documented hot loop: search calls it once per evaluated state, so the three phases
+        stay in one body with the masks and tables in locals (no per-phase calls or tuples).
+        """
         goal = self._goal
         state = State(self._extend(state))  # with the complement facts
         reached: int = state
