@@ -38,7 +38,7 @@ def test_the_bound_is_a_lower_bound_and_saves_most_solves() -> None:
     q1 = Q_READY + 0.4
     for J in walk(arm, Q_READY, q1, 400):
         assert guard.solve(J, np.ones(6)) is not None
-        assert guard._bound <= np.linalg.svd(J, compute_uv=False)[-1] + 1e-12
+        assert guard.bound <= np.linalg.svd(J, compute_uv=False)[-1] + 1e-12
     assert guard.calls == 400
     assert guard.solves < 40  # small steps: the bound rarely needs renewing
 

@@ -11,6 +11,7 @@ import pytest
 from tooluse.errors import UnknownName
 from tooluse.planning import ground, parse_domain, parse_problem, plan
 from tooluse.planning.heuristics import HFFHeuristic, LamaHeuristic, LandmarkCountHeuristic
+from tooluse.planning.heuristics.relaxed import RelaxedTask
 from tooluse.planning.search.open_lists import TieredOpenList
 from tooluse.planning.task import Task, bits
 
@@ -79,7 +80,7 @@ def test_goal_handempty_is_reached_after_every_holding_landmark():
     h0 = lm(task.init)
     # not accepted initially (each holding landmark deletes it), so picking a screw
     # progresses: holding screw1 is accepted and handempty was already counted
-    assert h0 == bin(lm.landmarks & ~lm._extend(task.init)).count("1") + 1
+    assert h0 == bin(lm.landmarks & ~RelaxedTask.of(task).extend(task.init)).count("1") + 1
     picked = task.apply(op_named(task, "(pick screw1 spot1)"), task.init)
     lm.notify(task.init, picked)
     assert lm(picked) == h0 - 1

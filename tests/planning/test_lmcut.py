@@ -164,7 +164,7 @@ def test_operators_that_cannot_reach_the_goal_are_dropped():
 
 
 def test_each_cost_kind_has_its_exploration():
-    explorations = {name: LMCutHeuristic(TASKS[name]())._explore.__name__ for name in TASKS}
+    explorations = {name: LMCutHeuristic(TASKS[name]()).exploration for name in TASKS}
     assert explorations["gripper-p3"] == "explore_unit"
     assert explorations["freight"] == "explore_integer"  # zero-cost load/unload
     assert explorations["network-derived"] == "explore_integer"  # zero-cost axioms

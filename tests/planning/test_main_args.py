@@ -31,14 +31,14 @@ LEFT_TO_ARGPARSE = [
 
 @pytest.mark.parametrize("argv", READ_QUICKLY)
 def test_quick_args_equal_argparse(argv: list[str]) -> None:
-    quick = cli._quick_args(argv)
+    quick = cli.quick_args(argv)
     assert quick is not None
-    assert vars(quick) == vars(cli._parser().parse_args(argv))
+    assert vars(quick) == vars(cli.build_parser().parse_args(argv))
 
 
 @pytest.mark.parametrize("argv", LEFT_TO_ARGPARSE)
 def test_unusual_command_lines_go_to_argparse(argv: list[str]) -> None:
-    assert cli._quick_args(argv) is None
+    assert cli.quick_args(argv) is None
 
 
 def test_argparse_still_reports_errors(capsys: pytest.CaptureFixture[str]) -> None:
@@ -52,8 +52,8 @@ def test_quick_path_does_not_import_argparse() -> None:
     import subprocess
     import sys
 
-    code = ("import sys, tooluse.planning.__main__ as m; m._quick_args(['d', 'p', '--json']); "
-            "m._json_text({'plan': ['(a b)'], 'cost': 2.5, 'h': None}); "
+    code = ("import sys, tooluse.planning.__main__ as m; m.quick_args(['d', 'p', '--json']); "
+            "m.json_text({'plan': ['(a b)'], 'cost': 2.5, 'h': None}); "
             "print('argparse' in sys.modules, 'json' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout.split()
@@ -90,7 +90,7 @@ def test_json_text_equals_json_dumps() -> None:
     rng = random.Random(11)
     for _ in range(3000):
         value = _random_value(rng)
-        assert cli._json_text(value) == json.dumps(value), repr(value)
+        assert cli.json_text(value) == json.dumps(value), repr(value)
 
 
 def test_json_summary_of_a_real_plan(tmp_path) -> None:
@@ -103,5 +103,5 @@ def test_json_summary_of_a_real_plan(tmp_path) -> None:
     _task, result = solve_files(str(DATA / "gripper.pddl"), str(DATA / "gripper-p2.pddl"),
                                 config="lama-first")
     summary = result.summary()
-    assert cli._json_text(summary) == json.dumps(summary)
-    assert json.loads(cli._json_text(summary))["plan"] == [op.name for op in result.actions]
+    assert cli.json_text(summary) == json.dumps(summary)
+    assert json.loads(cli.json_text(summary))["plan"] == [op.name for op in result.actions]

@@ -46,6 +46,12 @@ class SigmaBound:
         self.calls = 0
         self.solves = 0
 
+    @property
+    def bound(self) -> float:
+        """The current lower bound on the smallest singular value of the last Jacobian
+        (0 before the first call)."""
+        return self._bound
+
     def solve(self, J: NDArray[np.float64], r: NDArray[np.float64]) -> NDArray[np.float64] | None:
         """As :func:`~tooluse.motion.pseudo_inverse.undamped_pinv_solve` ``(J, r, sigma_min)``."""
         self.calls += 1

@@ -17,7 +17,7 @@ from tooluse.errors import ToolUseError
 from . import CONFIGS, DEFAULT_CONFIG, HEURISTICS, SEARCHES, solve_files, write_plan
 
 
-#: The options :func:`_quick_args` reads, by spelling: their ``argparse`` destinations.
+#: The options :func:`quick_args` reads, by spelling: their ``argparse`` destinations.
 _VALUED = {
     "-o": "output", "--output": "output", "--config": "config", "--search": "search",
     "--heuristic": "heuristic", "--weight": "weight", "--time-limit": "time_limit",
@@ -28,11 +28,11 @@ _FLOATS = frozenset({"weight", "time_limit", "memory_limit"})
 _CHOICES: dict[str, Collection[str]] = {"config": CONFIGS, "search": SEARCHES, "heuristic": HEURISTICS}
 
 
-def _quick_args(argv: list[str]) -> SimpleNamespace | None:
+def quick_args(argv: list[str]) -> SimpleNamespace | None:
     """The arguments of the plain command lines scripts and benchmarks use, read without
     :mod:`argparse` (whose import costs a tenth of a small task's planning time); ``None``
     for anything else (help, abbreviations, ``--opt=value``, errors ...), which
-    :func:`_parser` then reads and reports exactly as before."""
+    :func:`build_parser` then reads and reports exactly as before."""
     values: dict[str, object] = {"output": None, "config": None, "search": None,
                                  "heuristic": None, "weight": 2.0, "time_limit": None,
                                  "memory_limit": None, "stats": False, "json": False}
@@ -65,7 +65,7 @@ def _quick_args(argv: list[str]) -> SimpleNamespace | None:
 
 
 class _NotPlain(Exception):
-    """A value :func:`_json_text` leaves to :func:`json.dumps`."""
+    """A value :func:`json_text` leaves to :func:`json.dumps`."""
 
 
 def _plain_json(value: object) -> str:
@@ -93,7 +93,7 @@ def _plain_json(value: object) -> str:
     raise _NotPlain
 
 
-def _json_text(value: object) -> str:
+def json_text(value: object) -> str:
     """``json.dumps(value)``, written directly for the plain values of a plan summary
     (:mod:`json` costs a few percent of a small task's whole run); anything else (escapes,
     NaN, other types) goes to :func:`json.dumps`."""
@@ -105,7 +105,9 @@ def _json_text(value: object) -> str:
         return json.dumps(value)
 
 
-def _parser():  # noqa: ANN202 - argparse is imported only here
+def build_parser():  # noqa: ANN202 - argparse is imported only here
+    """The :mod:`argparse` parser of ``python -m tooluse.planning`` (for the command lines
+    :func:`quick_args` leaves to it: help, abbreviations, errors)."""
     import argparse
 
     parser = argparse.ArgumentParser(prog="python -m tooluse.planning",
@@ -129,7 +131,7 @@ def _parser():  # noqa: ANN202 - argparse is imported only here
 def main(argv: list[str] | None = None) -> int:
     if argv is None:
         argv = sys.argv[1:]
-    args = _quick_args(argv) or _parser().parse_args(argv)
+    args = quick_args(argv) or build_parser().parse_args(argv)
     options: dict[str, object] = {"memory_limit": args.memory_limit}
     search, heuristic = args.search, args.heuristic
     if search or heuristic:
@@ -149,7 +151,7 @@ def main(argv: list[str] | None = None) -> int:
         with open(args.output, "w", encoding="utf-8") as handle:
             handle.write(text)
     if args.json:
-        print(_json_text(result.summary()))
+        print(json_text(result.summary()))
     elif not args.output:
         sys.stdout.write(text)
     if args.stats:

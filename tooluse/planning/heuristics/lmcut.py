@@ -57,6 +57,12 @@ class LMCutHeuristic:
     ``exact`` finds cuts by a forward search; ``ties`` is ``"auto"`` or one of
     :data:`~.lmcut_task.TIE_BREAKING`."""
 
+    @property
+    def exploration(self) -> str:
+        """The name of the h^max exploration this task uses (``explore_unit``, ``explore_integer``
+        or ``explore_heap``, by its operator costs)."""
+        return self._explore.__name__
+
     def __init__(self, task: Task, exact: bool = False, ties: str = "auto") -> None:
         if task.has_conditional_effects:
             raise InputError("heuristic 'lmcut' does not support conditional effects; valid "
