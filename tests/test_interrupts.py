@@ -66,7 +66,7 @@ def test_before_the_run_folder_nothing_is_left(tmp_path: Path, point: str, code:
 
 @pytest.mark.parametrize("point, code, files", [
     # made and locked, nothing run yet: a report saying so
-    ("tooluse.execution.outputs:RunFolder._lock=TERM", 143, ["report.json"]),
+    ("tooluse.execution.outputs:RunFolder.lock=TERM", 143, ["report.json"]),
     # planning: no trajectory exists yet
     ("tooluse.planning:solve_problem=INT", 130, ["report.json"]),
     # in the middle of the pick (its 40th control step)
@@ -84,12 +84,12 @@ def test_an_interrupted_run_has_a_report_that_says_so(tmp_path: Path, point: str
 
 
 @pytest.mark.parametrize("point", [
-    "tooluse.execution.executor:_collect=INT",          # the run has ended: its state is read
+    "tooluse.execution.executor:collect_end_of_run=INT",  # the run has ended: its state is read
     f"{REC}.save=TERM",                                  # writing trajectory.npz
     "tooluse.execution.plot:plot_summary=INT",           # drawing summary.png
     "tooluse.execution.report:RunReport.write=TERM",     # writing report.json
     "tooluse.execution.outputs:RunFolder.close=INT",     # after the report, releasing the folder
-    "tooluse.cli:_flush=TERM",                           # flushing stdout, the last thing main does
+    "tooluse.cli:flush_stream=TERM",                     # flushing stdout, the last thing main does
     "atexit=TERM",                                       # while Python shuts down
 ])
 def test_a_signal_during_the_final_save_waits_and_changes_nothing(tmp_path: Path, point: str) -> None:

@@ -9,20 +9,22 @@ Every ``.py`` file under ``tests/`` is read as a syntax tree and refused if it
   module it imported; attributes of ``self``/``cls`` and names the test file defines itself
   (its own helpers, fakes and their fields) are its own;
 - names such an attribute by string in ``getattr``/``setattr``/``hasattr``/``delattr`` or
-  ``monkeypatch.setattr`` (``"tooluse.x._y"`` too).
-Dunder names (``__dict__``, ``__name__``) are not private. Strings that hold code or interrupt
-points (``"tooluse.cli:_flush"``) are not read.
+  ``monkeypatch.setattr`` (``"tooluse.x._y"`` too), or wraps one by an interrupt point
+  (``"tooluse.x:_y=INT"``, ``"tooluse.x:Class._y=TERM"``: tests/interrupt_at.py).
+Dunder names (``__dict__``, ``__name__``) are not private. Strings that hold code are not read.
 """
 
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 ATTRIBUTE_FUNCTIONS = {"getattr", "setattr", "hasattr", "delattr"}
+INTERRUPT_POINT = re.compile(r"(tooluse(?:\.\w+)*):([\w.]+)")
 
 
 def is_private(name: str) -> bool:
@@ -88,7 +90,11 @@ def private_uses(source: str, filename: str, tooluse_private: set[str]) -> list[
                 if node.module.startswith("tooluse") and is_private(a.name):
                     found.append((node.lineno, f"{node.module}.{a.name}"))
     for node in ast.walk(tree):
-        if isinstance(node, ast.Attribute) and is_private(node.attr):
+        if isinstance(node, ast.Constant) and isinstance(node.value, str):
+            point = INTERRUPT_POINT.match(node.value)
+            if point and any(is_private(p) for p in (*point[1].split("."), *point[2].split("."))):
+                found.append((node.lineno, point[0]))
+        elif isinstance(node, ast.Attribute) and is_private(node.attr):
             base = node.value
             if isinstance(base, ast.Name) and base.id in ("self", "cls"):
                 continue
@@ -119,7 +125,7 @@ def tooluse_private() -> set[str]:
 
 
 def test_no_test_touches_a_private_name_of_tooluse(tooluse_private: set[str]) -> None:
-    files = sorted((REPO / "tests").rglob("*.py"))
+    files = sorted(p for p in (REPO / "tests").rglob("*.py") if p != Path(__file__).resolve())  # this file's snippets are data
     assert len(files) > 50  # the whole suite is read
     offenders = [hit for path in files
                  for hit in private_uses(path.read_text(encoding="utf-8"), str(path.relative_to(REPO)),
@@ -142,6 +148,8 @@ PRIVATE = {"_carried", "_turn_screw", "_collect", "_kernels"}
      "tooluse.execution.executor._collect"),
     ("from tooluse.motion._kernels import thin_svd\n", 1, "tooluse.motion._kernels"),
     ("import tooluse.motion._kernels\n", 1, "tooluse.motion._kernels"),
+    ("POINTS = [\n    'tooluse.cli:_flush=TERM',\n]\n", 2, "tooluse.cli:_flush"),
+    ("run('tooluse.execution.outputs:RunFolder._lock=INT')\n", 1, "tooluse.execution.outputs:RunFolder._lock"),
 ])
 def test_the_scanner_finds_each_kind_of_touch(snippet: str, line: int, name: str) -> None:
     assert private_uses(snippet, "tests/test_bad.py", PRIVATE) == [f"tests/test_bad.py:{line}: {name}"]
@@ -154,11 +162,12 @@ def test_the_scanner_finds_each_kind_of_touch(snippet: str, line: int, name: str
     "import argparse\nargparse._SubParsersAction\n",  # not tooluse
     "from tooluse.motion._kernels import thin_svd\n",  # read as test_kernels.py: its own unit test
     "from tooluse.sim import world\nworld.carried\n",
+    "POINTS = ['tooluse.cli:flush_stream=TERM', 'tooluse.execution.report:RunReport.write=INT']\n",
 ])
 def test_the_scanner_lets_own_and_public_names_pass(snippet: str) -> None:
     assert private_uses(snippet, "tests/motion/test_kernels.py", PRIVATE) == []
 
 
 def test_the_scanner_knows_the_private_names_of_tooluse(tooluse_private: set[str]) -> None:
-    assert {"_flush", "_kernels"} <= tooluse_private  # a function and a private module
+    assert {"_main", "_kernels"} <= tooluse_private  # a function and a private module
     assert not any(name.startswith("__") and name.endswith("__") for name in tooluse_private)

@@ -40,14 +40,15 @@ def main(argv: list[str] | None = None) -> int:
     disarm = install_interrupt_handlers()
     try:
         code = _main(argv)
-        _flush(sys.stdout)  # a pipe may block: while a signal can still end the process
+        flush_stream(sys.stdout)  # a pipe may block: while a signal can still end the process
     except KeyboardInterrupt as exc:  # this handler cannot be interrupted: only the first signal raises
         code = interrupted_exit_code(exc)
     disarm()
     return code
 
 
-def _flush(stream: Any) -> None:
+def flush_stream(stream: Any) -> None:
+    """Flush ``stream``; one closed early (a pipe) or already closed is no error."""
     try:
         stream.flush()
     except (BrokenPipeError, ValueError):  # closed early, or already closed

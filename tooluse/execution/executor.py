@@ -302,7 +302,7 @@ def _finish(report: RunReport, run: _Execution | None, scene: Scene, folder: Run
     for _ in range(3):  # every signal after the first one is only counted, so this ends
         try:
             with Deferred() as signals:
-                arrays = _collect(report, run, wall0)
+                arrays = collect_end_of_run(report, run, wall0)
                 if folder is not None and folder.started:
                     interrupted = report.error_type == "Interrupted"
                     folder.save(report, run.recorder if run is not None else None, arrays,
@@ -321,7 +321,8 @@ def _finish(report: RunReport, run: _Execution | None, scene: Scene, folder: Run
         raise late
 
 
-def _collect(report: RunReport, run: _Execution | None, wall0: float) -> dict[str, np.ndarray] | None:
+def collect_end_of_run(report: RunReport, run: _Execution | None,
+                       wall0: float) -> dict[str, np.ndarray] | None:
     """The end-of-run fields of the report and the trajectory arrays (None before execution)."""
     report.wall_time_s = time.perf_counter() - wall0
     if run is None:

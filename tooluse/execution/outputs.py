@@ -87,7 +87,7 @@ class RunFolder:
                 self.path.mkdir(exist_ok=True)
             except OSError as exc:
                 raise InputError(f"--out: {self.path}: cannot create the folder: {exc.strerror or exc}") from None
-        self._lock()
+        self.lock()
         try:
             if not self.default:  # a new default folder is empty
                 self._refuse_earlier()  # again, under the lock: another run may have finished meanwhile
@@ -98,7 +98,8 @@ class RunFolder:
             raise
         self.started = True
 
-    def _lock(self) -> None:
+    def lock(self) -> None:
+        """Lock the folder against another run (no-op where the file system has no locks)."""
         if fcntl is None:
             return
         fd = os.open(self.path, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
