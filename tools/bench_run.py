@@ -52,6 +52,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import tooluse.skills.moves as moves  # noqa: E402
+import tooluse.skills.transits as transits  # noqa: E402
+import tooluse.skills.turns as turns  # noqa: E402
 from tooluse.execution import control_params  # noqa: E402
 from tooluse.execution.executor import plan_scene  # noqa: E402
 from tooluse.execution.recorder import Recorder  # noqa: E402
@@ -139,9 +141,11 @@ def breakdown_run(scene_file: Path, physics: bool) -> dict:  # type: ignore[type
     else:  # a step's check, skipped where the certified clearance rules a contact out
         world.collisions.check_step = timed(world.collisions.check_step, "check")  # type: ignore[method-assign]
     world.path_collision = timed(world.path_collision, "planning", nested=True)  # type: ignore[method-assign]
-    saved = moves.solve_ik, moves.dry_run_line
-    moves.solve_ik = timed(moves.solve_ik, "planning", nested=True)
-    moves.dry_run_line = timed(moves.dry_run_line, "planning", nested=True)
+    # goal selection (transits, turn choice) and line dry runs count as planning
+    patched = [(transits, "solve_ik"), (turns, "solve_ik"), (moves, "dry_run_line")]
+    saved = [getattr(module, name) for module, name in patched]
+    for module, name in patched:
+        setattr(module, name, timed(getattr(module, name), "planning", nested=True))
     steps = [0]
     record = timed(recorder.record, "recorder")
 
@@ -156,7 +160,8 @@ def breakdown_run(scene_file: Path, physics: bool) -> dict:  # type: ignore[type
             SKILLS[op.schema](ctx, *op.args)
         total = clock() - t0
     finally:
-        moves.solve_ik, moves.dry_run_line = saved
+        for (module, name), original in zip(patched, saved):
+            setattr(module, name, original)
     n = max(steps[0], 1)
     us = {k: v / n * 1e6 for k, v in spent.items()}
     out = {
