@@ -54,7 +54,10 @@ def test_tooluse_domain_parses():
         "pick", "place", "insert", "release", "grasp-tool", "engage", "drive", "disengage",
         "return-tool"]
     assert d.ancestors("rack") == ("rack", "region", "object")
-    assert d.requirements == (":strips", ":typing", ":negative-preconditions")
+    assert d.requirements == (":strips", ":typing", ":negative-preconditions", ":equality",
+                              ":disjunctive-preconditions", ":universal-preconditions",
+                              ":conditional-effects")
+    assert d.predicates["obstructs"] is not None  # learnt by refinement (docs/refinement.md)
 
 
 def test_missing_paren_points_at_the_next_section():

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from typing import Any
 
 from tooluse.errors import InputError, NoPlanFound, UnknownName
@@ -210,15 +210,17 @@ def read_text(path: str) -> str:
 
 def solve_problem(domain: Domain, problem: Problem, search: str | None = None,
                   heuristic: str | None = None, time_limit: float | None = None,
-                  budget: Budget | None = None, **options: object) -> tuple[Task, Plan]:
-    """Ground and solve a parsed problem; ``options`` go to :func:`plan`. ``time_limit``
+                  budget: Budget | None = None, excluded: Iterable[str] = (),
+                  **options: object) -> tuple[Task, Plan]:
+    """Ground and solve a parsed problem without the ``excluded`` ground actions (names
+    such as ``"(pick screw1 tray1)"``); ``options`` go to :func:`plan`. ``time_limit``
     and ``options["memory_limit"]`` (or an already running ``budget``) hold for grounding,
     building the task and the heuristic, and the search. The plan's ``times`` add
     ``ground``."""
     if budget is None:
         budget = Budget(time_limit, options.get("memory_limit"))  # type: ignore[arg-type]
     start = time.perf_counter()
-    task = ground(domain, problem, budget=budget)
+    task = ground(domain, problem, budget=budget, excluded=excluded)
     grounded = time.perf_counter()
     budget.check("grounding")
     result = plan(task, search, heuristic, budget.remaining(), **options)  # type: ignore[arg-type]

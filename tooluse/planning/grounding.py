@@ -11,6 +11,10 @@ delete effects are ignored are built (a semi-naive fixpoint: a binding is found
 when the last of its precondition facts is reached). Static facts (of
 predicates no action changes) are checked here and removed from operators;
 negative preconditions on facts that can never be true are dropped.
+
+``excluded`` ground actions (``"(pick screw1 tray1)"``, as :attr:`Operator.name` writes
+them) are never built: a caller that learnt that an action cannot be executed (the
+executor's refinement, docs/refinement.md) plans without it, whatever the domain.
 """
 
 from __future__ import annotations
@@ -32,7 +36,7 @@ from .build_task import Schema as _Schema
 from .build_task import build_task as _build_task
 from .task import Task
 
-__all__ = ["ground", "MAX_OPERATORS", "GOAL_PREDICATE"]
+__all__ = ["ground", "excluded_keys", "MAX_OPERATORS", "GOAL_PREDICATE"]
 
 _log = get_logger(__name__)
 
@@ -194,9 +198,20 @@ def _static_preconditions_hold(s: _Schema, full: Mapping[str, str], fluent_preds
                    for a in s.pre.negative)
 
 
+def excluded_keys(excluded: Iterable[str]) -> frozenset[tuple[str, ...]]:
+    """``"(pick screw1 tray1)"`` -> ``("pick", "screw1", "tray1")`` (case-folded, as names are)."""
+    keys = set()
+    for name in excluded:
+        words = name.strip().lstrip("(").rstrip(")").lower().split()
+        if words:
+            keys.add(tuple(words))
+    return frozenset(keys)
+
+
 def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS,
-           budget: Budget | None = None) -> Task:
-    """Ground ``problem`` of ``domain`` into a compact :class:`Task`.
+           budget: Budget | None = None, excluded: Iterable[str] = ()) -> Task:
+    """Ground ``problem`` of ``domain`` into a compact :class:`Task`, without the
+    ``excluded`` ground actions (names such as ``"(pick screw1 tray1)"``).
 
     Raises :class:`~tooluse.errors.LimitReached` when more than ``max_operators``
     ground operators (or a quantifier over too many objects) would be built, or when
@@ -222,6 +237,7 @@ def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS,
     queue: deque[Atom] = deque()
     seen_bindings: set[tuple[int, tuple[str, ...]]] = set()
     raw_ops: list[tuple[int, tuple[str, ...]]] = []
+    banned = excluded_keys(excluded)
 
     def push(atom: Atom) -> None:
         if atom not in reached:
@@ -236,6 +252,8 @@ def ground(domain: Domain, problem: Problem, max_operators: int = MAX_OPERATORS,
             if (si, args) in seen_bindings:
                 continue
             seen_bindings.add((si, args))
+            if banned and s.kind == "action" and (s.name, *args) in banned:
+                continue
             if not _static_preconditions_hold(s, full, fluent_preds, static_atoms):
                 continue
             raw_ops.append((si, args))
