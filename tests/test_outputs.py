@@ -12,7 +12,8 @@ import pytest
 
 from tooluse.errors import InputError
 from tooluse.execution import RunOptions, parse_fault, run_scene
-from tooluse.outputs import TRAJECTORY_ARRAYS, Machine, Report, RunMetrics, field_rows, load_report, report_from_dict
+from tooluse.outputs import (TRAJECTORY_ARRAYS, KnowledgeRecord, Machine, RefinedActionRecord, RefinementRecord, Report,
+                             RunMetrics, field_rows, load_report, report_from_dict)
 from tooluse.scene import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -85,7 +86,10 @@ def _minimal() -> dict:  # type: ignore[type-arg]
         scene="s.toml", goal="(handempty)", success=True, plan=(), steps=(), initial_facts=(),
         final_facts=(), objects={}, metrics=RunMetrics(
             0, 0, 0, 0.0, {}, {}, {}, 0, math.inf), error=None, error_type=None, exit_code=0,
-        planning_time_s=0.0, sim_time_s=0.0, wall_time_s=0.0, replans=(), faults=(), seed=None,
+        planning_time_s=0.0, sim_time_s=0.0, wall_time_s=0.0, replans=(),
+        refinement=RefinementRecord(1, 0.5, True, (RefinedActionRecord("(pick s t)", 2.5),)), knowledge=(
+            KnowledgeRecord("refinement", 1, "(pick s t)", "excluded", None, "why", ("a", "b"), None),),
+        faults=(), seed=None,
         options={}, files=("report.json",), notes=(), versions={}, machine=Machine("cpu", 2, "Linux"),
     ).to_dict()))
 

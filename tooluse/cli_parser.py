@@ -48,6 +48,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--stats", action="store_true", help="print search statistics on stderr")
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p.add_argument("--graph", metavar="FILE", help="also draw the plan's causal-link graph (.svg or .png)")
+    p.add_argument("--refine", action="store_true",
+                   help="also find every action's motions on a kinematic copy of the world (no execution) and "
+                   "print each with its motion time; what cannot be refined is learnt and the plan made again "
+                   "(exit 3 if no plan remains; docs/refinement.md)")
     add_planner_args(p)
 
     p = sub.add_parser("run", help="plan and execute in DART, write a report")

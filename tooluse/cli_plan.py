@@ -72,6 +72,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
     from tooluse.scene import load_scene
 
     scene = load_scene(args.world)
+    if args.refine:
+        return refine_plan(args, scene)
     planned = plan_scene(scene, args.goal, search=args.search, heuristic=args.heuristic, **planner_limits(args))
     print_stats(args, planned.plan)
     if args.graph:
@@ -93,6 +95,37 @@ def cmd_plan(args: argparse.Namespace) -> int:
         )
     elif not args.output:  # as in plain PDDL mode: -o writes the file instead of stdout
         sys.stdout.write(planning.write_plan(planned.plan.actions))
+    return 0
+
+
+def refine_plan(args: argparse.Namespace, scene: Any) -> int:
+    """``plan --refine``: the refined plan, each action with its motion time (or ``--json``)."""
+    from tooluse.execution import RunOptions, refine_scene
+
+    if args.graph or args.problem_out:
+        raise InputError("--refine: --graph and --problem-out go without --refine")
+    limits = planner_limits(args)
+    options = RunOptions(search=args.search, heuristic=args.heuristic, config=limits["config"],
+                         time_limit=limits["time_limit"], memory_limit=limits["memory_limit"])
+    report = refine_scene(scene, args.goal, options)
+    actions = report.refinement["actions"]
+    if args.output:
+        write_text(args.output, "".join(f"{a['action']}\n" for a in actions) + f"; cost = {len(actions)} (unit cost)\n")
+    if args.json:
+        emit_json({"goal": report.goal, "plan": [a["action"] for a in actions], "initial_plan": report.plan,
+                   "planning_time_s": report.planning_time_s, "refinement": report.refinement,
+                   "knowledge": report.knowledge, "replans": report.replans})
+        return 0
+    for item in report.knowledge:
+        print(f"tooluse: learnt {item['fact'] or 'to exclude ' + item['action']}: {item['reason']}", file=sys.stderr)
+    if not args.output:
+        width = max((len(a["action"]) for a in actions), default=0)
+        for a in actions:
+            sys.stdout.write(f"{a['action']:<{width}}  ; {a['motion_time_s']:.2f} s\n")
+        total = sum(a["motion_time_s"] for a in actions)
+        r = report.refinement
+        sys.stdout.write(f"; {len(actions)} actions, {total:.2f} s of motion; refined in {r['time_s']:.2f} s, "
+                         f"{r['rounds']} round(s), {len(report.knowledge)} fact(s) learnt\n")
     return 0
 
 

@@ -22,6 +22,7 @@ from tooluse.errors import InputError, format_choices
 
 __all__ = [
     "Report", "StepRecord", "TransitRecord", "RunMetrics", "ObjectPose", "ReplanRecord", "FaultRecord",
+    "RefinementRecord", "RefinedActionRecord", "KnowledgeRecord",
     "Machine", "TRAJECTORY_ARRAYS", "load_report", "report_from_dict", "field_rows",
     "markdown_table", "trajectory_markdown",
 ]
@@ -108,6 +109,40 @@ class ReplanRecord:
 
 
 @dataclasses.dataclass(frozen=True)
+class RefinedActionRecord:
+    """One action of the refined plan (docs/refinement.md)."""
+
+    action: str = _doc("the ground action, `(pick screw1 tray1)`")
+    motion_time_s: float = _doc("simulated seconds of its motions, found on the kinematic fork")
+
+
+@dataclasses.dataclass(frozen=True)
+class RefinementRecord:
+    """The plan refined on a kinematic fork before the arm moves (docs/refinement.md)."""
+
+    rounds: int = _doc("refinements in the run (of a whole plan, or of its rest after a fault or a replan)")
+    time_s: float = _doc("wall-clock seconds spent refining, all rounds")
+    ok: bool = _doc("the last refinement found every action's motions")
+    actions: tuple[RefinedActionRecord, ...] = _doc(
+        "the refined plan executed last (from the state it was refined in), with its motion times")
+
+
+@dataclasses.dataclass(frozen=True)
+class KnowledgeRecord:
+    """What a failed motion taught the planner (docs/refinement.md)."""
+
+    phase: str = _doc("`refinement` (found on the fork, before the arm moved) or `execution`")
+    at_step: int = _doc("the run's step number (1-based) of the action that failed")
+    action: str = _doc("the ground action that failed, `(insert screw1 hole1)`")
+    kind: str = _doc("`obstructs` (a fact the planner sees), `excluded` (the ground action is never "
+                     "planned again); `blocked` is reserved (not produced yet)")
+    fact: str | None = _doc("the fact learnt, `(obstructs screw2 hole1)`, or null")
+    reason: str = _doc("the motion's error, in words")
+    bodies: tuple[str, ...] = _doc("the two bodies that touched (robot side first), or empty")
+    joint: str | None = _doc("the joint at its limit, or null")
+
+
+@dataclasses.dataclass(frozen=True)
 class FaultRecord:
     """A fault as it was applied (`--fault KIND@N[:ARGS]`)."""
 
@@ -151,7 +186,9 @@ class Report:
     planning_time_s: float = _doc("planner seconds, replans included")
     sim_time_s: float = _doc("simulated seconds")
     wall_time_s: float = _doc("wall-clock seconds of the whole run")
-    replans: tuple[ReplanRecord, ...] = _doc("every replan")
+    replans: tuple[ReplanRecord, ...] = _doc("every replan (those of refinement included: reason `refinement: ...`)")
+    refinement: RefinementRecord = _doc("the plan's motions found on a kinematic fork before the arm moved")
+    knowledge: tuple[KnowledgeRecord, ...] = _doc("what failed motions taught the planner, in order")
     faults: tuple[FaultRecord, ...] = _doc("the injected faults, as applied")
     seed: int | None = _doc("the seed of random faults")
     options: Mapping[str, Any] = _doc(

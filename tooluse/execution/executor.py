@@ -1,109 +1,61 @@
-"""Perceive -> plan -> act -> perceive -> (replan) ... until the goal is perceived.
+"""Perceive -> plan -> refine -> act -> perceive -> (replan) ... until the goal is perceived.
 
-The executor is where the layers meet: the scene becomes a DART world
-(:mod:`tooluse.sim`), perception turns it into facts, the planner
-(:mod:`tooluse.planning`) turns facts and goal into a plan, and each grounded
-action is bound to its skill through the explicit ``SKILLS`` registry.
+The executor is where the layers meet: the scene becomes a DART world (:mod:`tooluse.sim`),
+perception turns it into facts, the planner (:mod:`tooluse.planning`) turns facts and goal into
+a plan, and each grounded action is bound to its skill through the ``SKILLS`` registry.
 
-Monitoring: before every action the rest of the plan is replayed on the
-perceived facts (:mod:`tooluse.execution.monitor`); after every action the
-world is perceived and compared with the action's expected effects. When the
-rest of the plan no longer works from what is perceived, or a motion fails
-(unreachable pose, collision, no progress), the executor replans from the
-perceived state, at most ``max_replans`` times; the report lists each replan
-(when, why, which facts differed, the new plan). Faults
-(:mod:`tooluse.execution.faults`) are injected before the actions they name.
+Refinement (:mod:`.refinement`, docs/refinement.md): before the arm moves, every action of the
+plan gets its motions on a kinematic fork of the world; an action that cannot be refined (or
+fails while executing) becomes planner knowledge (:mod:`.knowledge`) and the planner is called
+again. A kinematic run then replays the fork's motions; a physics run runs the skills live.
 
-With ``RunOptions(plan_file=...)`` the first plan is read from an IPC plan file
-instead of planned: it is validated against the perceived initial state (a plan
-that does not apply or does not reach the goal is a
-:class:`~tooluse.errors.PlanFileError`, exit code 2), then executed. A replan
-(after a fault or a failed motion) is the planner's, as in a planned run.
+Monitoring: before every action the rest of the plan is replayed on the perceived facts
+(:mod:`.monitor`); after every action the world is perceived and compared with the action's
+expected effects. When the rest no longer works from what is perceived, or a motion fails, the
+executor replans from the perceived state, at most ``max_replans`` times, and refines the new
+plan. Faults (:mod:`.faults`) are injected before the actions they name; they make the refined
+motions stale, so the rest of the plan is refined again from the state they leave.
+
+With ``RunOptions(plan_file=...)`` the first plan is read from an IPC plan file, validated
+against the perceived initial state (:class:`~tooluse.errors.PlanFileError`, exit code 2).
 """
 
 from __future__ import annotations
 
 import logging
 import time
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
-from types import MappingProxyType
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
 from tooluse import planning
 from tooluse.atoms import Atom
-from tooluse.errors import (
-    CollisionError,
-    ExecutionError,
-    Interrupted,
-    MotionError,
-    NoPlanFound,
-    ToolUseError,
-    UnknownName,
-)
-from tooluse.execution.faults import Fault, apply_fault
+from tooluse.errors import CollisionError, ExecutionError, Interrupted, LimitReached, MotionError, NoPlanFound, ToolUseError
+from tooluse.execution.faults import FaultSchedule
+from tooluse.execution.knowledge import Knowledge
 from tooluse.execution.metrics import final_metrics
-from tooluse.execution.monitor import check_rest, expected_after, fact_diff
+from tooluse.execution.options import RunOptions, control_params
+from tooluse.execution.monitor import check_rest, expected_after, fact_diff, replan_entry
 from tooluse.execution.outputs import RunFolder
-from tooluse.execution.planner import PlannedTask, ScenePlanner
+from tooluse.execution.planner import PlannedTask, ScenePlanner, plan_scene
 from tooluse.execution.recorder import Recorder
+from tooluse.execution.refinement import MAX_ROUNDS, Refinement, refine, skill_for
 from tooluse.execution.report import RunReport, StepReport, object_poses
 from tooluse.interrupts import Deferred
 from tooluse.interrupts import exit_code as interrupt_exit_code
-from tooluse.motion import ResolvedRateParams
 from tooluse.perception import perceive
 from tooluse.scene import Scene
 from tooluse.sim import SimWorld
 from tooluse.skills import SKILLS, MotionStats, SkillContext
 
-__all__ = ["RunOptions", "plan_scene", "run_scene", "control_params"]
+__all__ = ["RunOptions", "plan_scene", "refine_scene", "run_scene", "control_params"]
 
 log = logging.getLogger(__name__)
 
 
-@dataclass(frozen=True)
-class RunOptions:
-    """How a run monitors, recovers and is disturbed."""
-
-    max_replans: int = 3
-    faults: tuple[Fault, ...] = ()
-    seed: int | None = None  # None: the scene's execution.seed
-    physics: bool = False
-    search: str | None = None  # None: the planner's default configuration (lama-first)
-    heuristic: str | None = None
-    config: str | None = None  # a planning.CONFIGS name; replaces search and heuristic
-    time_limit: float | None = None  # seconds per planner call
-    memory_limit: float | None = None  # MiB of peak memory per planner call
-    plan_file: str | Path | None = None  # an IPC plan to execute first (replans are planned)
-    #: Action schema -> skill, added to (or replacing entries of) the ``SKILLS`` registry.
-    skills: Mapping[str, Callable[..., None]] = field(default_factory=lambda: MappingProxyType({}))
-
-
-def control_params(scene: Scene) -> ResolvedRateParams:
-    ex = scene.execution
-    return ResolvedRateParams(dt=ex.dt, linear_speed=ex.linear_speed, angular_speed=ex.angular_speed)
-
-
-def plan_scene(
-    scene: Scene,
-    goal: str | None = None,
-    world: SimWorld | None = None,
-    search: str | None = None,
-    heuristic: str | None = None,
-    **limits: object,
-) -> PlannedTask:
-    """Perceive the scene's world, build the PDDL problem, plan.
-
-    ``limits``: ``config``, ``time_limit``, ``memory_limit``, ``progress`` for the planner.
-    """
-    world = world or SimWorld(scene)
-    return ScenePlanner(scene, goal, search, heuristic, **limits).plan(perceive(world.snapshot(), scene))
-
-
 class _Execution:
-    """One run's mutable state: the world, the current plan, the report."""
+    """One run's mutable state: the world, the current plan and its refinement, the knowledge, the report."""
 
     def __init__(self, scene: Scene, goal: str | None, options: RunOptions, report: RunReport,
                  progress: Callable[[int, int, str, float], None] | None) -> None:
@@ -120,124 +72,171 @@ class _Execution:
         )
         self.recorder: Recorder | None = None
         seed = options.seed if options.seed is not None else scene.execution.seed
-        self.rng = np.random.default_rng(seed)
         report.seed = seed
-        self.pending = sorted(options.faults, key=lambda f: f.at)
+        self.faults = FaultSchedule(options.faults, np.random.default_rng(seed), report.faults)
         self.skills: dict[str, Callable[..., None]] = {**SKILLS, **options.skills}
         self.replans = 0
+        self.knowledge = Knowledge(scene, self.planner.domain)
+        report.knowledge = self.knowledge.items
+        self.refined: Refinement | None = None  # the motions of self.ops, found from the world's state
+        self.task: planning.Task | None = None
+        self.ops: list[planning.Operator] = []
 
     def perceive(self) -> frozenset[Atom]:
         return perceive(self.world.snapshot(), self.scene)
 
-    def replan(self, facts: frozenset[Atom], predicted: frozenset[Atom], reason: str, executed: int) -> PlannedTask:
-        self.replans += 1
-        if self.replans > self.options.max_replans:
-            raise ExecutionError(
-                f"(step {executed + 1})",
-                f"gave up after {self.options.max_replans} replan(s); last problem: {reason}",
-            )
-        log.warning("replanning (%d/%d) before step %d: %s", self.replans, self.options.max_replans, executed + 1, reason)
-        missing, unexpected = fact_diff(predicted, facts)
-        entry = {
-            "at_step": executed,
-            "sim_time_s": self.world.time,
-            "reason": reason,
-            "facts_missing": missing,
-            "facts_unexpected": unexpected,
-            "plan": [],
-        }
-        self.report.replans.append(entry)
-        try:
-            planned = self.planner.plan(facts)
-        except NoPlanFound as exc:
-            raise ExecutionError(f"(step {executed + 1})", f"cannot recover: {reason}; {exc}") from None
-        entry["plan"] = [op.name for op in planned.plan.actions]
+    def plan(self, facts: frozenset[Atom]) -> PlannedTask:
+        """A plan from perceived ``facts`` and what the run has learnt."""
+        planned = self.planner.plan(facts | self.knowledge.facts(self.world), excluded=self.knowledge.excluded)
+        self.report.planning_time_s += planned.planning_time_s
         return planned
 
-    def apply_faults(self, executed: int) -> bool:
-        due = [f for f in self.pending if f.at == executed + 1]
-        for fault in due:
-            self.pending.remove(fault)
-            applied, what = apply_fault(self.world, fault, self.rng)
-            log.warning("fault before step %d: %s", executed + 1, what)
-            self.report.faults.append(
-                {**applied.to_dict(), "applied": True, "sim_time_s": self.world.time, "effect": what}
-            )
-        return bool(due)
+    def adopt(self, planned: PlannedTask) -> None:
+        self.task, self.ops, self.refined = planned.task, list(planned.plan.actions), None
 
-    def report_unapplied_faults(self, executed: int) -> None:
-        """Faults due after the last executed action: a warning each, and in the report."""
-        for fault in self.pending:
-            what = f"not applied: the run executed {executed} action(s), the fault was due before action {fault.at}"
-            log.warning("fault %s %s", fault.spec, what)
-            self.report.faults.append({**fault.to_dict(), "applied": False, "sim_time_s": None, "effect": what})
-        self.pending = []
+    def replan(self, facts: frozenset[Atom], predicted: frozenset[Atom], reason: str, executed: int,
+               counted: bool = True) -> None:
+        """Plan again from ``facts``; ``counted`` replans (recoveries) are limited by ``max_replans``,
+        the replans of refinement by the knowledge they add (docs/refinement.md)."""
+        if counted:
+            self.replans += 1
+            if self.replans > self.options.max_replans:
+                raise ExecutionError(
+                    f"(step {executed + 1})",
+                    f"gave up after {self.options.max_replans} replan(s); last problem: {reason}",
+                )
+            log.warning("replanning (%d/%d) before step %d: %s", self.replans, self.options.max_replans,
+                        executed + 1, reason)
+        entry = replan_entry(executed, self.world.time, reason, predicted, facts)
+        self.report.replans.append(entry)
+        try:
+            planned = self.plan(facts)
+        except NoPlanFound as exc:
+            if self.knowledge.items:
+                raise NoPlanFound(f"{exc}; ruled out by what failed motions taught: {self.knowledge.explain()}") from None
+            raise ExecutionError(f"(step {executed + 1})", f"cannot recover: {reason}; {exc}") from None
+        entry["plan"] = [op.name for op in planned.plan.actions]
+        self.adopt(planned)
+
+    def refine(self, facts: frozenset[Atom], executed: int) -> None:
+        """Refine the rest of the plan from the world's state; while an action cannot be refined,
+        learn why and plan again (bounded: MAX_ROUNDS, and each round adds knowledge)."""
+        info = self.report.refinement
+        for _ in range(MAX_ROUNDS):
+            refined = refine(self.world, self.scene, self.ops, self.skills, control_params(self.scene))
+            info["rounds"] += 1
+            info["time_s"] += refined.wall_time_s
+            info["ok"] = refined.ok
+            info["actions"] = [a.to_dict() for a in refined.actions]
+            if refined.ok:
+                self.refined = refined
+                if self.progress is not None:
+                    self.progress(executed, executed + len(self.ops),
+                                  f"refined {len(self.ops)} action(s): {refined.motion_time_s:.1f} s of motion, "
+                                  f"found in {refined.wall_time_s:.2f} s", self.world.time)
+                return
+            op, error = refined.failed, refined.error
+            assert op is not None and error is not None
+            at = executed + len(refined.actions) + 1
+            item = self.knowledge.learn(op, error, "refinement", at, refined.fork, self.world)
+            reason = f"refinement: {op.name} cannot be done ({error}); learnt {item['fact'] or 'to exclude it'}"
+            self.replan(facts, facts, reason, executed, counted=False)
+        raise LimitReached(f"refinement: no plan refined in {MAX_ROUNDS} rounds (the refinement limit); "
+                           f"learnt: {self.knowledge.explain()}")
+
+    def start(self) -> frozenset[Atom]:
+        """Perceive and plan (or read the plan file); the perceived facts."""
+        facts = self.perceive()
+        if self.options.plan_file is not None:
+            planned = self.planner.read(facts, self.options.plan_file)
+            self.report.planning_time_s += planned.planning_time_s
+        else:
+            planned = self.plan(facts)
+        self.adopt(planned)
+        self.report.plan = [op.name for op in self.ops]
+        self.report.initial_facts = sorted(planning.format_atom(a) for a in planned.init_facts)
+        return facts
 
     def run(self) -> None:
-        report = self.report
-        if self.options.plan_file is not None:
-            planned = self.planner.read(self.perceive(), self.options.plan_file)
-        else:
-            planned = self.planner.plan(self.perceive())
-        task, ops, i = planned.task, list(planned.plan.actions), 0
-        report.plan = [op.name for op in ops]
-        report.initial_facts = sorted(planning.format_atom(a) for a in planned.init_facts)
-        report.planning_time_s = planned.planning_time_s
+        report, facts = self.report, self.start()
         self.recorder = Recorder(self.world)
         ctx = SkillContext(self.world, self.scene, control_params(self.scene), on_step=self.recorder.record)
-        facts = planned.init_facts
-        predicted = facts
-        executed = 0
+        predicted, executed, i = facts, 0, 0
         while True:
-            if self.apply_faults(executed):
-                facts = self.perceive()
-            check = check_rest(task, ops[i:], facts)
+            if self.faults.apply(self.world, executed):
+                facts, self.refined = self.perceive(), None  # the refined motions start elsewhere now
+            assert self.task is not None
+            check = check_rest(self.task, self.ops[i:], facts | self.knowledge.facts(self.world))
             if not check.ok:
-                planned = self.replan(facts, predicted, check.reason, executed)
-                task, ops, i, predicted = planned.task, list(planned.plan.actions), 0, facts
-                report.planning_time_s += planned.planning_time_s
+                self.replan(facts, predicted, check.reason, executed)
+                i, predicted = 0, facts
                 continue
-            if i == len(ops):
+            if i == len(self.ops):
                 report.success = True
                 return
-            op = ops[i]
-            skill = self.skills.get(op.schema)
-            if skill is None:
-                raise UnknownName("skill for action", op.schema, self.skills, where=str(self.scene.domain))
-            if self.progress is not None:
-                self.progress(executed + 1, executed + len(ops) - i, op.name, self.world.time)
-            self.recorder.begin_action(op.name)
-            ctx.stats = MotionStats()
-            step = StepReport(action=op.name)
-            report.steps.append(step)
-            t_sim, t_wall = self.world.time, time.perf_counter()
-            failure: MotionError | None = None
-            try:
-                self.world.update_controlled_frame()  # the held object may have slipped
-                skill(ctx, *op.args)
-            except MotionError as exc:
-                failure = exc
-                step.error = str(exc)
-                if isinstance(exc, CollisionError):
-                    report.metrics.collisions += 1
-            finally:
-                step.fill(ctx.stats, self.world.time - t_sim, time.perf_counter() - t_wall)
-                report.metrics.ratchet_strokes += ctx.stats.ratchet_strokes
-                report.metrics.max_path_deviation_m = max(
-                    report.metrics.max_path_deviation_m, ctx.stats.max_path_deviation_m
-                )
+            if self.refined is None:
+                del self.ops[:i]
+                i = 0
+                self.refine(facts, executed)
+                continue  # (a refinement's replan is checked like any other)
+            op = self.ops[i]
+            failure = self.act(ctx, op, i, executed)
             executed += 1
             predicted = expected_after(op, facts)
             facts = self.perceive()
-            missing, unexpected = fact_diff(predicted, facts)
-            step.facts_missing, step.facts_unexpected = missing, unexpected
-            step.ok = failure is None and not missing and not unexpected
+            step = report.steps[-1]
+            step.facts_missing, step.facts_unexpected = fact_diff(predicted, facts)
+            step.ok = failure is None and not step.facts_missing and not step.facts_unexpected
             if failure is not None:
-                planned = self.replan(facts, predicted, f"{op.name} failed: {failure}", executed)
-                task, ops, i, predicted = planned.task, list(planned.plan.actions), 0, facts
-                report.planning_time_s += planned.planning_time_s
+                self.knowledge.learn(op, failure, "execution", executed, self.world, self.world)
+                self.replan(facts, predicted, f"{op.name} failed: {failure}", executed)
+                i, predicted = 0, facts
                 continue
             i += 1
+
+    def act(self, ctx: SkillContext, op: planning.Operator, i: int, executed: int) -> MotionError | None:
+        """Execute ``op``: a kinematic run replays its refined motions, a physics run runs its
+        skill live; the step joins the report. Returns the motion's error, if it failed."""
+        assert self.refined is not None and self.recorder is not None
+        skill = skill_for(self.skills, op, self.scene)
+        if self.progress is not None:
+            self.progress(executed + 1, executed + len(self.ops) - i, op.name, self.world.time)
+        self.recorder.begin_action(op.name)
+        refined = self.refined.actions[i]
+        ctx.stats = MotionStats() if self.options.physics or self.refined.log is None else refined.stats
+        step = StepReport(action=op.name)
+        self.report.steps.append(step)
+        t_sim, t_wall = self.world.time, time.perf_counter()
+        failure: MotionError | None = None
+        try:
+            if self.options.physics or self.refined.log is None:
+                self.world.update_controlled_frame()  # the held object may have slipped
+                skill(ctx, *op.args)
+            else:
+                self.world.replay(self.refined.log.segments[i], on_step=self.recorder.record)
+        except MotionError as exc:
+            failure = exc
+            step.error = str(exc)
+            if isinstance(exc, CollisionError):
+                self.report.metrics.collisions += 1
+        finally:
+            step.fill(ctx.stats, self.world.time - t_sim, time.perf_counter() - t_wall)
+            self.report.metrics.ratchet_strokes += ctx.stats.ratchet_strokes
+            self.report.metrics.max_path_deviation_m = max(
+                self.report.metrics.max_path_deviation_m, ctx.stats.max_path_deviation_m
+            )
+        return failure
+
+
+def refine_scene(scene: Scene, goal: str | None = None, options: RunOptions = RunOptions()) -> RunReport:
+    """Plan and refine without executing (``tooluse plan --refine``): the report's ``plan``,
+    ``refinement`` (each action's motion time) and ``knowledge``; its ``steps`` stay empty.
+    A plan that cannot be refined under what was learnt raises :class:`NoPlanFound` (exit 3)."""
+    report = RunReport(scene=str(scene.file), goal=goal if goal is not None else scene.goal)
+    wall0, run = time.perf_counter(), _Execution(scene, goal, options, report, None)
+    run.refine(run.start(), 0)
+    report.success, report.wall_time_s = True, time.perf_counter() - wall0
+    return report
 
 
 def run_scene(
@@ -287,7 +286,7 @@ def run_scene(
         raise
     finally:
         if run is not None:
-            run.report_unapplied_faults(len(report.steps))
+            run.faults.report_unapplied(len(report.steps))
         _finish(report, run, scene, folder, wall0, video)
 
 

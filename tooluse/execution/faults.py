@@ -21,6 +21,7 @@ warning and the report lists it under ``faults`` with ``"applied": false``.
 
 from __future__ import annotations
 
+import logging
 import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
@@ -33,13 +34,15 @@ from tooluse.scene import Scene
 if TYPE_CHECKING:  # the simulator is imported only when a fault is applied
     from tooluse.sim import SimWorld
 
-__all__ = ["Fault", "FAULT_KINDS", "parse_fault", "apply_fault", "RANDOM_OFFSET_M", "MAX_OFFSET_M",
+__all__ = ["Fault", "FaultSchedule", "FAULT_KINDS", "parse_fault", "apply_fault", "RANDOM_OFFSET_M", "MAX_OFFSET_M",
            "MAX_SLIP_M"]
 
 FAULT_KINDS = ("displace", "drop", "move-block", "slip", "block")
 RANDOM_OFFSET_M = 0.06  # m: largest horizontal offset of a random displacement
 MAX_OFFSET_M = 1.0  # m: longest displace / move-block offset (beyond it the table ends)
 MAX_SLIP_M = 0.1  # m: longest slip of a held object
+log = logging.getLogger(__name__)
+
 MAX_SPEC = 200  # characters of a fault spec an error line quotes
 
 
@@ -149,3 +152,28 @@ def apply_fault(world: SimWorld, fault: Fault, rng: np.random.Generator) -> tupl
     if fault.kind == "slip":
         return fault, sim_edits.slip_grasp(world, fault.distance)
     return fault, sim_edits.block_place(world, _target(fault))
+
+
+class FaultSchedule:
+    """A run's faults still to come; each applied once, just before the action it names."""
+
+    def __init__(self, faults: tuple[Fault, ...], rng: np.random.Generator, record: list[dict[str, object]]) -> None:
+        self.pending, self.rng, self.record = sorted(faults, key=lambda f: f.at), rng, record
+
+    def apply(self, world: SimWorld, executed: int) -> bool:
+        """Apply the faults due before action ``executed + 1``; whether there were any."""
+        due = [f for f in self.pending if f.at == executed + 1]
+        for fault in due:
+            self.pending.remove(fault)
+            applied, what = apply_fault(world, fault, self.rng)
+            log.warning("fault before step %d: %s", executed + 1, what)
+            self.record.append({**applied.to_dict(), "applied": True, "sim_time_s": world.time, "effect": what})
+        return bool(due)
+
+    def report_unapplied(self, executed: int) -> None:
+        """Faults due after the last executed action: a warning each, and in the report."""
+        for fault in self.pending:
+            what = f"not applied: the run executed {executed} action(s), the fault was due before action {fault.at}"
+            log.warning("fault %s %s", fault.spec, what)
+            self.record.append({**fault.to_dict(), "applied": False, "sim_time_s": None, "effect": what})
+        self.pending = []

@@ -16,7 +16,7 @@ from tooluse.atoms import Atom, format_atom
 from tooluse.planning import Operator, Task
 from tooluse.planning.replay import atom_deriver, branches, replay, successor_atoms
 
-__all__ = ["Check", "check_rest", "expected_after", "fact_diff", "goal_holds"]
+__all__ = ["Check", "check_rest", "expected_after", "fact_diff", "goal_holds", "replan_entry"]
 
 
 @dataclass(frozen=True)
@@ -66,3 +66,11 @@ def fact_diff(expected: frozenset[Atom], perceived: frozenset[Atom]) -> tuple[li
     missing = sorted(format_atom(a) for a in expected - perceived)
     unexpected = sorted(format_atom(a) for a in perceived - expected)
     return missing, unexpected
+
+
+def replan_entry(at_step: int, sim_time_s: float, reason: str, predicted: frozenset[Atom],
+                 perceived: frozenset[Atom]) -> dict[str, object]:
+    """The report's record of a replan (its ``plan`` filled in once one is found)."""
+    missing, unexpected = fact_diff(predicted, perceived)
+    return {"at_step": at_step, "sim_time_s": sim_time_s, "reason": reason, "facts_missing": missing,
+            "facts_unexpected": unexpected, "plan": []}

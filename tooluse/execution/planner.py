@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -14,8 +15,10 @@ from tooluse.errors import InputError, PlanFileError
 from tooluse.planning.api import read_text
 from tooluse.scene import Scene
 from tooluse.scene.checks import goal_misfit
+from tooluse.perception import perceive
+from tooluse.sim import SimWorld
 
-__all__ = ["PlannedTask", "ScenePlanner"]
+__all__ = ["PlannedTask", "ScenePlanner", "plan_scene"]
 
 
 @dataclass(frozen=True)
@@ -57,12 +60,14 @@ class ScenePlanner:
         problem = planning.make_problem(self.domain, self.scene.name, objects, facts, self.goal)
         return problem, planning.ground(self.domain, problem)
 
-    def plan(self, facts: frozenset[Atom]) -> PlannedTask:
+    def plan(self, facts: frozenset[Atom], excluded: Iterable[str] = ()) -> PlannedTask:
+        """A plan from ``facts`` without the ``excluded`` ground actions (``"(pick screw1 tray1)"``)."""
         objects = self.scene.pddl_objects()
         problem = planning.make_problem(self.domain, self.scene.name, objects, facts, self.goal)
         t0 = time.perf_counter()
         # the time and memory limits hold for grounding too
-        task, plan = planning.solve_problem(self.domain, problem, self.search, self.heuristic, **self.limits)
+        task, plan = planning.solve_problem(self.domain, problem, self.search, self.heuristic,
+                                            excluded=excluded, **self.limits)
         return PlannedTask(self.domain, problem, task, plan, facts, self.goal_text, time.perf_counter() - t0)
 
     def read(self, facts: frozenset[Atom], plan_file: str | Path) -> PlannedTask:
@@ -81,3 +86,19 @@ class ScenePlanner:
         actions = planning.operators_of(task, steps)
         plan = planning.Plan(actions, sum(op.cost for op in actions), planning.SearchStats(), "plan file")
         return PlannedTask(self.domain, problem, task, plan, facts, self.goal_text, time.perf_counter() - t0)
+
+
+def plan_scene(
+    scene: Scene,
+    goal: str | None = None,
+    world: SimWorld | None = None,
+    search: str | None = None,
+    heuristic: str | None = None,
+    **limits: object,
+) -> PlannedTask:
+    """Perceive the scene's world, build the PDDL problem, plan.
+
+    ``limits``: ``config``, ``time_limit``, ``memory_limit``, ``progress`` for the planner.
+    """
+    world = world or SimWorld(scene)
+    return ScenePlanner(scene, goal, search, heuristic, **limits).plan(perceive(world.snapshot(), scene))

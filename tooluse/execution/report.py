@@ -87,6 +87,9 @@ class RunReport:
     sim_time_s: float = 0.0
     wall_time_s: float = 0.0
     replans: list[dict[str, Any]] = field(default_factory=list)
+    refinement: dict[str, Any] = field(
+        default_factory=lambda: {"rounds": 0, "time_s": 0.0, "ok": False, "actions": []})
+    knowledge: list[dict[str, Any]] = field(default_factory=list)
     faults: list[dict[str, Any]] = field(default_factory=list)
     seed: int | None = None
     options: dict[str, Any] = field(default_factory=dict)
