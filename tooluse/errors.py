@@ -47,6 +47,7 @@ __all__ = [
     "LineCollision",
     "ExecutionError",
     "NoTransitPath",
+    "StaleMotion",
     "OutputError",
     "Interrupted",
     "format_choices",
@@ -193,6 +194,16 @@ class NoTransitPath(MotionError):
     def __init__(self, planner: str, reason: str, time_limit: float) -> None:
         self.planner, self.reason, self.time_limit = planner, reason, time_limit
         super().__init__(f"no transit path ({planner}, {time_limit:.3g} s budget): {reason}")
+
+
+class StaleMotion(MotionError):
+    """A logged motion cannot be replayed: the world is no longer in the state it was found from."""
+
+    def __init__(self, action: str, reason: str) -> None:
+        self.action, self.reason = action, reason
+        super().__init__(
+            f"the motion of {action or '(unnamed segment)'} is stale: {reason}; refine it again from the world as it is"
+        )
 
 
 class OutputError(ToolUseError):

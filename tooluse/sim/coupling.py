@@ -50,8 +50,9 @@ class Couplings:
         """The coupled (tool, screw) pairs."""
         return frozenset(self._welds)
 
-    def couple(self, tool: str, screw: str) -> bool:
-        """Weld ``tool`` to ``screw`` where they are; False if they already are."""
+    def couple(self, tool: str, screw: str, T_tool_screw: np.ndarray | None = None) -> bool:
+        """Weld ``tool`` to ``screw`` where they are (kinematic weld: at ``T_tool_screw`` if
+        given, bit for bit: a fork or a replay); False if they already are."""
         key = (tool, screw)
         if key in self._welds:
             return False
@@ -61,7 +62,9 @@ class Couplings:
             self._solver.addConstraint(weld)
             self._keep.append(weld)
         self._welds[key] = weld
-        self._T_tool_screw[key] = np.linalg.inv(self._T_world(tool)) @ self._T_world(screw)
+        if T_tool_screw is None:
+            T_tool_screw = np.linalg.inv(self._T_world(tool)) @ self._T_world(screw)
+        self._T_tool_screw[key] = np.array(T_tool_screw, dtype=float)
         return True
 
     def uncouple(self, tool: str, screw: str) -> None:

@@ -55,12 +55,17 @@ class Grasp:
         # kinematic: (held, T_world_tip, T_tip_held, T_world_held) of the last step
         self._pose: tuple[str, np.ndarray, np.ndarray, np.ndarray] | None = None
 
-    def take(self, name: str, bn: Any, T_world_object: np.ndarray) -> np.ndarray:
+    def take(self, name: str, bn: Any, T_world_object: np.ndarray, T_tip_object: np.ndarray | None = None) -> np.ndarray:
         """Weld ``bn`` (object ``name`` at ``T_world_object``) to the hand, put it on the robot
-        side of the collision checks, control its tip; return T_tip_object."""
+        side of the collision checks, control its tip; return T_tip_object. ``T_tip_object``:
+        the object's pose in the hand, given bit for bit (a fork or a replay), instead of the
+        one ``T_world_object`` makes (kinematic mode: the carrier then holds it there)."""
         if self.held is not None:
             raise ToolUseError(f"cannot grasp '{name}': the hand already holds '{self.held}'")
-        T_tip_object = np.linalg.inv(self._arm.T_world_tip()) @ T_world_object
+        if T_tip_object is None:
+            T_tip_object = np.linalg.inv(self._arm.T_world_tip()) @ T_world_object
+        else:
+            T_tip_object = np.array(T_tip_object, dtype=float)
         weld: object = "kinematic"
         if self._physics:
             weld = dart.constraint.WeldJointConstraint(self._arm.tip_body, bn)

@@ -180,6 +180,16 @@ class DartArm:
         q = self._vector(q, "joint positions")
         self._set(q, q.tobytes())
 
+    def set_positions_bytes(self, key: bytes, T_world_tip: np.ndarray | None = None) -> None:
+        """Set the chain from the bytes of its float64 joint positions, unchecked: bytes that
+        :meth:`applied_positions_bytes` gave before (a replay, tooluse.sim.replay); they
+        become this arm's key, the very object. ``T_world_tip``: the tip's pose there as
+        :meth:`T_world_tip` of an arm of the same skeleton gave it (read-only), kept instead
+        of read from DART (the pose is a function of the joints: the same bits)."""
+        self._set(np.frombuffer(key), key)
+        if T_world_tip is not None:
+            self._T_tip, self._T_key = T_world_tip, key
+
     def velocities(self) -> np.ndarray:
         """The chain's current joint velocities (n_dofs,)."""
         v = self.skeleton.getVelocities()

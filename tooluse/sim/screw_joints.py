@@ -85,13 +85,17 @@ class ScrewJoints:
     def frame(self, screw: str) -> SeatedScrew:
         return self._frames[screw]
 
-    def seat(self, screw: str, hole: str, scene: Scene, bodies: dict[str, Any], T_world_screw: np.ndarray) -> Any:
+    def seat(self, screw: str, hole: str, scene: Scene, bodies: dict[str, Any], T_world_screw: np.ndarray,
+             T_block_screw: np.ndarray | None = None) -> Any:
         """The ScrewJoint body for ``screw`` at ``T_world_screw`` in ``hole`` of ``scene``, on
-        the hole's block (in ``bodies``), in place of the free screw's skeleton."""
+        the hole's block (in ``bodies``), in place of the free screw's skeleton. ``T_block_screw``:
+        the joint's zero frame in the block's frame, given bit for bit (a fork), instead of
+        the one ``T_world_screw`` makes."""
         spec, hole_spec = scene.screw(screw), scene.hole(hole)
         self._world.removeSkeleton(bodies[screw].getSkeleton())
         block_bn = bodies[hole_spec.block]
-        T_block_screw = np.linalg.inv(block_bn.getWorldTransform().matrix()) @ T_world_screw
+        if T_block_screw is None:
+            T_block_screw = np.linalg.inv(block_bn.getWorldTransform().matrix()) @ T_world_screw
         T_block_hole = hole_spec.T_block_hole()
         axis_block = T_block_hole[:3, 2]
         axis_screw = T_block_screw[:3, :3].T @ axis_block
@@ -157,6 +161,20 @@ class ScrewJoints:
             return 0.0
         skel.setPosition(dof, q)
         return q - q_prev
+
+    def zero_frame(self, screw: str) -> np.ndarray:
+        """A seated screw's joint zero frame in its block's frame (``T_block_screw`` of :meth:`seat`)."""
+        return self.joints[screw].getTransformFromParentBodyNode().matrix()
+
+    def set_turn(self, screw: str, q: float) -> None:
+        """Set a seated screw's joint to ``q`` (rad) as it is, unclamped (a fork copies one)."""
+        frames = self._frames[screw]
+        frames.skeleton.setPosition(frames.dof, q)
+
+    def turn_of(self, screw: str) -> float:
+        """A seated screw's joint position (rad)."""
+        frames = self._frames[screw]
+        return float(frames.skeleton.getPosition(frames.dof))
 
     def stop(self, screw: str) -> bool:
         """Zero a seated screw's joint velocity; False if ``screw`` is not seated."""

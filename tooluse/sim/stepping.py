@@ -20,6 +20,7 @@ from collections.abc import Iterable
 import dartpy as dart
 import numpy as np
 
+from tooluse.errors import ToolUseError
 from tooluse.sim.building import PHYSICS_SUBSTEPS
 from tooluse.sim.collision import CollisionMonitor, Contact
 from tooluse.sim.coupling import Couplings
@@ -45,6 +46,10 @@ class _Stepper:
         """Put the arm back where the last step started, with no velocity command."""
         self._arm.set_positions(self._q_before)
         self._arm.set_velocity_commands(np.zeros(self._arm.n_dofs))
+
+    def place(self, key: bytes, T_world_tip: np.ndarray | None = None) -> None:
+        """Kinematic mode only (:meth:`KinematicStepper.place`): a physics step is dynamics."""
+        raise ToolUseError("cannot place the arm step by step in a physics world (a replay is kinematic only)")
 
 
 class KinematicStepper(_Stepper):
@@ -77,8 +82,20 @@ class KinematicStepper(_Stepper):
 
     def undo(self) -> None:
         super().undo()
+        self._carry()
+
+    def place(self, key: bytes, T_world_tip: np.ndarray | None = None) -> None:
+        """Put the arm at the joint positions ``key`` (float64 bytes, as a step set them: a
+        replay, tooluse.sim.replay; ``T_world_tip``: the tip's pose there, if known) and
+        what it carries with it, as :meth:`step` does, with no check."""
+        self._arm.set_positions_bytes(key, T_world_tip)
+        self._carry()
+
+    def _carry(self) -> None:  # what the arm carries follows it (as step does)
         held = self._hand.held
-        self._couplings.follow(held, self._hand.follow(held is not None and held not in self._seated_in))
+        T_world_held = None if held is None else self._hand.follow(held not in self._seated_in)
+        if self._welds:
+            self._couplings.follow(held, T_world_held)
 
 
 class PhysicsStepper(_Stepper):

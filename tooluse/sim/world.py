@@ -6,7 +6,8 @@ Two modes, one API: kinematic (the default) and physics (DART dynamics), one ste
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Iterator
+from contextlib import contextmanager
 from typing import Any
 
 import numpy as np
@@ -17,10 +18,13 @@ from tooluse.sim.arm_parts import hand_body_names
 from tooluse.sim.bodies import build_obstacle, iso, stop_skeleton, translate_fixed
 from tooluse.sim.building import build_checks, build_world, check_home_clear, home_positions
 from tooluse.sim.collision import HAND, Contact, expand_hand
+from tooluse.sim.command_log import CommandLog, Segment
 from tooluse.sim.coupling import Couplings
+from tooluse.sim.fork import copy_state
 from tooluse.sim.grasp import Grasp
 from tooluse.sim.place_holds import PlaceHolds
 from tooluse.sim.pose_cache import PoseCache
+from tooluse.sim.replay import replay
 from tooluse.sim.robot import DartArm
 from tooluse.sim.screw_joints import ScrewJoints, catching_hole
 from tooluse.sim.stepping import KinematicStepper, PhysicsStepper
@@ -47,6 +51,8 @@ class SimWorld:
         self.couplings.clearance = self.collisions.clearance
         self.places = PlaceHolds(scene, self.T_world, self.bodies, self.seated_in, solver, keep, self.physics)
         self.time, self.obstacles = 0.0, dict[str, np.ndarray]()  # obstacles: name -> centre (edits)
+        self.obstacle_boxes: dict[str, tuple[np.ndarray, np.ndarray]] = {}  # name -> (size, T_world_obstacle)
+        self._log: CommandLog | None = None  # see logging()
         self.arm.set_positions(home_positions(scene, self.arm))
         check_home_clear(scene, self.collisions.check())
         self._stepper = (PhysicsStepper(self.world, self.arm, self.collisions) if self.physics
@@ -124,16 +130,62 @@ class SimWorld:
         if hits:
             self._stepper.undo()
             c = max(hits, key=lambda h: h.depth)
+            if self._log is not None:
+                self._log.collided(self.arm.applied_positions_bytes(), dt, c.body_a, c.body_b, c.depth)
             raise CollisionError(c.body_a, c.body_b, c.depth)
+        if self._log is not None:
+            self._log.step(self.arm.applied_positions_bytes(), dt, self.arm.T_world_tip(copy=False))
         return q
 
-    def grasp(self, name: str) -> np.ndarray:
-        """Weld ``name`` to the hand where it is and control its tip; return T_tcp_object."""
+    def unchecked_step(self, key: bytes, dt: float, T_world_tip: np.ndarray | None = None) -> None:
+        """A replayed step (tooluse.sim.replay; kinematic mode): the arm at the joint positions
+        ``key`` (the float64 bytes a logged step set; ``T_world_tip``: the tip's pose there,
+        as the logged world read it), what it carries with it, no check."""
+        self._stepper.place(key, T_world_tip)
+        self.time += dt
+        if self._log is not None:
+            self._log.step(key, dt, self.arm.T_world_tip(copy=False))
+
+    # ------------------------------------------------------------ forks and command logs
+    def fork(self) -> SimWorld:
+        """A new kinematic world of the same scene in this world's state (tooluse.sim.fork);
+        stepping it never changes this one."""
+        world = SimWorld(self.scene)
+        copy_state(self, world)
+        return world
+
+    @contextmanager
+    def logging(self, name: str = "") -> Iterator[CommandLog]:
+        """Log every state change of this world's facade while the block runs
+        (tooluse.sim.command_log); ``log.mark(action)`` at each action boundary."""
+        if self._log is not None:
+            raise ToolUseError("this world already logs its commands (one log at a time)")
+        log = self._log = CommandLog(self, name)
+        try:
+            yield log
+        finally:
+            self._log = None
+            log.close()
+
+    def replay(self, log: CommandLog | Segment | Iterable[Segment], on_step: Callable[[], None] = lambda: None,
+               on_mark: Callable[[str], None] | None = None) -> None:
+        """Apply a command log made on a world in this world's state (tooluse.sim.replay);
+        StaleMotion at a segment whose start state this world is not in."""
+        replay(self, log, on_step, on_mark)
+
+    def _note(self, method: str, *args: Any, **kwargs: Any) -> None:
+        if self._log is not None:
+            self._log.event(method, *args, **kwargs)
+
+    def grasp(self, name: str, T_tip_object: np.ndarray | None = None) -> np.ndarray:
+        """Weld ``name`` to the hand where it is and control its tip; return T_tcp_object.
+        ``T_tip_object``: its pose in the hand, bit for bit (a fork or replay; kinematic)."""
         if self.held is None and name in self.seated_in:
             raise ToolUseError(f"cannot grasp '{name}': it is screwed into {self.seated_in[name]}")
-        T_tip_object = self.hand.take(name, self.body(name), self.T_world(name))
+        T_tip_object = self.hand.take(name, self.body(name), self.T_world(name), T_tip_object)
         self.places.free(name)  # (physics: the hand holds it now)
         self.cache.invalidate()
+        self._note("grasp", name, T_tip_object=T_tip_object.copy())
         return T_tip_object
 
     def release(self) -> str:
@@ -142,22 +194,28 @@ class SimWorld:
         self.cache.invalidate()
         self._stop(name)
         self.places.hold(name)  # (physics)
+        self._note("release")
         return name
 
     def update_controlled_frame(self) -> None:
         """Control the held object's tip where it sits in the hand now (it may have slipped)."""
+        self._note("update_controlled_frame")
         if self.held is None:
             return self.hand.control_tcp()
         self.hand.control_tip(np.linalg.inv(self.arm.T_world_tip()) @ self.T_world(self.held))
 
-    def couple(self, tool: str, screw: str) -> None:  # the tool's tip welded into the screw's head
-        if self.couplings.couple(tool, screw):
+    def couple(self, tool: str, screw: str, T_tool_screw: np.ndarray | None = None) -> None:
+        """The tool's tip welded into the screw's head where they are (``T_tool_screw``: the
+        kinematic weld, bit for bit: a fork or replay)."""
+        if self.couplings.couple(tool, screw, T_tool_screw):
             self.cache.invalidate()
+            self._note("couple", tool, screw, T_tool_screw=self.couplings.kinematic_welds[(tool, screw)].copy())
 
     def uncouple(self, tool: str, screw: str) -> None:
         self.couplings.uncouple(tool, screw)
         self._stop(screw)
         self.cache.invalidate()
+        self._note("uncouple", tool, screw)
 
     def uncouple_all(self, name: str) -> None:
         """Undo every tool-screw coupling that involves ``name`` (the tip leaves the head)."""
@@ -165,15 +223,17 @@ class SimWorld:
             if name in (tool, screw):
                 self.uncouple(tool, screw)
 
-    def seat_screw(self, screw: str, hole: str) -> None:
-        """Replace the free screw by a ScrewJoint body of the hole's block, in place (q = 0)."""
+    def seat_screw(self, screw: str, hole: str, T_block_screw: np.ndarray | None = None) -> None:
+        """Replace the free screw by a ScrewJoint body of the hole's block, in place (q = 0;
+        ``T_block_screw``: that place in the block's frame, bit for bit: a fork)."""
         old, T_world_screw = self.body(screw), self.T_world(screw)
         self.places.free(screw)
         self.hand.forget_pose()
         self.cache.invalidate()
-        self.bodies[screw] = bn = self.screws.seat(screw, hole, self.scene, self.bodies, T_world_screw)
+        self.bodies[screw] = bn = self.screws.seat(screw, hole, self.scene, self.bodies, T_world_screw, T_block_screw)
         for monitor in (self.collisions, self.copy.monitor):
             monitor.replace_world_body(old, bn)
+        self._note("seat_screw", screw, hole)
 
     def set_object_pose(self, name: str, T_world_object: np.ndarray) -> None:
         """Put a loose object (not held, not seated) at ``T_world_object``, at rest."""
@@ -185,6 +245,7 @@ class SimWorld:
         bn.getParentJoint().setTransform(iso(T_world_object))
         self._stop(name)
         self.cache.invalidate()
+        self._note("set_object_pose", name, np.array(T_world_object, dtype=float))
 
     def move_block(self, name: str, offset: np.ndarray) -> None:
         """Move a block, and the screws seated in it, by ``offset`` (world frame)."""
@@ -195,6 +256,7 @@ class SimWorld:
         translate_fixed(self.body(name), offset)
         self.screws.forget_zero_frame()  # the screw joints' zero frames moved
         self.cache.invalidate()
+        self._note("move_block", name, np.array(offset, dtype=float))
 
     def add_obstacle(self, name: str, size: np.ndarray, T_world_obstacle: np.ndarray) -> None:
         """A fixed box of ``size`` at ``T_world_obstacle`` that appears during the run."""
@@ -203,6 +265,8 @@ class SimWorld:
         for monitor in (self.collisions, self.copy.monitor):
             monitor.add_world_body(bn)
         self.obstacles[name] = np.array(T_world_obstacle[:3, 3], dtype=float)
+        self.obstacle_boxes[name] = (np.array(size, dtype=float), np.array(T_world_obstacle, dtype=float))
+        self._note("add_obstacle", name, *self.obstacle_boxes[name])
 
     def _stop(self, name: str) -> None:  # zero the velocities of what carries name (not the arm's)
         if not self.screws.stop(name):
