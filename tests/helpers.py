@@ -14,7 +14,7 @@ DEMO_SCENE = ROOT / "worlds" / "screwdriver.toml"
 DEMO_URDF = ROOT / "worlds" / "robots" / "lwa4d.urdf"
 DEMO_DOMAIN = ROOT / "domain" / "tooluse.pddl"
 
-__all__ = ["ROOT", "DEMO_SCENE", "DEMO_URDF", "DEMO_DOMAIN", "demo_scene_text", "write_scene"]
+__all__ = ["ROOT", "DEMO_SCENE", "DEMO_URDF", "DEMO_DOMAIN", "demo_scene_text", "write_scene", "screw_table"]
 
 
 def demo_scene_text() -> str:
@@ -52,3 +52,10 @@ def write_scene(
     path = tmp_path / name
     path.write_text(prepend + text + append, encoding="utf-8")
     return path
+
+
+def screw_table(name: str, xyz: tuple[float, float, float]) -> str:
+    """A ``[[screw]]`` table like the demo's screw1 (hex4, 16 mm), standing head up at ``xyz`` (its tip)."""
+    return (f'[[screw]]\nname = "{name}"\nxyz = [{xyz[0]}, {xyz[1]}, {xyz[2]}]\nrpy = [0.0, 0.0, 0.0]\n'
+            "length = 0.016\nradius = 0.002\nhead_radius = 0.0045\nhead_height = 0.004\npitch = 0.005\n"
+            'drive = "hex4"\nmass = 0.005\n')

@@ -116,8 +116,6 @@ def refine_plan(args: argparse.Namespace, scene: Any) -> int:
                    "planning_time_s": report.planning_time_s, "refinement": report.refinement,
                    "knowledge": report.knowledge, "replans": report.replans})
         return 0
-    for item in report.knowledge:
-        print(f"tooluse: learnt {item['fact'] or 'to exclude ' + item['action']}: {item['reason']}", file=sys.stderr)
     if not args.output:
         width = max((len(a["action"]) for a in actions), default=0)
         for a in actions:

@@ -143,9 +143,19 @@ def test_without_replanning_the_first_mismatch_stops_the_run(scene) -> None:
 
 
 def test_replans_are_bounded(scene) -> None:
+    error, report = failing_run(scene, "drop@2", "drop@3", max_replans=1)
+    assert len(report.replans) == 1
+    assert "gave up after 1 replan(s)" in report.error
+
+
+def test_a_block_moved_out_of_reach_is_learnt_once_and_never_retried(scene) -> None:
     error, report = failing_run(scene, "move-block@3:block1:0.8,0,0", max_replans=2)
-    assert len(report.replans) == 2
-    assert "gave up after 2 replan(s)" in report.error
+    # the insert that cannot reach the block is found on the fork and excluded: not tried again
+    assert [k["action"] for k in report.knowledge] == ["(insert screw1 hole1)"]
+    assert report.knowledge[0]["phase"] == "refinement" and report.knowledge[0]["kind"] == "excluded"
+    assert [s.action for s in report.steps] == ["(pick screw1 tray1)", "(insert screw1 hole1)"]
+    assert "cannot recover" in report.error and "(insert screw1 hole1) excluded" in report.error
+    assert error.exit_code == 1
 
 
 # ------------------------------------------------------------------ reproducible

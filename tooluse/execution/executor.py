@@ -31,7 +31,8 @@ import numpy as np
 
 from tooluse import planning
 from tooluse.atoms import Atom
-from tooluse.errors import CollisionError, ExecutionError, Interrupted, LimitReached, MotionError, NoPlanFound, ToolUseError
+from tooluse.errors import (CollisionError, ExecutionError, Interrupted, LimitReached, MotionError, NoPlanFound, StaleMotion,
+                            ToolUseError)
 from tooluse.execution.faults import FaultSchedule
 from tooluse.execution.knowledge import Knowledge
 from tooluse.execution.metrics import final_metrics
@@ -47,6 +48,8 @@ from tooluse.interrupts import exit_code as interrupt_exit_code
 from tooluse.perception import perceive
 from tooluse.scene import Scene
 from tooluse.sim import SimWorld
+from tooluse.sim.command_log import Segment
+from tooluse.sim.replay import check_state
 from tooluse.skills import SKILLS, MotionStats, SkillContext
 
 __all__ = ["RunOptions", "plan_scene", "refine_scene", "run_scene", "control_params"]
@@ -79,6 +82,7 @@ class _Execution:
         self.knowledge = Knowledge(scene, self.planner.domain)
         report.knowledge = self.knowledge.items
         self.refined: Refinement | None = None  # the motions of self.ops, found from the world's state
+        self.fresh = False  # self.refined was found from the world's state now (nothing executed since)
         self.task: planning.Task | None = None
         self.ops: list[planning.Operator] = []
 
@@ -112,9 +116,10 @@ class _Execution:
         try:
             planned = self.plan(facts)
         except NoPlanFound as exc:
-            if self.knowledge.items:
-                raise NoPlanFound(f"{exc}; ruled out by what failed motions taught: {self.knowledge.explain()}") from None
-            raise ExecutionError(f"(step {executed + 1})", f"cannot recover: {reason}; {exc}") from None
+            learnt = f"; ruled out by what failed motions taught: {self.knowledge.explain()}" if self.knowledge.items else ""
+            if executed == 0 and learnt:  # before the arm moved: no plan, as from the planner (exit 3)
+                raise NoPlanFound(f"{exc}{learnt}") from None
+            raise ExecutionError(f"(step {executed + 1})", f"cannot recover: {reason}; {exc}{learnt}") from None
         entry["plan"] = [op.name for op in planned.plan.actions]
         self.adopt(planned)
 
@@ -129,7 +134,7 @@ class _Execution:
             info["ok"] = refined.ok
             info["actions"] = [a.to_dict() for a in refined.actions]
             if refined.ok:
-                self.refined = refined
+                self.refined, self.fresh = refined, True
                 if self.progress is not None:
                     self.progress(executed, executed + len(self.ops),
                                   f"refined {len(self.ops)} action(s): {refined.motion_time_s:.1f} s of motion, "
@@ -179,8 +184,11 @@ class _Execution:
                 i = 0
                 self.refine(facts, executed)
                 continue  # (a refinement's replan is checked like any other)
+            if not self.options.physics and self.stale(i):
+                continue  # (refined again from the world as it is at the loop's top)
             op = self.ops[i]
             failure = self.act(ctx, op, i, executed)
+            self.fresh = False
             executed += 1
             predicted = expected_after(op, facts)
             facts = self.perceive()
@@ -194,6 +202,22 @@ class _Execution:
                 continue
             i += 1
 
+    def segment(self, i: int) -> Segment:
+        assert self.refined is not None and self.refined.log is not None
+        return self.refined.log.segments[i]
+
+    def stale(self, i: int) -> bool:
+        """Whether the world left the state action ``i``'s motions were found from (then they are dropped)."""
+        try:
+            check_state(self.world, self.segment(i))
+        except StaleMotion as exc:
+            if self.fresh:  # found from this very state: a replay would never match (a fork bug)
+                raise ExecutionError(self.ops[i].name, f"its refined motion does not replay: {exc}") from None
+            log.warning("%s", exc)
+            self.refined = None
+            return True
+        return False
+
     def act(self, ctx: SkillContext, op: planning.Operator, i: int, executed: int) -> MotionError | None:
         """Execute ``op``: a kinematic run replays its refined motions, a physics run runs its
         skill live; the step joins the report. Returns the motion's error, if it failed."""
@@ -203,17 +227,17 @@ class _Execution:
             self.progress(executed + 1, executed + len(self.ops) - i, op.name, self.world.time)
         self.recorder.begin_action(op.name)
         refined = self.refined.actions[i]
-        ctx.stats = MotionStats() if self.options.physics or self.refined.log is None else refined.stats
+        ctx.stats = MotionStats() if self.options.physics else refined.stats
         step = StepReport(action=op.name)
         self.report.steps.append(step)
         t_sim, t_wall = self.world.time, time.perf_counter()
         failure: MotionError | None = None
         try:
-            if self.options.physics or self.refined.log is None:
+            if self.options.physics:
                 self.world.update_controlled_frame()  # the held object may have slipped
                 skill(ctx, *op.args)
             else:
-                self.world.replay(self.refined.log.segments[i], on_step=self.recorder.record)
+                self.world.replay(self.segment(i), on_step=self.recorder.record)
         except MotionError as exc:
             failure = exc
             step.error = str(exc)

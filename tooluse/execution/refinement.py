@@ -12,7 +12,6 @@ What a failure teaches the planner: :mod:`tooluse.execution.knowledge`; docs/ref
 
 from __future__ import annotations
 
-import contextlib
 import logging
 import time
 from collections.abc import Callable, Mapping, Sequence
@@ -24,6 +23,7 @@ from tooluse.motion import ResolvedRateParams
 from tooluse.planning import Operator
 from tooluse.scene import Scene
 from tooluse.sim import SimWorld
+from tooluse.sim.command_log import CommandLog
 from tooluse.skills import MotionStats, SkillContext
 
 __all__ = ["RefinedAction", "Refinement", "refine", "skill_for", "MAX_ROUNDS"]
@@ -52,12 +52,12 @@ class Refinement:
     """The result of refining a plan (or its rest) from one state of the world.
 
     ``actions``: the refined actions, in order; ``log``: the fork's command log (segment k is
-    action k), ``None`` without a fork; ``failed`` / ``error``: the first action that could not
+    action k); ``failed`` / ``error``: the first action that could not
     be refined and its error; ``fork``: the world it was refined on (where ``failed`` failed)."""
 
     actions: list[RefinedAction]
     fork: SimWorld
-    log: Any = None
+    log: CommandLog | None = None
     failed: Operator | None = None
     error: MotionError | None = None
     wall_time_s: float = 0.0
@@ -83,15 +83,14 @@ def refine(world: SimWorld, scene: Scene, ops: Sequence[Operator], skills: Mappi
     """Run ``ops``' skills in order on a kinematic fork of ``world`` (logging its state changes);
     stop at the first that fails. ``world`` itself does not change."""
     t0 = time.perf_counter()
-    fork = world.fork() if hasattr(world, "fork") else SimWorld(scene)  # TEMP until branch fork merges
+    fork = world.fork()
     ctx = SkillContext(fork, scene, params)
     result = Refinement([], fork)
-    with (fork.logging() if hasattr(fork, "logging") else contextlib.nullcontext()) as motions:
+    with fork.logging() as motions:
         result.log = motions
         for op in ops:
             skill = skill_for(skills, op, scene)
-            if motions is not None:
-                motions.mark(op.name)
+            motions.mark(op.name)
             ctx.stats = MotionStats()
             t_sim = fork.time
             try:
