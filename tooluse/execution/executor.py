@@ -31,8 +31,9 @@ import numpy as np
 
 from tooluse import planning
 from tooluse.atoms import Atom
-from tooluse.errors import (CollisionError, ExecutionError, Interrupted, LimitReached, MotionError, NoPlanFound, StaleMotion,
+from tooluse.errors import (ExecutionError, Interrupted, LimitReached, MotionError, NoPlanFound, StaleMotion,
                             ToolUseError)
+from tooluse.execution.acting import execute_action
 from tooluse.execution.faults import FaultSchedule
 from tooluse.execution.knowledge import Knowledge
 from tooluse.execution.metrics import final_metrics
@@ -42,7 +43,7 @@ from tooluse.execution.outputs import RunFolder
 from tooluse.execution.planner import PlannedTask, ScenePlanner, plan_scene
 from tooluse.execution.recorder import Recorder
 from tooluse.execution.refinement import MAX_ROUNDS, Refinement, refine, skill_for
-from tooluse.execution.report import RunReport, StepReport, object_poses
+from tooluse.execution.report import RunReport, object_poses
 from tooluse.interrupts import Deferred
 from tooluse.interrupts import exit_code as interrupt_exit_code
 from tooluse.perception import perceive
@@ -50,7 +51,7 @@ from tooluse.scene import Scene
 from tooluse.sim import SimWorld
 from tooluse.sim.command_log import Segment
 from tooluse.sim.replay import check_state
-from tooluse.skills import SKILLS, MotionStats, SkillContext
+from tooluse.skills import SKILLS, SkillContext
 
 __all__ = ["RunOptions", "plan_scene", "refine_scene", "run_scene", "control_params"]
 
@@ -64,15 +65,8 @@ class _Execution:
                  progress: Callable[[int, int, str, float], None] | None) -> None:
         self.scene, self.options, self.report, self.progress = scene, options, report, progress
         self.world = SimWorld(scene, physics=True) if options.physics else SimWorld(scene)
-        self.planner = ScenePlanner(
-            scene,
-            goal,
-            options.search,
-            options.heuristic,
-            config=options.config,
-            time_limit=options.time_limit,
-            memory_limit=options.memory_limit,
-        )
+        self.planner = ScenePlanner(scene, goal, options.search, options.heuristic, config=options.config,
+                                    time_limit=options.time_limit, memory_limit=options.memory_limit)
         self.recorder: Recorder | None = None
         seed = options.seed if options.seed is not None else scene.execution.seed
         report.seed = seed
@@ -145,7 +139,13 @@ class _Execution:
             at = executed + len(refined.actions) + 1
             item = self.knowledge.learn(op, error, "refinement", at, refined.fork, self.world)
             reason = f"refinement: {op.name} cannot be done ({error}); learnt {item['fact'] or 'to exclude it'}"
-            self.replan(facts, facts, reason, executed, counted=False)
+            try:
+                self.replan(facts, facts, reason, executed, counted=False)
+            except (NoPlanFound, ExecutionError):
+                if item["kind"] != "obstructs":
+                    raise
+                self.knowledge.demote(item)
+                self.replan(facts, facts, f"refinement: {op.name} excluded ({item['reason']})", executed, counted=False)
         raise LimitReached(f"refinement: no plan refined in {MAX_ROUNDS} rounds (the refinement limit); "
                            f"learnt: {self.knowledge.explain()}")
 
@@ -219,37 +219,13 @@ class _Execution:
         return False
 
     def act(self, ctx: SkillContext, op: planning.Operator, i: int, executed: int) -> MotionError | None:
-        """Execute ``op``: a kinematic run replays its refined motions, a physics run runs its
-        skill live; the step joins the report. Returns the motion's error, if it failed."""
+        """Execute ``op`` (a kinematic run replays its refined motions, a physics run runs its skill)."""
         assert self.refined is not None and self.recorder is not None
         skill = skill_for(self.skills, op, self.scene)
         if self.progress is not None:
             self.progress(executed + 1, executed + len(self.ops) - i, op.name, self.world.time)
-        self.recorder.begin_action(op.name)
-        refined = self.refined.actions[i]
-        ctx.stats = MotionStats() if self.options.physics else refined.stats
-        step = StepReport(action=op.name)
-        self.report.steps.append(step)
-        t_sim, t_wall = self.world.time, time.perf_counter()
-        failure: MotionError | None = None
-        try:
-            if self.options.physics:
-                self.world.update_controlled_frame()  # the held object may have slipped
-                skill(ctx, *op.args)
-            else:
-                self.world.replay(self.segment(i), on_step=self.recorder.record)
-        except MotionError as exc:
-            failure = exc
-            step.error = str(exc)
-            if isinstance(exc, CollisionError):
-                self.report.metrics.collisions += 1
-        finally:
-            step.fill(ctx.stats, self.world.time - t_sim, time.perf_counter() - t_wall)
-            self.report.metrics.ratchet_strokes += ctx.stats.ratchet_strokes
-            self.report.metrics.max_path_deviation_m = max(
-                self.report.metrics.max_path_deviation_m, ctx.stats.max_path_deviation_m
-            )
-        return failure
+        motions = None if self.options.physics else (self.segment(i), self.refined.actions[i].stats)
+        return execute_action(self.world, ctx, op, skill, motions, self.recorder, self.report)
 
 
 def refine_scene(scene: Scene, goal: str | None = None, options: RunOptions = RunOptions()) -> RunReport:

@@ -114,6 +114,15 @@ class Knowledge:
             return _Obstruction(fact, name, (float(p_failed[0]), float(p_failed[1]), float(p_failed[2])))
         return None
 
+    def demote(self, item: dict[str, Any]) -> None:
+        """An `obstructs` item that leaves no plan (its object cannot be taken away): exclude its
+        action instead."""
+        fact = item["fact"]
+        self.obstructions = [o for o in self.obstructions if format_atom(o.fact) != fact]
+        self.excluded.add(item["action"])
+        item["kind"], item["fact"] = "excluded", None
+        item["reason"] += f"; {fact} left no plan (the object cannot be moved away), so the action is excluded"
+
     def explain(self) -> str:
         """One line: the knowledge that rules plans out (for a NoPlanFound message)."""
         parts = [f"{i['fact']} ({i['action']}: {', '.join(i['bodies']) or i['joint'] or 'no motion'})"
