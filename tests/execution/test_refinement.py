@@ -116,6 +116,20 @@ def test_an_obstructing_loose_screw_is_moved_away_first(tmp_path) -> None:
     assert_no_identical_retry(report)
 
 
+def test_an_obstruction_the_goal_forbids_moving_becomes_an_exclusion(tmp_path) -> None:
+    keep = ('goal = "(and (screwed screw1 hole1) (at driver1 rack1) (handempty))"',
+            'goal = "(and (screwed screw1 hole1) (at driver1 rack1) (handempty) (at screw2 table))"')
+    scene = load_scene(write_scene(tmp_path, ("[[block]]", SCREW2), keep))
+    with pytest.raises(NoPlanFound) as info:
+        refine_scene(scene)
+    report = info.value.report
+    (item,) = report.knowledge
+    assert item["kind"] == "excluded" and item["fact"] is None and item["action"] == "(insert screw1 hole1)"
+    assert "(obstructs screw2 hole1) left no plan" in item["reason"]
+    assert "(insert screw1 hole1) excluded (screw1, screw2)" in report.error
+    assert report.exit_code == 3 and report.steps == []
+
+
 def test_a_refined_kinematic_run_replays_the_refined_motions(tmp_path) -> None:
     scene = load_scene(ROOT / "worlds" / "screwdriver.toml")
     report = run_scene(scene, out_dir=tmp_path, options=RunOptions())

@@ -68,12 +68,10 @@ class _Execution:
         self.planner = ScenePlanner(scene, goal, options.search, options.heuristic, config=options.config,
                                     time_limit=options.time_limit, memory_limit=options.memory_limit)
         self.recorder: Recorder | None = None
-        seed = options.seed if options.seed is not None else scene.execution.seed
-        report.seed = seed
+        report.seed = seed = options.seed if options.seed is not None else scene.execution.seed
         self.faults = FaultSchedule(options.faults, np.random.default_rng(seed), report.faults)
         self.skills: dict[str, Callable[..., None]] = {**SKILLS, **options.skills}
-        self.replans = 0
-        self.knowledge = Knowledge(scene, self.planner.domain)
+        self.replans, self.knowledge = 0, Knowledge(scene, self.planner.domain)
         report.knowledge = self.knowledge.items
         self.refined: Refinement | None = None  # the motions of self.ops, found from the world's state
         self.fresh = False  # self.refined was found from the world's state now (nothing executed since)
@@ -234,8 +232,15 @@ def refine_scene(scene: Scene, goal: str | None = None, options: RunOptions = Ru
     A plan that cannot be refined under what was learnt raises :class:`NoPlanFound` (exit 3)."""
     report = RunReport(scene=str(scene.file), goal=goal if goal is not None else scene.goal)
     wall0, run = time.perf_counter(), _Execution(scene, goal, options, report, None)
-    run.refine(run.start(), 0)
-    report.success, report.wall_time_s = True, time.perf_counter() - wall0
+    try:
+        run.refine(run.start(), 0)
+    except ToolUseError as exc:
+        report.error, report.error_type, report.exit_code = str(exc), type(exc).__name__, exc.exit_code
+        exc.report = report
+        raise
+    finally:
+        report.wall_time_s = time.perf_counter() - wall0
+    report.success = True
     return report
 
 
