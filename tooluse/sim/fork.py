@@ -90,3 +90,5 @@ def _grasp(source: SimWorld, target: SimWorld, held: str) -> None:
     target.grasp(held, T_tip_object)
     for arm in (target.arm, target.copy.arm):
         arm.copy_frame_from(source.arm)
+    if source.hand.pose() is not None:  # the pose the last step gave it (vs the carrier's: rounding)
+        target.hand.follow(held not in source.seated_in)
