@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from tests.helpers import DEMO_SCENE
-from tests.skills.conftest import SEQUENCE
+from tests.skills.conftest import SCENES, SEQUENCE
 from tooluse.execution import control_params
 from tooluse.execution.recorder import Recorder
 from tooluse.perception import perceive
@@ -165,15 +165,27 @@ def test_fork_is_the_source_and_runs_the_rest_as_the_source_would(scene: Scene, 
 
 def test_a_fork_of_a_physics_world_is_in_its_state_and_runs_the_rest(scene: Scene) -> None:
     source = SimWorld(scene, physics=True)
-    run(source, SEQUENCE[:4])  # the tool held, the screw seated on its joint
+    rest = _mid_drive(source)  # the tool held and coupled to the screw seated on its joint
     assert source.held == "driver1" and source.seated_in == {"screw1": "hole1"}
     fork = source.fork()
     assert not fork.physics
     assert_same_state(source, fork, tol=1e-9)
     before = state(source)
-    run(fork, SEQUENCE[4:])
+    run(fork, rest)
     assert GOAL <= perceive(fork.snapshot(), scene)
     assert_unchanged(before, source)
+
+
+def test_a_panda_fork_mid_drive_runs_the_rest_as_its_source() -> None:
+    source = SimWorld(load_scene(SCENES["panda"]))
+    rest = _mid_drive(source)
+    fork = source.fork()
+    assert_same_state(source, fork, tol=0.0)
+    on_fork, on_source = Recorder(fork), Recorder(source)
+    run(fork, rest, on_fork)
+    run(source, rest, on_source)
+    assert_same_trajectory(on_fork, on_source)
+    assert GOAL <= perceive(source.snapshot(), source.scene)
 
 
 def test_a_fork_of_a_fork_is_the_same_world(scene: Scene) -> None:

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from tests.helpers import DEMO_SCENE
+from tests.skills.conftest import SCENES
 from tests.sim.test_fork import GOAL, SEQUENCE, assert_same_state, assert_same_trajectory, run, state
 from tooluse.errors import CollisionError, StaleMotion, ToolUseError
 from tooluse.execution.recorder import Recorder
@@ -114,6 +115,8 @@ def test_a_stale_arm_or_grasp_is_found_too(scene: Scene, demo_log) -> None:  # t
     empty.grasp("screw1")
     with pytest.raises(StaleMotion, match="holds"):
         empty.replay(log)
+    with pytest.raises(StaleMotion, match="another scene"):
+        SimWorld(load_scene(SCENES["panda"])).replay(log)
 
 
 def test_a_logged_collision_replays_as_it_happened(scene: Scene) -> None:

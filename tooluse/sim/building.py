@@ -46,12 +46,14 @@ class WorldParts:
         self.bodies[name] = bn
 
 
-def build_world(scene: Scene, physics: bool) -> WorldParts:
-    """The DART World of ``scene`` (see the module doc); the arm is not yet at home."""
+def build_world(scene: Scene, physics: bool, arm: DartArm | None = None) -> WorldParts:
+    """The DART World of ``scene`` (see the module doc); the arm is not yet at home. ``arm``:
+    the scene's arm, loaded already and in no World (a fork's: a clone), instead of loading it."""
     world = dart.simulation.World()
     world.setGravity(np.array([0.0, 0.0, -GRAVITY if physics else 0.0]))
     world.setTimeStep(scene.execution.dt / PHYSICS_SUBSTEPS if physics else scene.execution.dt)
-    arm = load_scene_arm(scene.robot, visuals=False, file=str(scene.file))  # simulated, never drawn
+    if arm is None:
+        arm = load_scene_arm(scene.robot, visuals=False, file=str(scene.file))  # simulated, never drawn
     world.addSkeleton(arm.skeleton)
     parts = WorldParts(world, arm)
     table_skel, table_bn = build_table(scene.table)

@@ -22,6 +22,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from tooluse.scene import Scene
+
 if TYPE_CHECKING:
     from tooluse.sim.world import SimWorld
 
@@ -34,9 +36,10 @@ STATE_TOL = 1e-9
 
 @dataclass(frozen=True)
 class WorldState:
-    """What a boundary check compares: the arm's joints, the pose of every object and block,
-    what the hand holds, the couplings, the seated screws and the obstacles."""
+    """What a boundary check compares: the scene, the arm's joints, the pose of every object
+    and block, what the hand holds, the couplings, the seated screws and the obstacles."""
 
+    scene: Scene
     q: np.ndarray
     poses: MappingProxyType[str, np.ndarray]
     held: str | None
@@ -48,18 +51,20 @@ class WorldState:
     def of(cls, world: SimWorld) -> WorldState:
         scene = world.scene
         names = [s.name for s in scene.screws] + [t.name for t in scene.tools] + [b.name for b in scene.blocks]
-        q = np.array(world.arm.positions(), dtype=float)
+        q = np.array(world.arm.applied_positions(), dtype=float)  # (not positions(): it renews the arm's key)
         q.flags.writeable = False
         poses = {}
         for n in names:
             T = np.array(world.T_world(n), dtype=float)
             T.flags.writeable = False
             poses[n] = T
-        return cls(q, MappingProxyType(poses), world.held, world.couplings.pairs,
+        return cls(scene, q, MappingProxyType(poses), world.held, world.couplings.pairs,
                    MappingProxyType(dict(world.seated_in)), frozenset(world.obstacles))
 
     def difference(self, other: WorldState, tol: float = STATE_TOL) -> str | None:
         """How ``other`` differs from this state (one line), or ``None`` if it is in it."""
+        if other.scene is not self.scene and other.scene != self.scene:  # (the same geometry)
+            return f"the world is of scene {other.scene.file}, logged on another scene ({self.scene.file})"
         for what, mine, theirs in (("the hand holds", self.held, other.held),
                                    ("tool-screw couplings", sorted(self.couplings), sorted(other.couplings)),
                                    ("seated screws", dict(self.seated_in), dict(other.seated_in)),

@@ -26,11 +26,19 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from tooluse.errors import ToolUseError
+from tooluse.sim.robot import DartArm
 
 if TYPE_CHECKING:
     from tooluse.sim.world import SimWorld
 
-__all__ = ["copy_state"]
+__all__ = ["copy_state", "fresh_arm"]
+
+
+def fresh_arm(template: DartArm, source: str) -> DartArm:
+    """The arm for a fork: a clone of ``template``, an arm of the same robot whose skeleton no
+    grasp changed (the source's kinematic copy: a carrier body is made on the stepped arm
+    only), at the robot's joints, instead of parsing the URDF again (the most of a build)."""
+    return template.clone(source)
 
 
 def copy_state(source: SimWorld, target: SimWorld) -> None:

@@ -239,14 +239,16 @@ class DartArm:
         For goal selection and dry runs: ``forward``/``jacobian`` set the skeleton's
         joints, so they must never run on an arm that a World is stepping.
         """
-        skeleton = self.clone_skeleton()
-        copy = DartArm(
-            skeleton, self._base_link, self.tip_body.getName(), self._locked,
-            source=f"{self.source} (kinematic copy)",
-        )
+        copy = self.clone(f"{self.source} (kinematic copy)")
         copy.set_positions(self.positions())
         copy.copy_frame_from(self)
         return copy
+
+    def clone(self, source: str | None = None) -> DartArm:
+        """A new arm on a clone of the skeleton (its bodies, joints and their positions, as
+        they are now), the same chain, controlling the tip body; named ``source``."""
+        return DartArm(self.clone_skeleton(), self._base_link, self.tip_body.getName(), self._locked,
+                       source=self.source if source is None else source)
 
     def clone_skeleton(self) -> Any:
         """A clone of the arm's skeleton (DART's load warnings, which clone() repeats, are dropped)."""

@@ -20,7 +20,7 @@ from tooluse.sim.building import build_checks, build_world, check_home_clear, ho
 from tooluse.sim.collision import HAND, Contact, expand_hand
 from tooluse.sim.command_log import CommandLog, Segment
 from tooluse.sim.coupling import Couplings
-from tooluse.sim.fork import copy_state
+from tooluse.sim.fork import copy_state, fresh_arm
 from tooluse.sim.grasp import Grasp
 from tooluse.sim.place_holds import PlaceHolds
 from tooluse.sim.pose_cache import PoseCache
@@ -36,9 +36,10 @@ __all__ = ["SimWorld", "HAND"]
 class SimWorld:
     """Builds and steps the DART world of a scene; every change to it goes through here."""
 
-    def __init__(self, scene: Scene, physics: bool = False) -> None:
+    def __init__(self, scene: Scene, physics: bool = False, arm: DartArm | None = None) -> None:
+        """``arm``: the scene's arm, in no World yet (a fork's), instead of loading its URDF."""
         self.scene, self.physics = scene, bool(physics)
-        self._parts = parts = build_world(scene, self.physics)
+        self._parts = parts = build_world(scene, self.physics, arm)
         self.world, self.arm, self.bodies = parts.world, parts.arm, parts.bodies
         self.hand_bodies = hand_body_names(self.arm)
         self.collisions, self.copy = build_checks(parts, self.physics, tuple(f.name for f in scene.fixtures))
@@ -150,7 +151,7 @@ class SimWorld:
     def fork(self) -> SimWorld:
         """A new kinematic world of the same scene in this world's state (tooluse.sim.fork);
         stepping it never changes this one."""
-        world = SimWorld(self.scene)
+        world = SimWorld(self.scene, arm=fresh_arm(self.copy.arm, self.arm.source))
         copy_state(self, world)
         return world
 
@@ -233,7 +234,7 @@ class SimWorld:
         self.bodies[screw] = bn = self.screws.seat(screw, hole, self.scene, self.bodies, T_world_screw, T_block_screw)
         for monitor in (self.collisions, self.copy.monitor):
             monitor.replace_world_body(old, bn)
-        self._note("seat_screw", screw, hole)
+        self._note("seat_screw", screw, hole, T_block_screw=self.screws.zero_frame(screw))
 
     def set_object_pose(self, name: str, T_world_object: np.ndarray) -> None:
         """Put a loose object (not held, not seated) at ``T_world_object``, at rest."""
