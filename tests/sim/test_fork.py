@@ -132,7 +132,9 @@ def _after_faults(world: SimWorld) -> list[tuple[str, ...]]:
     edits.displace_object(world, "driver1", np.array([0.004, 0.0, 0.0]))
     run(world, SEQUENCE[:1])
     edits.slip_grasp(world, 0.002)
-    return SEQUENCE[1:]
+    run(world, SEQUENCE[1:3])
+    edits.move_block(world, "block1", np.array([-0.005, 0.01, 0.0]))  # with the screw seated in it
+    return SEQUENCE[3:]
 
 
 POINTS: dict[str, Callable[[SimWorld], list[tuple[str, ...]]]] = {

@@ -53,6 +53,8 @@ def test_the_log_has_one_segment_per_action_with_its_steps_and_events(demo_log) 
     log, recorder = demo_log
     assert [s.name for s in log.segments] == [name_of(a) for a in SEQUENCE]
     assert log.n_steps == recorder.n_steps - 1  # (the recorder's first row is the start)
+    times = recorder.arrays()["time"]
+    assert sum(s.duration for s in log.segments) == pytest.approx(times[-1] - times[0], abs=1e-9)
     events = [c.method for s in log.segments for c in s.commands if isinstance(c, Event)]
     assert {"grasp", "release", "seat_screw", "couple", "uncouple", "update_controlled_frame"} <= set(events)
     assert log.closed and all(s.end is not None for s in log.segments)

@@ -121,6 +121,11 @@ class Segment:
     def n_steps(self) -> int:
         return sum(len(c) for c in self.commands if isinstance(c, Steps))
 
+    @property
+    def duration(self) -> float:
+        """The simulated seconds its steps take (s)."""
+        return float(sum(sum(c.dts) for c in self.commands if isinstance(c, Steps)))
+
     def __iter__(self) -> Iterator[Steps | Event]:
         return iter(self.commands)
 
