@@ -9,7 +9,8 @@ For every scene it plans the task, then, in the same process and kinematic mode:
 2. **skills, logged on a fork**: the same on ``world.fork()`` while it logs its
    commands (``world.logging()``, a mark per action): what a refinement costs;
 3. **replay**: a fresh world replays that log (``world.replay(log, on_step=recorder.record)``)
-   with the recorder attached: what executing a refined plan costs.
+   with the recorder attached: what executing a refined plan costs;
+4. **bare replay**: the same without a recorder (the replay's own cost).
 
 It checks that the replayed trajectory equals the skills' bit for bit and prints the
 wall and CPU seconds of each (the median of ``--repeat`` runs), the number of control
@@ -35,6 +36,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from tooluse import machine_info  # noqa: E402
+from tooluse.errors import ToolUseError  # noqa: E402
 from tooluse.execution import control_params  # noqa: E402
 from tooluse.execution.executor import plan_scene  # noqa: E402
 from tooluse.execution.recorder import Recorder  # noqa: E402
@@ -83,15 +85,17 @@ def _replay(world: SimWorld, log: CommandLog) -> Recorder:
 def bench(scene_file: Path, repeat: int) -> dict[str, Any]:
     scene = load_scene(scene_file)
     ops = list(plan_scene(scene).plan.actions)
-    runs: dict[str, list[tuple[float, float]]] = {"skills": [], "logged": [], "replay": []}
+    runs: dict[str, list[tuple[float, float]]] = {"skills": [], "logged": [], "replay": [], "bare": []}
     identical = True
     steps = 0
     for _ in range(repeat):
-        plain_world, fork, target = SimWorld(scene), SimWorld(scene).fork(), SimWorld(scene)
+        plain_world, fork, target, bare = SimWorld(scene), SimWorld(scene).fork(), SimWorld(scene), SimWorld(scene)
         w_s, c_s, (plain, _) = _timed(lambda: _skills(plain_world, ops, False))
         w_l, c_l, (_, log) = _timed(lambda: _skills(fork, ops, True))
         w_r, c_r, replayed = _timed(lambda: _replay(target, log))
-        for key, (w, c) in (("skills", (w_s, c_s)), ("logged", (w_l, c_l)), ("replay", (w_r, c_r))):
+        w_b, c_b, _ = _timed(lambda: bare.replay(log))
+        for key, (w, c) in (("skills", (w_s, c_s)), ("logged", (w_l, c_l)), ("replay", (w_r, c_r)),
+                            ("bare", (w_b, c_b))):
             runs[key].append((w, c))
         A, B = plain.arrays(), replayed.arrays()
         identical &= all(np.array_equal(A[k], B[k], equal_nan=A[k].dtype.kind == "f") for k in A)
@@ -117,18 +121,22 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     if args.repeat < 1:
         ap.error("--repeat: expected at least 1")
-    rows = [bench(path.resolve(), args.repeat) for path in (args.scene or SCENES)]
+    try:
+        rows = [bench(path.resolve(), args.repeat) for path in (args.scene or SCENES)]
+    except ToolUseError as exc:
+        print(f"bench_replay: error: {exc}", file=sys.stderr)
+        return exc.exit_code
     info = machine_info.describe()
     if args.json:
         print(json.dumps([{**r, "machine": info} for r in rows], indent=1))
         return 0
     print(machine_info.summary(info))
-    print(f"{'scene':34} {'steps':>6} {'skills s':>9} {'logged s':>9} {'replay s':>9} "
+    print(f"{'scene':30} {'steps':>6} {'skills s':>9} {'logged s':>9} {'replay s':>9} {'bare s':>7} "
           f"{'µs/step':>8} {'ratio':>6} {'cpu ratio':>9}  identical")
     for r in rows:
-        print(f"{r['scene']:34} {r['steps']:>6} {r['skills_wall_s']:>9.3f} {r['logged_wall_s']:>9.3f} "
-              f"{r['replay_wall_s']:>9.3f} {r['replay_us_per_step']:>8.1f} {r['ratio_wall']:>6.1f} "
-              f"{r['ratio_cpu']:>9.1f}  {r['bit_identical']}")
+        print(f"{r['scene']:30} {r['steps']:>6} {r['skills_wall_s']:>9.3f} {r['logged_wall_s']:>9.3f} "
+              f"{r['replay_wall_s']:>9.3f} {r['bare_wall_s']:>7.3f} {r['replay_us_per_step']:>8.1f} "
+              f"{r['ratio_wall']:>6.1f} {r['ratio_cpu']:>9.1f}  {r['bit_identical']}")
     return 0
 
 
