@@ -169,6 +169,10 @@ def test_replay_refuses_a_physics_world_and_logs_one_at_a_time(scene: Scene, dem
     assert [s.name for s in first.segments] == ["(nothing)"]  # an empty segment is renamed
     with pytest.raises(ValueError, match="closed"):
         first.mark("(late)")
+    with world.logging() as own:  # its own open log: it is no longer where the log started
+        world.step(np.full(world.arm.n_dofs, 0.01), scene.execution.dt)
+        with pytest.raises(StaleMotion, match="arm joint"):
+            world.replay(own)
 
 
 def test_a_world_that_logs_while_it_replays_logs_the_same_commands(scene: Scene, demo_log) -> None:  # type: ignore[no-untyped-def]

@@ -50,7 +50,7 @@ def copy_state(source: SimWorld, target: SimWorld) -> None:
         target.add_obstacle(name, size, T_world_obstacle)
     _place_blocks(source, target)
     _place_objects(source, target)
-    target.arm.set_positions(source.arm.positions())
+    target.arm.set_positions(source.arm.applied_positions())  # (positions() would renew the source's key)
     held, seated = source.held, list(source.seated_in.items())
     if held is not None and held in source.seated_in:  # (a screw seated while held: grasped first)
         _grasp(source, target, held)

@@ -64,16 +64,16 @@ def replay(world: SimWorld, log: CommandLog | Segment | Iterable[Segment],
         raise ToolUseError("cannot replay a command log on a physics world: a replay sets the arm's "
                            "joints step by step (kinematic mode only); run the skills there instead")
     if isinstance(log, CommandLog):
-        segments: Iterable[Segment] = log.segments
+        segments = list(log.segments)
     elif isinstance(log, Segment):
-        segments = (log,)
+        segments = [log]
     else:
-        segments = log
-    for segment in segments:
+        segments = list(log)
+    for segment in segments:  # (lists taken first: a log still growing replays what it held)
         check_state(world, segment, tol)
         if on_mark is not None:
             on_mark(segment.name)
-        for command in segment.commands:
+        for command in list(segment.commands):
             if isinstance(command, Steps):
                 _steps(world, command, on_step)
             else:
