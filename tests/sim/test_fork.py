@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from tests.helpers import DEMO_SCENE
-from tests.skills.conftest import SCENES, SEQUENCE
+from tests.skills.conftest import SCENES, SEQUENCE, WORLDS
 from tooluse.execution import control_params
 from tooluse.execution.recorder import Recorder
 from tooluse.perception import perceive
@@ -78,6 +78,7 @@ def state(world: SimWorld) -> dict[str, object]:
         "depths": world.screw_depths([s.name for s in world.scene.screws]),
         "obstacles": sorted(world.obstacles),
         "time": world.time,
+        "contacts": sorted((c.body_a, c.body_b) for c in world.collisions_now()),  # the same geometry
     }
 
 
@@ -86,7 +87,7 @@ def assert_same_state(a: SimWorld, b: SimWorld, tol: float) -> None:
     (0.0: bit for bit)."""
     assert perceive(a.snapshot(), a.scene) == perceive(b.snapshot(), b.scene)
     sa, sb = state(a), state(b)
-    for key in ("held", "seated", "couplings", "obstacles", "time"):
+    for key in ("held", "seated", "couplings", "obstacles", "time", "contacts"):
         assert sa[key] == sb[key], key
     assert set(sa["poses"]) == set(sb["poses"])  # type: ignore[arg-type]
     worst = max(float(np.abs(sa["poses"][n] - sb["poses"][n]).max()) for n in sa["poses"])  # type: ignore[index]
@@ -188,6 +189,16 @@ def test_a_panda_fork_mid_drive_runs_the_rest_as_its_source() -> None:
     run(source, rest, on_source)
     assert_same_trajectory(on_fork, on_source)
     assert GOAL <= perceive(source.snapshot(), source.scene)
+
+
+@pytest.mark.parametrize("name", ["post_between", "rack_on_stand", "rack_on_stand_panda", "screwdriver_panda"])
+@pytest.mark.parametrize("physics", [False, True])
+def test_a_fork_of_every_scene_at_home_is_its_source(name: str, physics: bool) -> None:
+    source = SimWorld(load_scene(WORLDS / f"{name}.toml"), physics=physics)
+    fork = source.fork()
+    assert_same_state(source, fork, tol=0.0)
+    q = source.arm.applied_positions()
+    assert fork.path_collision([q, q + 0.05]) == source.path_collision([q, q + 0.05])  # dry runs agree
 
 
 def test_a_fork_of_a_fork_is_the_same_world(scene: Scene) -> None:
