@@ -158,8 +158,12 @@ def test_logged_edits_replay_to_the_same_world(scene: Scene) -> None:
 
 def test_replay_refuses_a_physics_world_and_logs_one_at_a_time(scene: Scene, demo_log) -> None:  # type: ignore[no-untyped-def]
     log, _ = demo_log
+    physics = SimWorld(scene, physics=True)
     with pytest.raises(ToolUseError, match="physics world"):
-        SimWorld(scene, physics=True).replay(log)
+        physics.replay(log)
+    with pytest.raises(ToolUseError, match="log a fork"):
+        with physics.logging():
+            pass
     world = SimWorld(scene)
     with world.logging() as first:
         with pytest.raises(ToolUseError, match="already logs"):

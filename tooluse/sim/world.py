@@ -158,7 +158,11 @@ class SimWorld:
     @contextmanager
     def logging(self, name: str = "") -> Iterator[CommandLog]:
         """Log every state change of this world's facade while the block runs
-        (tooluse.sim.command_log); ``log.mark(action)`` at each action boundary."""
+        (tooluse.sim.command_log); ``log.mark(action)`` at each action boundary. Kinematic
+        worlds only: in a physics world the dynamics move things no command says."""
+        if self.physics:
+            raise ToolUseError("cannot log a physics world's commands: its dynamics move objects that no "
+                               "command records, so no replay could repeat them; log a fork (world.fork())")
         if self._log is not None:
             raise ToolUseError("this world already logs its commands (one log at a time)")
         log = self._log = CommandLog(self, name)
