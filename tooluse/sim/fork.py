@@ -26,11 +26,19 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from tooluse.errors import ToolUseError
+from tooluse.sim.robot import DartArm
 
 if TYPE_CHECKING:
     from tooluse.sim.world import SimWorld
 
-__all__ = ["copy_state"]
+__all__ = ["copy_state", "fresh_arm"]
+
+
+def fresh_arm(template: DartArm, source: str) -> DartArm:
+    """The arm for a fork: a clone of ``template``, an arm of the same robot whose skeleton no
+    grasp changed (the source's kinematic copy: a carrier body is made on the stepped arm
+    only), at the robot's joints, instead of parsing the URDF again (the most of a build)."""
+    return template.clone(source)
 
 
 def copy_state(source: SimWorld, target: SimWorld) -> None:
@@ -42,7 +50,7 @@ def copy_state(source: SimWorld, target: SimWorld) -> None:
         target.add_obstacle(name, size, T_world_obstacle)
     _place_blocks(source, target)
     _place_objects(source, target)
-    target.arm.set_positions(source.arm.positions())
+    target.arm.set_positions(source.arm.applied_positions())  # (positions() would renew the source's key)
     held, seated = source.held, list(source.seated_in.items())
     if held is not None and held in source.seated_in:  # (a screw seated while held: grasped first)
         _grasp(source, target, held)
@@ -90,3 +98,5 @@ def _grasp(source: SimWorld, target: SimWorld, held: str) -> None:
     target.grasp(held, T_tip_object)
     for arm in (target.arm, target.copy.arm):
         arm.copy_frame_from(source.arm)
+    if source.hand.pose() is not None:  # the pose the last step gave it (vs the carrier's: rounding)
+        target.hand.follow(held not in source.seated_in)
