@@ -13,7 +13,8 @@ import pytest
 from tooluse.errors import InputError
 from tooluse.execution import RunOptions, parse_fault, run_scene
 from tooluse.outputs import (TRAJECTORY_ARRAYS, KnowledgeRecord, Machine, RefinedActionRecord, RefinementRecord, Report,
-                             RunMetrics, field_rows, load_report, report_from_dict)
+                             RunMetrics, load_report, report_from_dict)
+from tooluse.output_docs import field_rows
 from tooluse.scene import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]

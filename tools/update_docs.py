@@ -14,7 +14,7 @@ import re
 import sys
 from pathlib import Path
 
-from tooluse.outputs import markdown_table, trajectory_markdown
+from tooluse.output_docs import markdown_table, trajectory_markdown
 
 DOC = Path(__file__).resolve().parents[1] / "docs" / "outputs.md"
 TABLES = {"report.json": markdown_table, "trajectory.npz": trajectory_markdown}

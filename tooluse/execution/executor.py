@@ -109,7 +109,7 @@ class _Execution:
             planned = self.plan(facts)
         except NoPlanFound as exc:
             learnt = f"; ruled out by what failed motions taught: {self.knowledge.explain()}" if self.knowledge.items else ""
-            if executed == 0 and learnt:  # before the arm moved: no plan, as from the planner (exit 3)
+            if executed == 0 and learnt and not self.report.faults:  # undisturbed, before the arm moved (exit 3)
                 raise NoPlanFound(f"{exc}{learnt}") from None
             raise ExecutionError(f"(step {executed + 1})", f"cannot recover: {reason}; {exc}{learnt}") from None
         entry["plan"] = [op.name for op in planned.plan.actions]
