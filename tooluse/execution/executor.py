@@ -176,6 +176,7 @@ class _Execution:
                 continue
             if i == len(self.ops):
                 report.success = True
+                report.refinement["ok"] |= report.refinement["rounds"] == 0  # (nothing was left to refine)
                 return
             if self.refined is None:
                 del self.ops[:i]
