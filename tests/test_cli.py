@@ -121,17 +121,19 @@ def test_pddl_syntax_error_names_file_line_column(tmp_path) -> None:
     assert_one_line_error(proc, 2, f"{broken}:")
 
 
-def test_unreachable_target_is_exit_1_with_a_report(tmp_path) -> None:
-    # the block moved 1.2 m away: the held screw cannot be brought to its hole
+def test_unreachable_target_is_exit_3_before_the_arm_moves_with_a_report(tmp_path) -> None:
+    # the block moved 1.2 m away: refinement finds that the held screw cannot be brought to its
+    # hole before the arm moves (docs/refinement.md), and no other plan remains
     scene = write_scene(tmp_path, ("xyz = [0.45, 0.0, 0.025]", "xyz = [1.30, 0.0, 0.025]"))
     out = tmp_path / "run"
     proc = tooluse("run", scene, "--out", out)
-    assert_one_line_error(proc, 1, "unreachable")
+    assert_one_line_error(proc, 3, "no plan", "(insert screw1 hole1) excluded")
     report = json.loads((out / "report.json").read_text())
-    assert report["success"] is False
-    assert "unreachable" in report["error"]
-    assert report["steps"][0]["ok"] is True  # the pick before it was done and reported
-    assert report["steps"][-1]["ok"] is False
+    assert report["success"] is False and report["error_type"] == "NoPlanFound"
+    assert report["steps"] == []  # the arm never moved
+    (item,) = report["knowledge"]
+    assert item["action"] == "(insert screw1 hole1)" and "unreachable" in item["reason"]
+    assert [a["action"] for a in report["refinement"]["actions"]] == ["(pick screw1 tray1)"]
 
 
 def test_bad_arguments_are_exit_2() -> None:
