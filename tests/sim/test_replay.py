@@ -80,6 +80,21 @@ def test_replaying_the_log_gives_the_trajectory_the_skills_give(scene: Scene, de
     assert world.time == skills.time
 
 
+def test_a_replay_makes_no_contact_check(scene: Scene, demo_log, monkeypatch: pytest.MonkeyPatch) -> None:  # type: ignore[no-untyped-def]
+    log, on_fork = demo_log
+    world = SimWorld(scene)
+
+    def refuse(*args: object, **kwargs: object) -> None:
+        raise AssertionError("a replay checked contacts")
+
+    for monitor in (world.collisions, world.copy.monitor):  # the world's check and the dry runs'
+        monkeypatch.setattr(monitor, "check", refuse)
+        monkeypatch.setattr(monitor, "check_step", refuse)
+    replayed = Recorder(world)
+    world.replay(log, on_step=replayed.record, on_mark=replayed.begin_action)
+    assert_same_trajectory(replayed, on_fork)
+
+
 def test_segments_replay_one_at_a_time_and_a_fault_makes_the_next_one_stale(scene: Scene, demo_log) -> None:  # type: ignore[no-untyped-def]
     log, _ = demo_log
     world = SimWorld(scene)
