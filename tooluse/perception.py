@@ -8,8 +8,8 @@ tolerances below are the documented meaning of each predicate:
 - ``(holding o)``: ``o`` is welded to the hand. ``(handempty)``: nothing is.
 - ``(at o p)``: ``o`` is not held, not in a hole, and its frame origin (a
   screw's tip, a tool's tip) lies in the box region ``p``; ``p`` is ``table``
-  (the table top up to ``TABLE_REGION_HEIGHT``, or a fixture's top up to as high,
-  tooluse.scene.supports) when it lies in no named place.
+  (the table top up to ``TABLE_REGION_HEIGHT``, or the top of a fixture or a block up
+  to as high, tooluse.scene.supports) when it lies in no named place.
 - ``(aligned s h)``: the screw's axis is within ``ALIGN_ANGLE_TOL`` of the
   hole's axis, its tip within ``ALIGN_RADIAL_TOL`` of the axis, and the tip
   at least ``ENTRY_MIN_DEPTH`` inside the entry (and not past the bottom).
@@ -79,14 +79,14 @@ def tool_engagement(snap: Snapshot, tool: ToolSpec, screw: ScrewSpec) -> tuple[f
     return dist, axis_angle(T_tip[:3, 2], -T_head[:3, 2])
 
 
-def on_fixture(snap: Snapshot, scene: Scene, p: np.ndarray) -> bool:
-    """Whether the point ``p`` lies on a fixture's top (a stand, a shelf board), at most
-    ``TABLE_REGION_HEIGHT`` above it: loose there, as on the table top."""
-    if not scene.fixtures:
+def on_support(snap: Snapshot, scene: Scene, p: np.ndarray) -> bool:
+    """Whether the point ``p`` lies on the top of a fixture (a stand, a shelf board) or a block
+    (a screw left standing beside a hole), at most ``TABLE_REGION_HEIGHT`` above it: loose
+    there, as on the table top. A block's top is taken where the block is now."""
+    if not scene.fixtures and not scene.blocks:
         return False
     under = support_under(scene, float(p[0]), float(p[1]), float(p[2]) + RESTING_TOL, snap.blocks.__getitem__)
-    return (under is not None and any(f.name == under.name for f in scene.fixtures)
-            and float(p[2]) - under.z <= TABLE_REGION_HEIGHT)
+    return under is not None and float(p[2]) - under.z <= TABLE_REGION_HEIGHT
 
 
 def perceive(snap: Snapshot, scene: Scene) -> frozenset[Atom]:
@@ -120,7 +120,7 @@ def perceive(snap: Snapshot, scene: Scene) -> frozenset[Atom]:
         if name == snap.held or name in in_hole:
             continue
         inside = [p.name for p in scene.places if p.contains(T[:3, 3])]
-        if not inside and (scene.table_place.contains(T[:3, 3]) or on_fixture(snap, scene, T[:3, 3])):
+        if not inside and (scene.table_place.contains(T[:3, 3]) or on_support(snap, scene, T[:3, 3])):
             inside = [scene.table_place.name]
         for place_name in inside:
             facts.add(("at", name, place_name))

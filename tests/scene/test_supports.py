@@ -79,3 +79,29 @@ def test_a_loose_object_on_a_stand_outside_every_place_is_at_table(scene: Scene)
     assert not any(f[0] == "at" and f[1] == "driver1" for f in perceive(snapshot(tall, floating), tall))
     below = (0.47, -0.27, 0.30 - RESTING_TOL - 0.01)  # inside the stand: resting on nothing
     assert not any(f[0] == "at" and f[1] == "driver1" for f in perceive(snapshot(tall, below), tall))
+
+
+def test_a_loose_screw_standing_on_a_blocks_top_is_at_table(scene: Scene) -> None:
+    """A screw left standing beside a hole on the block's top (0.05 m, 40 cm above nothing
+    named) is loose on a surface, so it can be picked up; perception takes the block's top
+    where the block is now, not where the scene put it."""
+    block = scene.block("block1")
+    top = block.pose.xyz[2] + block.size[2] / 2
+    snap = snapshot(scene, (0.40, -0.20, 0.001))
+    snap.poses["screw1"][:3, 3] = (block.pose.xyz[0] + 0.008, block.pose.xyz[1], top + 0.001)
+    facts = perceive(snap, scene)
+    assert ("at", "screw1", "table") in facts
+    moved = {"block1": snap.blocks["block1"].copy()}
+    moved["block1"][:3, 3] += (0.0, 0.0, -0.02)  # the block now 2 cm lower: the screw floats above it
+    lifted = Snapshot(0.0, snap.poses, moved, np.eye(4), None)
+    assert ("at", "screw1", "table") in perceive(lifted, scene)  # still within the table region (10 cm)
+    high = dataclasses.replace(block, pose=Pose((block.pose.xyz[0], block.pose.xyz[1], 0.20)), size=(0.08, 0.08, 0.04))
+    tall = dataclasses.replace(scene, blocks=(high,))
+    on_top = snapshot(tall, (0.40, -0.20, 0.001))
+    on_top.poses["screw1"][:3, 3] = (block.pose.xyz[0] + 0.02, block.pose.xyz[1], 0.221)  # 22 cm up, on its top
+    assert on_top.poses["screw1"][2, 3] > TABLE_REGION_HEIGHT
+    assert ("at", "screw1", "table") in perceive(on_top, tall)
+    away = {"block1": on_top.blocks["block1"].copy()}
+    away["block1"][:3, 3] += (0.3, 0.0, 0.0)  # the block moved away: the screw rests on nothing
+    assert not any(f[0] == "at" and f[1] == "screw1"
+                   for f in perceive(Snapshot(0.0, on_top.poses, away, np.eye(4), None), tall))
