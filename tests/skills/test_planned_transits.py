@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import subprocess
 import sys
 from pathlib import Path
@@ -11,9 +12,10 @@ import pytest
 
 from tests.skills.conftest import WORLDS, prepared
 from tooluse.errors import LineCollision, NoTransitPath
-from tooluse.execution import run_scene
+from tooluse.execution import control_params, run_scene
 from tooluse.scene import load_scene
-from tooluse.skills import SKILLS
+from tooluse.sim import SimWorld
+from tooluse.skills import SKILLS, MotionStats, SkillContext
 from tooluse.skills import moves, transits
 
 POST = WORLDS / "post_between.toml"
@@ -89,3 +91,23 @@ def test_tooluse_run_keeps_stderr_clean_of_ompl_and_nanobind(tmp_path: Path) -> 
     # stderr holds the progress lines only
     lines = out.stderr.strip().splitlines()
     assert lines and all(line.startswith("[") and "/8] (" in line for line in lines), out.stderr
+
+
+def test_a_planned_path_refused_for_a_contact_between_its_states_is_planned_again(caplog) -> None:
+    """In the clutter scene, once screw3 is moved away and screw1 inserted, the grasp-tool
+    transit's first OMPL path touches the screwdriver between its checked states (the open
+    fingers pass over the handle near the goal): the fine check refuses it, and the planner
+    runs again with another seed instead of falling back to lift / cross / lower (whose
+    crossing line would touch the handle) or repeating the same path."""
+    scene = load_scene(WORLDS / "clutter.toml")
+    ctx = SkillContext(SimWorld(scene), scene, control_params(scene))
+    for action in [("pick", "screw3", "table"), ("place", "screw3", "spot1"), ("pick", "screw1", "tray1"),
+                   ("insert", "screw1", "hole1"), ("release", "screw1", "hole1")]:
+        SKILLS[action[0]](ctx, *action[1:])
+    ctx.stats = MotionStats()
+    with caplog.at_level(logging.INFO, logger="tooluse.skills.transits"):
+        SKILLS["grasp-tool"](ctx, "driver1", "rack1")
+    assert "unpadded transit touches between its checked states" in caplog.text
+    (transit,) = ctx.stats.transits
+    assert transit.planner == "OMPL RRTConnect"
+    assert ctx.world.held == "driver1" and ctx.world.collisions_now() == []

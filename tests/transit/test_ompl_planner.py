@@ -121,3 +121,20 @@ def test_max_step_bounds_each_edge_and_more_attempts_keep_a_valid_path() -> None
     for bad in ({"attempts": 0}, {"attempts": 1.5}, {"max_step": 0.0}, {"max_step": float("nan")}):
         with pytest.raises(ValueError):
             plan_transit(start, [goal], LO, HI, padded_wall, **bad)  # type: ignore[arg-type]
+
+
+def test_the_seed_makes_a_call_repeatable_and_other_seeds_give_other_paths() -> None:
+    """A caller that refuses a path (a contact between its checked states) asks again with
+    another seed and gets another path; the same seed gives the same path again."""
+    start, goal = np.full(N, -1.5), np.full(N, 1.5)
+    start[1] = goal[1] = 0.0
+
+    def plan(seed: int) -> np.ndarray:
+        return plan_transit(start, [goal], LO, HI, padded_wall, time_limit=5.0, resolution=RESOLUTION,
+                            simplify=False, seed=seed).waypoints
+
+    first = plan(1)
+    assert np.array_equal(plan(1), first)
+    other = plan(2)
+    assert other.shape != first.shape or not np.allclose(other, first)
+    assert segments_valid(other, wall, step=0.001)

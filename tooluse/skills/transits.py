@@ -33,6 +33,7 @@ from tooluse.motion.joint_moves import PLAN_VELOCITY_FRACTION
 from tooluse.skills.base import Pairs, SkillContext, TransitRecord
 from tooluse.skills.moves import move_line, step_runner
 from tooluse.transit import TransitPlan, plan_transit, time_parametrize
+from tooluse.transit.ompl_planner import OMPL_SEED
 
 __all__ = ["TRANSIT_IK", "TRANSIT_PADDING", "joint_transit", "transit_to", "within_padding"]
 
@@ -83,24 +84,34 @@ def _path_free(ctx: SkillContext, waypoints: np.ndarray, pairs: frozenset[frozen
 
 
 def _shortest_plan(q0: np.ndarray, goals: tuple[np.ndarray, ...], lower: np.ndarray, upper: np.ndarray,
-                   is_valid: Callable[[np.ndarray], bool], resolution: float) -> TransitPlan:
-    """One RRTConnect plan, and more while the best one detours (see ``TRANSIT_DETOUR``)."""
+                   is_valid: Callable[[np.ndarray], bool], resolution: float,
+                   accept: Callable[[TransitPlan], bool]) -> TransitPlan:
+    """One RRTConnect plan, and more while the best one detours (see ``TRANSIT_DETOUR``) or
+    ``accept`` refuses it (a contact between its checked states): each run with its own seed,
+    so a refused path is not planned again."""
     straight = min(float(np.linalg.norm(g - q0)) for g in goals)
     best: TransitPlan | None = None
     t0 = time.perf_counter()
-    for _ in range(TRANSIT_ATTEMPTS):
+    for attempt in range(TRANSIT_ATTEMPTS):
         try:
             plan = plan_transit(q0, list(goals), lower, upper, is_valid, time_limit=TRANSIT_TIME_LIMIT,
-                                resolution=resolution, max_step=TRANSIT_MAX_STEP)
+                                resolution=resolution, max_step=TRANSIT_MAX_STEP, seed=OMPL_SEED + attempt)
         except NoTransitPath:
-            if best is None:
+            if best is None and attempt == 0:
                 raise
             break
+        if not accept(plan):
+            _log.info("unpadded transit touches between its checked states")
+            if plan.planner == "straight joint segment":  # (the same for every seed)
+                break
+            continue
         if best is None or plan.length < best.length:
             best = plan
         if best.length <= TRANSIT_DETOUR * straight:
             break
-    assert best is not None
+    if best is None:
+        raise NoTransitPath("OMPL RRTConnect", "the unpadded path touches between its checked states",
+                            TRANSIT_TIME_LIMIT)
     return replace(best, planning_time_s=time.perf_counter() - t0)
 
 
@@ -136,17 +147,14 @@ def _plan_around(ctx: SkillContext, q0: np.ndarray, goals: tuple[np.ndarray, ...
             near = frozenset().union(*(n for e, n in ends if float(np.linalg.norm(q - e)) <= TRANSIT_END_RADIUS))
             return world.path_collision([q], pairs, padding, near) is None
 
+        def accept(plan: TransitPlan, fine: bool = padding == 0.0 or bool(ends)) -> bool:
+            return not fine or _path_free(ctx, plan.waypoints, pairs, TRANSIT_FINE_CHECK)
+
         try:
-            plan = _shortest_plan(q0, goals, copy.lower, copy.upper, is_valid, resolution)
+            return _shortest_plan(q0, goals, copy.lower, copy.upper, is_valid, resolution, accept)
         except NoTransitPath as exc:
             _log.info("transit with %.3g m padding: %s", padding, exc.reason)
             error = exc
-            continue
-        if (padding > 0.0 and not ends) or _path_free(ctx, plan.waypoints, pairs, TRANSIT_FINE_CHECK):
-            return plan
-        _log.info("unpadded transit touches between its checked states")
-        error = NoTransitPath(plan.planner, "the unpadded path touches between its checked states",
-                              TRANSIT_TIME_LIMIT)
     raise error or NoTransitPath("OMPL RRTConnect", "no planning tried", TRANSIT_TIME_LIMIT)
 
 

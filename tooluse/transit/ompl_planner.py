@@ -45,7 +45,8 @@ logger = logging.getLogger(__name__)
 
 PLANNER_NAME = "OMPL RRTConnect"
 #: OMPL's samplers draw their seeds from one process-wide generator, set to this seed
-#: at the start of every planning call: the same call gives the same plan.
+#: (plus the run's index, so ``attempts`` runs differ) at the start of every RRTConnect
+#: run: the same call gives the same plan.
 OMPL_SEED = 1
 _RESEED_NOTE = "Random number generation already started"
 IsValid = Callable[[NDArray[np.float64]], bool]
@@ -97,6 +98,7 @@ def plan_transit(
     simplify: bool = True,
     attempts: int = 1,
     max_step: float | None = None,
+    seed: int = OMPL_SEED,
 ) -> TransitPlan:
     """Plan from ``start`` to one of ``goals`` through valid configurations.
 
@@ -106,7 +108,9 @@ def plan_transit(
     far around an obstacle another run passes closely. ``max_step`` (rad, L2) is
     RRTConnect's range, the longest edge one extension adds (None: OMPL's default,
     a fifth of the space's extent): short steps keep the trees near the straight
-    line, so a path around a small obstacle stays close to it. Raises
+    line, so a path around a small obstacle stays close to it. Run ``k`` seeds OMPL's
+    generator with ``seed + k``: a call is deterministic, its runs differ, and a caller
+    that needs another path than a call gave passes another ``seed``. Raises
     :class:`NoTransitPath` with the reason when the start is invalid, no goal is
     valid, or no path was found within ``time_limit`` seconds.
     """
@@ -142,9 +146,9 @@ def plan_transit(
             length = path_length(w)
             return TransitPlan(w, i, "straight joint segment", time.perf_counter() - t0, length, length, calls[0])
     raw, path, goal_index = 0.0, None, -1
-    for _ in range(attempts):
+    for k in range(attempts):
         r, p, g = _rrt_connect(q0, [qs[i] for i in valid_goals], lo, hi, counted, time_limit, resolution, simplify,
-                               max_step)
+                               max_step, seed + k)
         if p is not None and (path is None or path_length(p) < path_length(path)):
             raw, path, goal_index = r, p, g
     if path is None:
@@ -164,6 +168,7 @@ def _rrt_connect(
     resolution: float,
     simplify: bool,
     max_step: float | None,
+    seed: int,
 ) -> tuple[float, NDArray[np.float64] | None, int]:
     from ompl import base as ob
     from ompl import geometric as og
@@ -179,7 +184,7 @@ def _rrt_connect(
     si = ob.SpaceInformation(space)
     si.setStateValidityChecker(lambda s: is_valid(np.fromiter((s[i] for i in range(n)), float, n)))
     held: list[object] = [space, bounds, si]
-    with _ompl_log_to_logging():
+    with _ompl_log_to_logging(seed):
         try:
             si.setup()
             pdef = ob.ProblemDefinition(si)
@@ -233,6 +238,9 @@ def _always_valid(_state: object) -> bool:
 class _ompl_log_to_logging:
     """OMPL writes its log lines to a temporary file; they are re-emitted at DEBUG/WARNING."""
 
+    def __init__(self, seed: int) -> None:
+        self.seed = seed
+
     def __enter__(self) -> None:
         from ompl import util as ou
 
@@ -242,11 +250,11 @@ class _ompl_log_to_logging:
         self.handler = ou.OutputHandlerFile(self.path)
         ou.useOutputHandler(self.handler)
         ou.setLogLevel(ou.LOG_INFO)
-        # every call starts OMPL's seed generator afresh, so the samplers and the simplifier
-        # it makes draw the same numbers: a call's plan depends on its inputs only (OMPL
+        # every run starts OMPL's seed generator afresh, so the samplers and the simplifier
+        # it makes draw the same numbers: a run's plan depends on its inputs only (OMPL
         # logs that reseeding after the first samples is not deterministic across threads;
         # that line is dropped, see __exit__)
-        ou.RNG.setSeed(OMPL_SEED)
+        ou.RNG.setSeed(self.seed)
 
     def __exit__(self, *exc: object) -> None:
         from ompl import util as ou
