@@ -76,6 +76,8 @@ def test_the_clutter_task_moves_the_loose_screw_away_first_and_succeeds(tmp_path
     executed = [s.action for s in report.steps]
     assert executed[:2] == MOVED_FIRST and executed[2] == "(pick screw1 tray1)"
     assert executed.count("(insert screw1 hole1)") == 1  # found before the arm moved, never tried
+    # every transit is in joint space (planned around the box in physics mode too)
+    assert all(t.planner != "lift / cross / lower" for s in report.steps for t in s.transits)
     (learnt,) = report.knowledge
     assert learnt["kind"] == "obstructs" and learnt["fact"] == "(obstructs screw3 hole1)"
     assert learnt["phase"] == "refinement" and "screw3" in learnt["bodies"]

@@ -60,8 +60,9 @@ TRANSIT_PADDING = 0.01
 #: j's axis, ‖R‖₂ < 1.5 m for these arms), 7.5 mm at 0.01 rad, less than the padding, so
 #: the true shapes stay clear between them too (pairs within the padding at the start or a
 #: goal are checked unpadded). Unpadded (physics worlds, or no padded path found): the path
-#: must also be free when checked every ``TRANSIT_FINE_CHECK``.
-TRANSIT_TRIES = ((TRANSIT_PADDING, 0.01), (0.0, 0.02))
+#: must also be free when checked every ``TRANSIT_FINE_CHECK``; when the 0.02 rad paths all
+#: touch between their states (they hug obstacles), edges checked every 0.005 rad.
+TRANSIT_TRIES = ((TRANSIT_PADDING, 0.01), (0.0, 0.02), (0.0, 0.005))
 #: Unpadded plans are checked at states this far apart (rad, L2) before the arm moves (a
 #: contact found nowhere is then at most ``TRANSIT_FINE_CHECK/2 · ‖R‖₂`` ≈ 1.5 mm deep).
 TRANSIT_FINE_CHECK = 0.002
