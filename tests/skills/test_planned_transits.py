@@ -88,9 +88,10 @@ def test_tooluse_run_keeps_stderr_clean_of_ompl_and_nanobind(tmp_path: Path) -> 
     assert out.returncode == 0, out.stderr
     for noise in ("nanobind", "leaked", "OMPL", "Info:", "Warning:", "RRTConnect"):
         assert noise not in out.stderr, noise
-    # stderr holds the progress lines only
+    # stderr holds the progress lines only (the refinement's, then one per action)
     lines = out.stderr.strip().splitlines()
-    assert lines and all(line.startswith("[") and "/8] (" in line for line in lines), out.stderr
+    assert lines and all(line.startswith("[") and ("/8] (" in line or "/8] refined " in line)
+                         for line in lines), out.stderr
 
 
 def test_a_planned_path_refused_for_a_contact_between_its_states_is_planned_again(caplog) -> None:
