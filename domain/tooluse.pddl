@@ -9,7 +9,8 @@
 ; executing an action whose last argument is ?x touched the movable ?o
 ; (docs/refinement.md). Every action that goes to its last argument ?x needs
 ; no movable in the way of ?x (other than the object it takes); taking ?o
-; clears what ?o obstructed.
+; clears what ?o obstructed. A region becomes clear when the last object in it
+; is taken.
 (define (domain tooluse)
   (:requirements :strips :typing :negative-preconditions :equality
                  :disjunctive-preconditions :universal-preconditions :conditional-effects)
@@ -37,7 +38,8 @@
     :parameters (?s - screw ?p - region)
     :precondition (and (handempty) (at ?s ?p)
                        (forall (?o - movable) (or (= ?o ?s) (not (obstructs ?o ?p)))))
-    :effect (and (holding ?s) (not (at ?s ?p)) (not (handempty)) (clear ?p)
+    :effect (and (holding ?s) (not (at ?s ?p)) (not (handempty))
+                 (when (forall (?o - movable) (or (= ?o ?s) (not (at ?o ?p)))) (clear ?p))
                  (forall (?x - object) (not (obstructs ?s ?x)))))
 
   ; Put what the hand holds down on a table spot.
@@ -66,7 +68,8 @@
     :parameters (?t - tool ?p - region)
     :precondition (and (handempty) (at ?t ?p)
                        (forall (?o - movable) (or (= ?o ?t) (not (obstructs ?o ?p)))))
-    :effect (and (holding ?t) (not (at ?t ?p)) (not (handempty)) (clear ?p)
+    :effect (and (holding ?t) (not (at ?t ?p)) (not (handempty))
+                 (when (forall (?o - movable) (or (= ?o ?t) (not (at ?o ?p)))) (clear ?p))
                  (forall (?x - object) (not (obstructs ?t ?x)))))
 
   ; Put the held tool's tip into the head of a screw standing in a hole.

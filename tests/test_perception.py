@@ -117,6 +117,7 @@ def test_initial_layout_facts(scene: Scene) -> None:
     assert perceive(snap(scene), scene) == {
         ("at", "driver1", "rack1"),
         ("clear", "spot1"),
+        ("clear", "table"),
         ("at", "screw1", "tray1"),
         ("fits", "driver1", "screw1"),
         ("handempty",),
@@ -342,6 +343,7 @@ def test_perceive_real_sim_world(scene: Scene) -> None:
     assert perceive(world.snapshot(), scene) == {
         ("at", "driver1", "rack1"),
         ("clear", "spot1"),
+        ("clear", "table"),
         ("at", "screw1", "tray1"),
         ("fits", "driver1", "screw1"),
         ("handempty",),

@@ -136,7 +136,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     else:
         m = report.metrics
         depth = ", ".join(f"{k} {v * 1000:.2f} mm" for k, v in m.screw_depth_m.items() if v is not None)
-        print(f"success: {report.success}; {len(report.plan)} actions")
+        replans = f", {len(report.replans)} replan(s)" if report.replans else ""
+        print(f"success: {report.success}; {len(report.steps)} actions executed{replans}")
         print(
             f"simulated {report.sim_time_s:.1f} s in {report.wall_time_s:.1f} s wall "
             f"(real-time factor {m.real_time_factor:.1f}x); ratchet strokes {m.ratchet_strokes}; "

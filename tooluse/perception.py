@@ -20,7 +20,7 @@ tolerances below are the documented meaning of each predicate:
 - ``(engaged t s)``: the tool's tip is within ``ENGAGE_DIST_TOL`` of the screw
   head's socket point and the two axes agree within ``ENGAGE_ANGLE_TOL``.
 - ``(in-use t)``: ``t`` is engaged with some screw.
-- ``(clear p)``: no loose object rests in the region ``p`` and no obstacle's
+- ``(clear p)``: no loose object rests in the region ``p`` (a named place, or the table surface) and no obstacle's
   centre lies in it.
 - ``(fits t s)``: static: the screw's drive is among the tool's ``fits``.
 """
@@ -125,7 +125,7 @@ def perceive(snap: Snapshot, scene: Scene) -> frozenset[Atom]:
         for place_name in inside:
             facts.add(("at", name, place_name))
             occupied_places.add(place_name)
-    for place in scene.places:
+    for place in (*scene.places, scene.table_place):  # (the table too: `pick` may clear it)
         if place.name in occupied_places:
             continue
         if not any(place.contains(c) for c in snap.obstacles.values()):

@@ -189,7 +189,7 @@ class _Execution:
             failure = self.act(ctx, op, i, executed)
             self.fresh = False
             executed += 1
-            predicted = expected_after(op, facts)
+            predicted = expected_after(op, facts, self.task)
             facts = self.perceive()
             step = report.steps[-1]
             step.facts_missing, step.facts_unexpected = fact_diff(predicted, facts)

@@ -28,9 +28,17 @@ class Check:
     reason: str = ""
 
 
-def expected_after(op: Operator, facts: frozenset[Atom]) -> frozenset[Atom]:
-    """The facts an action should leave, applied to the facts it started from."""
-    return successor_atoms(op, facts)
+def expected_after(op: Operator, facts: frozenset[Atom], task: Task | None = None) -> frozenset[Atom]:
+    """The facts an action should leave, applied to the facts it started from.
+
+    With ``task``, the effect conditions see the derived facts of ``facts`` (a condition
+    compiled into a derived predicate, such as "no other object is left in the region"),
+    and the result holds basic facts only, as perception reports them."""
+    if task is None or not task.axioms:
+        return successor_atoms(op, facts)
+    derived = {a[0] for a, _, _ in task.axioms}
+    after = successor_atoms(op, atom_deriver(task)(facts))
+    return frozenset(a for a in after if a[0] not in derived)
 
 
 def goal_holds(task: Task, facts: Iterable[Atom]) -> bool:
