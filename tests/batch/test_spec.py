@@ -26,7 +26,9 @@ BAD = [
     (f'scene = "{SCENE}"\n[fault]\nfar = 2\n', "fault.far", "probability"),
     (f'scene = "{SCENE}"\ngoal = ["(screwed screw1 hole9)"]\n', "goal[0]", "hole9"),
     (f'scene = "{SCENE}"\nphysics = "yes"\n', "physics", "booleans"),
-    (f'scene = "{SCENE}"\n[generator]\nname = "clutter"\n', "generator.name", "unknown scene generator"),
+    (f'scene = "{SCENE}"\n[generator]\nname = "clutterz"\n', "generator.name", "valid choices: clutter"),
+    (f'scene = "{SCENE}"\n[generator]\nname = "clutter"\nfixturez = 2\n', "generator.fixturez", "valid choices:"),
+    (f'scene = "{SCENE}"\n[generator]\nname = "clutter"\nloose = [3, 1]\n', "generator.loose", "low <= high"),
     (f'scene = "{SCENE}"\n[grid]\nscenes = ["{SCENE}"]\n', "scene", "[grid]"),
     ('scene = "\n', "<toml>", "not valid TOML"),
 ]

@@ -8,10 +8,11 @@ the parameters it drew (flat ``name -> number | string | bool``, the row's
 
     def clutter(scene: Scene, rng: numpy.random.Generator, params: dict) -> tuple[Scene, dict]: ...
 
-The clutter generator of ``tools/bench_scenes.py`` registers itself here when it
-lands (``GENERATORS["clutter"] = clutter``, in a module of the package, so that
-Ray workers on every node find it by import). Until then the registry is empty and
-a spec naming a generator is refused with the valid choices.
+A generator may offer ``check_params(params) -> (key, problem) | None``; the spec
+loader calls it, so a bad ``[generator]`` key is refused when the spec is read.
+Generators live in modules of the package, so that Ray workers on every node find
+them by import. ``clutter`` (:mod:`tooluse.batch.clutter`) is the one of
+``tools/bench_scenes.py``.
 """
 
 from __future__ import annotations
@@ -19,8 +20,11 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-__all__ = ["GENERATORS", "Generator"]
+__all__ = ["GENERATORS", "PARAM_CHECKS", "Generator"]
 
 Generator = Callable[[Any, Any, dict[str, Any]], tuple[Any, dict[str, Any]]]
 
-GENERATORS: dict[str, Generator] = {}
+from tooluse.batch import clutter as _clutter  # noqa: E402
+
+GENERATORS: dict[str, Generator] = {"clutter": _clutter.clutter}
+PARAM_CHECKS: dict[str, Callable[[dict[str, Any]], tuple[str, str] | None]] = {"clutter": _clutter.check_params}

@@ -41,7 +41,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from tooluse.batch.generators import GENERATORS
+from tooluse.batch.generators import GENERATORS, PARAM_CHECKS
 from tooluse.errors import InputError, SceneError, format_choices
 from tooluse.execution.faults import FAULT_KINDS
 from tooluse.scene import Scene, load_scene
@@ -266,6 +266,10 @@ def load_spec(path: str | Path) -> BatchSpec:
         if name not in GENERATORS:
             raise gen_t.error("name", f"unknown scene generator '{name}'; valid choices: {format_choices(GENERATORS)}")
         params = tuple(sorted((k, v) for k, v in gen_t.data.items() if k != "name"))
+        check = PARAM_CHECKS.get(name)
+        bad = check(dict(params)) if check is not None else None
+        if bad is not None:
+            raise gen_t.error(bad[0], bad[1])
         generator = GeneratorSpec(name, params)
     top.done()
     spec = BatchSpec(
