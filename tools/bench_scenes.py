@@ -35,6 +35,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from tooluse.batch.bounded_task import run_with_bound  # noqa: E402
+from tooluse.batch.command import progress_bar  # noqa: E402
 from tooluse.batch.runner import BatchOptions, run_batch  # noqa: E402
 from tooluse.batch.spec import BatchSpec, Case, load_spec  # noqa: E402
 from tooluse.batch.summary import wilson_interval  # noqa: E402
@@ -140,12 +141,6 @@ def print_tables(t: dict[str, Any], arm: str, seed: int, wall_s: float, backend:
               f"{'after' if r['moved'] else 'before'} moving): {r['cause']}")
 
 
-def _progress(p) -> None:  # type: ignore[no-untyped-def]
-    if p.done != getattr(_progress, "shown", None):
-        _progress.shown = p.done  # type: ignore[attr-defined]
-        print(f"\r[{p.done}/{p.total}] {p.failed} failed", end="", file=sys.stderr, flush=True)
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[1])
     ap.add_argument("--arm", choices=sorted(ARMS), default="lwa4d")
@@ -165,12 +160,11 @@ def main(argv: list[str] | None = None) -> int:
         spec = bench_spec(args.spec, args.arm)
         with tempfile.TemporaryDirectory(prefix="bench_scenes-") as tmp:
             options = BatchOptions(workers=args.workers, address=args.address, serial=args.serial, resume=args.resume)
-            result = run_batch(spec, args.seed, args.out or tmp, args.n, options, progress=_progress,
+            result = run_batch(spec, args.seed, args.out or tmp, args.n, options, progress=progress_bar(sys.stderr),
                                task=run_with_bound)
     except ToolUseError as exc:
         print(f"bench_scenes: error: {exc}", file=sys.stderr)
         return exc.exit_code
-    print(file=sys.stderr)
     t = tabulate(result.rows)
     if args.json:
         print(json.dumps({"arm": args.arm, "seed": args.seed, "backend": backend, "wall_time_s": result.wall_time_s,

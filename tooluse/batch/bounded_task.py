@@ -9,13 +9,15 @@ and the bound (:func:`tooluse.batch.reach_bound.reference_bound`, on the same sc
 - ``collisions``: motions ended by a contact no skill allowed (the report's metrics);
 - ``refinement_time_s``: the report's ``refinement.time_s`` (None when the executor does
   not refine);
-- ``repeated_failures``: failed steps whose action and error repeat an earlier failed
-  step of the run (an identical motion tried again);
+- ``repeated_failures``: failed steps whose action and error, numbers aside (a contact's
+  depth, a residual), repeat an earlier failed step of the run: the same motion failing
+  the same way again, between the same bodies;
 - ``bound``: the bound's verdict (``feasible``, ``reason``, ``time_s``).
 """
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 from tooluse.batch.reach_bound import reference_bound
@@ -24,6 +26,8 @@ from tooluse.batch.task import run_sample
 from tooluse.errors import ToolUseError
 
 __all__ = ["run_with_bound", "report_fields"]
+
+_NUMBER = re.compile(r"(?<![A-Za-z_\d])[-+]?\d+(?:\.\d+)?(?:e[-+]?\d+)?")
 
 
 def report_fields(report: dict[str, Any] | None) -> dict[str, Any]:
@@ -36,7 +40,7 @@ def report_fields(report: dict[str, Any] | None) -> dict[str, Any]:
     for s in steps:
         if s.get("ok", True) or not s.get("error"):
             continue
-        key = (s["action"], s["error"])
+        key = (s["action"], _NUMBER.sub("#", s["error"]))
         repeated += key in seen
         seen.add(key)
     refinement = report.get("refinement") or {}

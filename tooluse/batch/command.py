@@ -12,7 +12,7 @@ import logging
 import sys
 from typing import Any
 
-__all__ = ["add_parser", "run"]
+__all__ = ["add_parser", "run", "progress_bar"]
 
 
 def add_parser(sub: Any) -> None:
@@ -31,7 +31,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print the summary (or, with --only, the row) as JSON")
 
 
-def _bar(stream: Any) -> Any:
+def progress_bar(stream: Any) -> Any:
     """One progress line: redrawn in place on a terminal, every tenth of the batch otherwise."""
     tty = stream.isatty()
     shown = [-1]
@@ -95,7 +95,7 @@ def run(args: argparse.Namespace) -> int:
     options = BatchOptions(workers=args.workers, address=args.address, serial=args.serial, resume=args.resume,
                            keep_reports=args.keep_reports, max_retries=args.max_retries)
     try:
-        result = run_batch(spec, args.seed, args.out, args.runs, options, progress=_bar(sys.stderr))
+        result = run_batch(spec, args.seed, args.out, args.runs, options, progress=progress_bar(sys.stderr))
     except KeyboardInterrupt:
         print(f"\ntooluse: finished samples are kept in {args.out}/results.jsonl; "
               "rerun with --resume to finish the batch", file=sys.stderr)
