@@ -24,6 +24,7 @@ import dataclasses
 import hashlib
 import json
 import logging
+import re
 import statistics
 import sys
 import tempfile
@@ -53,6 +54,19 @@ def bench_spec(spec_file: str | Path, arm: str) -> BatchSpec:
     return dataclasses.replace(spec, cases=(Case(ARMS[arm]),), digest=hashlib.sha256(tag).hexdigest())
 
 
+_TAUGHT = re.compile(r"taught: (\([^()]*\)) (excluded|obstructs|blocked)[^;]*?(\([^()]*\))?(?:;|$)")
+
+
+def cause_key(row: dict[str, Any]) -> tuple[str, str, str]:
+    """(error type, failing action, when): for a plan ruled out by learnt knowledge, the action
+    the first lesson excluded and the bodies it names stand for the failing action."""
+    action = row["failing_action"]
+    m = _TAUGHT.search(row["cause"] or "")
+    if action is None and m is not None:
+        action = f"{m.group(1)} {m.group(2)}" + (f" {m.group(3)}" if m.group(3) else "")
+    return (row["error_type"], str(action), "after moving" if row["moved"] else "before moving")
+
+
 def _median(values: list[float]) -> float | None:
     return statistics.median(values) if values else None
 
@@ -70,8 +84,7 @@ def tabulate(rows: list[dict[str, Any]]) -> dict[str, Any]:
     plan_s = [r["planning_time_s"] for r in rows]
     refine_s = [r["refinement_time_s"] for r in rows if r.get("refinement_time_s") is not None]
     both = [r["planning_time_s"] + (r.get("refinement_time_s") or 0.0) for r in rows]
-    causes = Counter((r["error_type"], r["failing_action"], "after moving" if r["moved"] else "before moving")
-                     for r in rows if not r["success"])
+    causes = Counter(cause_key(r) for r in rows if not r["success"])
     return {
         "scenes": len(rows),
         "success": _rate(len(ok), len(rows)),
