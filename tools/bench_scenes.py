@@ -13,8 +13,8 @@ solution at some turn and every transit is connected). Printed: success rate (95
 Wilson interval), success among the scenes under the bound, how the others failed
 (before the arm moved or not), collisions and repeated failures, replans, planning
 and refinement time (medians), the failure causes, and the machine. One scene alone:
-``tooluse batch worlds/batch_clutter.toml --only I --seed S`` (``--arm panda``: the spec
-with ``scene = "screwdriver_panda.toml"``).
+``tooluse batch worlds/batch_clutter.toml --only I --seed S`` (``--arm panda``:
+``worlds/batch_clutter_panda.toml``, the same draws on the Panda's scene).
 """
 
 from __future__ import annotations

@@ -86,3 +86,12 @@ def test_impossible_ranges_end_with_one_error_naming_the_key() -> None:
         clutter(scene, np.random.default_rng(0), {"fixtures": [20, 20], "box_size": [0.3, 0.3], "max_tries": 5})
     with pytest.raises(SceneError, match=r"fixturez: unknown clutter parameter; valid choices: block_shift"):
         clutter(scene, np.random.default_rng(0), {"fixturez": 1})
+
+
+def test_the_panda_spec_draws_the_same_clutter_on_the_panda_scene() -> None:
+    lwa, panda = load_spec(SPEC), load_spec(ROOT / "worlds" / "batch_clutter_panda.toml")
+    for a, b in zip(draw_samples(lwa, 0, 4), draw_samples(panda, 0, 4)):
+        assert a.params == b.params and Path(b.scene).name == "screwdriver_panda.toml"
+        sa, sb = build_scene(a), build_scene(b)
+        assert [f.pose for f in sa.fixtures] == [f.pose for f in sb.fixtures]
+        assert sb.robot.tip_link == "panda_hand_tcp"
