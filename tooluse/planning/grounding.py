@@ -75,13 +75,17 @@ def _schemas(domain: Domain, problem: Problem, members: Mapping[str, list[str]],
         scope = _scope(axiom.params)
         names = tuple(p.name for p in axiom.params)
         types = tuple(p.types for p in axiom.params)
-        for body in compiler.rules_for(axiom.body, scope, f"derived predicate '{axiom.predicate}'"):
-            rules.append(DerivedRule(axiom.predicate, names, types, body, len(names)))
-    goal_rules = compiler.rules_for(problem.goal, {}, "the goal")
-    if len(goal_rules) <= 1:  # a conjunction, or false (no rule)
-        goal: list[Conj] = goal_rules
+        for body, lifted in compiler.rules_for(axiom.body, scope,
+                                               f"derived predicate '{axiom.predicate}'"):
+            rules.append(DerivedRule(axiom.predicate, names + tuple(n for n, _t in lifted),
+                                     types + tuple(t for _n, t in lifted), body, len(names)))
+    goal_rules = compiler.rules_for(problem.goal, {}, "the goal", distribute=False)
+    if len(goal_rules) <= 1 and not any(lifted for _b, lifted in goal_rules):
+        goal: list[Conj] = [body for body, _l in goal_rules]  # a conjunction, or false
     else:  # a disjunctive goal (or none) becomes one derived fact with a rule per disjunct
-        rules.extend(DerivedRule(GOAL_PREDICATE, (), (), body, 0) for body in goal_rules)
+        rules.extend(DerivedRule(GOAL_PREDICATE, tuple(n for n, _t in lifted),
+                                 tuple(t for _n, t in lifted), body, 0)
+                     for body, lifted in goal_rules)
         goal = [((True, GOAL_PREDICATE, ()),)]
     for rule in rules + compiler.rules:
         head = EffectEntry((), True, rule.predicate, rule.head_args)

@@ -36,7 +36,7 @@ from .literals import (MAX_EXPANSION, Conj, Lit, Members, bindings, conj_literal
                        free_variables, objects, simplify, substitute_conj)
 from .pddl.ast import And, AtomFormula, Exists, Forall, Formula, Increase, Not, Or, When
 
-__all__ = ["Lit", "Conj", "MAX_EXPANSION", "EffectEntry", "DerivedRule", "Compiler",
+__all__ = ["Lit", "Conj", "Disjunct", "MAX_EXPANSION", "MAX_RULE_DISJUNCTS", "EffectEntry", "DerivedRule", "Compiler",
            "conj_literals", "DERIVED_PREFIX"]
 
 #: Prefix of the derived predicates made for complex conditions (PDDL names start with
@@ -44,6 +44,11 @@ __all__ = ["Lit", "Conj", "MAX_EXPANSION", "EffectEntry", "DerivedRule", "Compil
 DERIVED_PREFIX = "__cond"
 
 Scope = Mapping[str, tuple[str, ...]]  # variable -> its types
+#: A rule body and the variables an ``exists`` lifted into the rule's parameters.
+Disjunct = tuple[Conj, tuple[tuple[str, tuple[str, ...]], ...]]
+
+#: Most disjuncts one derived rule body is distributed into (:meth:`Compiler._dnf`).
+MAX_RULE_DISJUNCTS = 64
 
 
 @frozen
@@ -99,16 +104,19 @@ class Compiler:
         self._guard = self._guard_of(formula)
         return self._conj(formula, scope, True, where)
 
-    def rules_for(self, formula: Formula, scope: Scope, where: str) -> list[Conj]:
-        """The bodies of the rules for a derived head defined by ``formula``: a top-level
-        disjunction gives one rule per disjunct (no rule: the head is never true)."""
-        parts = _disjuncts(formula)
-        out = []
-        for part in parts:
+    def rules_for(self, formula: Formula, scope: Scope, where: str, distribute: bool = True
+                  ) -> list[Disjunct]:
+        """The rules ``(body, lifted variables)`` for a derived head defined by ``formula``:
+        one rule per disjunct of its disjunctive normal form (:meth:`_dnf`), or with
+        ``distribute=False`` one rule per disjunct of its top level, compiled as a
+        condition (the goal keeps its conjunction of landmarks). No rule: never true."""
+        out: list[Disjunct] = []
+        for part in _disjuncts(formula):
             self._guard = self._guard_of(part)
-            c = self._conj(part, scope, True, where)
-            if c is not None:
-                out.append(c)
+            if distribute:
+                out.extend(self._dnf(part, scope, True, where, frozenset(scope)))
+            else:
+                out.extend(self._literal(part, scope, True, where))
         return out
 
     def effects(self, effect: Formula, scope: Scope, where: str,
@@ -201,8 +209,8 @@ class Compiler:
 
     def _disjunction(self, formula: Formula, scope: Scope, positive: bool, where: str
                      ) -> Conj | None:
-        """A new derived predicate for ``or`` / ``exists`` (or a negated ``and``/``forall``):
-        its rules are the disjuncts."""
+        """A new derived predicate for ``or`` / ``exists`` (or a negated ``and``/``forall``)
+        over the subformula's free variables; its rules are the disjuncts of its DNF."""
         free: dict[str, None] = {}
         free_variables(formula, frozenset(), free)
         params = tuple(v for v in free if v in scope)
@@ -211,38 +219,79 @@ class Compiler:
         known = self._cache.get(key)
         if known is not None:
             return (known,)
-        if isinstance(formula, (Exists, Forall)):
-            inner = {**scope, **{p.name: p.types for p in formula.params}}
-            names = {p.name for p in formula.params}
-            saved = self._guard
-            self._guard = tuple(g for g in saved if not names.intersection(g[2]))
-            bodies = [self._conj(formula.body, inner, positive, where)]
-            self._guard = saved
-            extra = [(p.name, p.types) for p in formula.params]
-        else:
-            parts = formula.parts  # type: ignore[union-attr]
-            bodies = [self._conj(p, scope, positive, where) for p in parts]
-            inner, extra = dict(scope), []
-        bodies_ok = [b for b in bodies if b is not None]
-        if not bodies_ok:
+        disjuncts = self._dnf(formula, scope, positive, where, frozenset(params))
+        if not disjuncts:
             return None
-        if not extra and any(not b for b in bodies_ok):
+        if any(not body and not lifted for body, lifted in disjuncts):
             return ()
-        if not extra and len(bodies_ok) == 1:
-            return bodies_ok[0]
-        guarded = [simplify(b + guard) for b in bodies_ok]
-        bodies_ok = [b for b in guarded if b is not None]
+        if len(disjuncts) == 1 and not disjuncts[0][1]:
+            return disjuncts[0][0]
         self._count += 1
         name = f"{DERIVED_PREFIX}{self._count}"
-        rule_params = params + tuple(n for n, _t in extra)
-        rule_types = tuple(scope[v] for v in params) + tuple(t for _n, t in extra)
-        for body in bodies_ok:
-            self.rules.append(DerivedRule(name, rule_params, rule_types, body, len(params)))
+        types = tuple(scope[v] for v in params)
+        for body, lifted in disjuncts:
+            guarded = simplify(body + guard)
+            if guarded is not None:
+                self.rules.append(DerivedRule(name, params + tuple(n for n, _t in lifted),
+                                              types + tuple(t for _n, t in lifted), guarded,
+                                              len(params)))
         lit: Lit = (True, name, params)
         self._cache[key] = lit
         self._check()
         return (lit,)
 
+    def _dnf(self, formula: Formula, scope: Scope, positive: bool, where: str,
+             bound: frozenset[str]) -> list[Disjunct]:
+        """``formula`` (negated unless ``positive``) as a disjunction of conjunctions, as
+        Fast Downward's translator builds axiom bodies: ``or`` and ``exists`` are
+        distributed to the top, an ``exists``' variables are lifted into the rule's
+        parameters, a ``forall`` is a negated derived literal (:meth:`_universal`). A part
+        whose distribution would give more than :data:`MAX_RULE_DISJUNCTS` disjuncts, or
+        whose lifted variables would clash with the rule's (``bound``), becomes a derived
+        literal instead. ``[]``: false."""
+        if isinstance(formula, Not):
+            return self._dnf(formula.arg, scope, not positive, where, bound)
+        if isinstance(formula, (And, Or)) and isinstance(formula, And) == positive:
+            return self._product(formula.parts, scope, positive, where, bound)
+        if isinstance(formula, Or) or isinstance(formula, And):
+            out: list[Disjunct] = []
+            for part in formula.parts:
+                out.extend(self._dnf(part, scope, positive, where, bound))
+                if len(out) > MAX_RULE_DISJUNCTS:
+                    return self._literal(formula, scope, positive, where)
+            return out
+        if isinstance(formula, (Exists, Forall)) and isinstance(formula, Exists) == positive:
+            if any(p.name in bound for p in formula.params):
+                return self._literal(formula, scope, positive, where)  # a shadowed name
+            inner = {**scope, **{p.name: p.types for p in formula.params}}
+            lifted = tuple((p.name, p.types) for p in formula.params)
+            return [(body, lifted + more)
+                    for body, more in self._dnf(formula.body, inner, positive, where,
+                                                bound | {n for n, _t in lifted})]
+        return self._literal(formula, scope, positive, where)
+
+    def _product(self, parts: tuple[Formula, ...], scope: Scope, positive: bool, where: str,
+                 bound: frozenset[str]) -> list[Disjunct]:
+        """The DNF of a conjunction of ``parts``: every choice of one disjunct per part."""
+        acc: list[Disjunct] = [((), ())]
+        used: set[str] = set()
+        for part in parts:
+            choices = self._dnf(part, scope, positive, where, bound)
+            names = {n for _b, lifted in choices for n, _t in lifted}
+            if names & used or len(acc) * len(choices) > MAX_RULE_DISJUNCTS:
+                choices, names = self._literal(part, scope, positive, where), set()
+            used |= names
+            acc = [(body, l1 + l2) for b1, l1 in acc for b2, l2 in choices
+                   if (body := simplify(b1 + b2)) is not None]
+            if not acc:
+                return []
+        return acc
+
+    def _literal(self, formula: Formula, scope: Scope, positive: bool, where: str
+                 ) -> list[Disjunct]:
+        """``formula`` as one conjunction (new derived literals for what is not a literal)."""
+        c = self._conj(formula, scope, positive, where)
+        return [] if c is None else [(c, ())]
 
     def _guard_of(self, formula: Formula) -> tuple[Lit, ...]:
         """The static atoms of ``formula``'s top-level conjunction."""
