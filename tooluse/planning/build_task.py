@@ -14,6 +14,7 @@ from .frozen_dataclass import frozen
 
 from tooluse.errors import InputError, PDDLSemanticError
 
+from .axiom_rules import relevant_axioms, undominated
 from .instantiate import Literals, substitute
 from .normalize import Conj, EffectEntry, conj_literals
 from .pddl.ast import EQUALITY, Atom, AtomFormula, Domain, Increase, Problem, format_atom
@@ -70,6 +71,7 @@ def build_task(domain: Domain, problem: Problem, schemas: list[Schema], goal: li
     ops: list[Operator] = []
     axioms: list[tuple[Atom, frozenset[Atom], frozenset[Atom]]] = []
     seen_axioms: set[tuple[Atom, frozenset[Atom], frozenset[Atom]]] = set()
+    used = goal_pos | goal_neg  # the atoms of every precondition, effect condition, goal
     # per schema: its fluent positive preconditions, as (predicate, args)
     fluent_pre = [[(a.predicate, a.args) for a in s.pre.positive if a.predicate in fluent_preds]
                   for s in schemas]
@@ -92,12 +94,20 @@ def build_task(domain: Domain, problem: Problem, schemas: list[Schema], goal: li
             continue
         adds, dels, cond_effects = _ground_effects(effects_of[si], binding, fluent_preds,
                                                    static_atoms, reached, fact_set)
+        used.update(pre, neg, *(c for cpre, cneg, _a, _d in cond_effects for c in (cpre, cneg)))
         if not dels and not cond_effects and adds <= pre:
             continue  # changes no state (e.g. drive t x x): never useful in a plan
         ops.append(Operator(s.name, args, _cost(s, binding, problem), pre, frozenset(adds),
                             frozenset(dels), neg, cond_effects))
     ops.sort(key=lambda o: (o.schema, o.args))
     ops = _dedupe_operators(ops)
+    if axioms:
+        axioms = relevant_axioms(axioms, used)
+        heads = {a[0] for a in axioms}
+        axioms = undominated(axioms)
+        derived = {s.name for s in schemas if s.kind == "axiom"}
+        facts = [f for f in facts if f[0] not in derived or f in heads]
+        fact_set = set(facts)
     init = [a for a in problem.init if a in fact_set]
     strata = _strata(domain, schemas, fluent_preds)
     task = Task.build(problem.name, facts, init, sorted(goal_pos), sorted(goal_neg), ops,
