@@ -16,7 +16,8 @@ from typing import NewType
 from tooluse.errors import UnknownName
 
 from .pddl.ast import Atom, Domain, Problem, format_atom
-from .task_index import DeriveLayer, bits, derive_index, successor_index
+from .axiom_eval import AxiomEvaluator
+from .task_index import bits, successor_index
 
 __all__ = ["State", "Operator", "Task", "bits"]
 
@@ -110,8 +111,8 @@ class Task:
     axiom_layers: tuple[tuple[tuple[int, int, int], ...], ...] = field(default=(), repr=False)
     derived_mask: int = field(default=0, repr=False)
     has_conditional_effects: bool = field(default=False, repr=False)
-    #: The axioms indexed for :meth:`derive` (see :func:`.task_index.derive_index`).
-    _derive_index: tuple[DeriveLayer, ...] = field(default=(), repr=False)
+    #: Evaluates the axioms for :meth:`derive` and :meth:`apply` (``None``: no axioms).
+    _axiom_eval: AxiomEvaluator | None = field(default=None, repr=False)
 
     @staticmethod
     def build(name: str, facts: Iterable[Atom], init: Iterable[Atom], goal: Iterable[Atom],
@@ -153,7 +154,8 @@ class Task:
         task = Task(name, fact_list, State(mask(init)), goal_set, neg_set, tuple(ops),
                     static_atoms, domain, problem, goal_contradictions, index, mask(goal_set),
                     mask(neg_set), dict(by_key), unkeyed, axiom_list, axiom_layers, derived,
-                    any(op.cond_masks for op in ops), derive_index(axiom_layers))
+                    any(op.cond_masks for op in ops),
+                    AxiomEvaluator(axiom_layers) if axiom_layers else None)
         if axiom_layers:
             object.__setattr__(task, "init", task.derive(task.init))
         return task
@@ -186,7 +188,10 @@ class Task:
 
     def apply(self, op: Operator, state: State) -> State:
         """The successor of ``state`` by ``op``: the effects whose conditions hold in
-        ``state`` are applied, deletes first, then adds; derived facts are recomputed."""
+        ``state`` are applied, deletes first, then adds; derived facts are updated from
+        ``state``'s (those the changed facts can affect are recomputed), so ``state`` must
+        have its derived facts right (as every state of the task has: the initial state,
+        successors, :meth:`derive`'s results)."""
         if op.cond_masks:
             add, keep = op.add_mask, op.keep_mask
             for pre, neg, a, d in op.cond_masks:
@@ -196,8 +201,8 @@ class Task:
             succ = (state & keep) | add
         else:
             succ = (state & op.keep_mask) | op.add_mask
-        if self.axiom_layers:
-            succ = self.derive(succ)
+        if self._axiom_eval is not None:
+            succ = self._axiom_eval.update(state, succ)
         return State(succ)
 
     def successors(self, state: State) -> list[tuple[Operator, State]]:
@@ -208,30 +213,11 @@ class Task:
         return [(op, State((state & op.keep_mask) | op.add_mask)) for op in self.applicable(state)]
 
     def derive(self, state: int) -> State:
-        """``state`` with its derived facts recomputed: a fixpoint per stratum, in stratum
-        order. Rules without positive body facts are tested once; a fact that is the whole
-        body of rules sets their heads at once; other rules are tested when one of their
-        body facts is true (again when a rule of the stratum makes one true)."""
-        state &= ~self.derived_mask
-        for free, implied, keyed, keymask in self._derive_index:
-            for head, neg in free:
-                if not state & neg:
-                    state |= head
-            todo = state & keymask
-            done = 0
-            while todo:
-                done |= todo
-                for f in bits(todo):
-                    heads = implied.get(f)
-                    if heads:
-                        state |= heads
-                    rules = keyed.get(f)
-                    if rules:
-                        for head, pre, neg in rules:
-                            if not state & head and state & pre == pre and not state & neg:
-                                state |= head
-                todo = state & keymask & ~done
-        return State(state)
+        """``state`` with its derived facts recomputed from its basic facts: the stratified
+        fixpoint of the axioms (:class:`~.axiom_eval.AxiomEvaluator`)."""
+        if self._axiom_eval is None:
+            return State(state)
+        return State(self._axiom_eval.evaluate(state))
 
     # -- atom views ----------------------------------------------------------------------
     def atoms(self, state: State) -> frozenset[Atom]:

@@ -1,9 +1,8 @@
-"""Indexes the grounded task is built with: set bits of a mask, the successor index
-(operators keyed by one precondition fact) and the stratified axioms' index for deriving."""
+"""Indexes the grounded task is built with: set bits of a mask and the successor index
+(operators keyed by one precondition fact)."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from typing import TYPE_CHECKING
 
 from .pddl.ast import Atom
@@ -11,7 +10,7 @@ from .pddl.ast import Atom
 if TYPE_CHECKING:
     from .task import Operator
 
-__all__ = ["DeriveLayer", "bits", "derive_index", "successor_index"]
+__all__ = ["bits", "successor_index"]
 
 
 def bits(mask: int) -> list[int]:
@@ -37,36 +36,6 @@ def bits(mask: int) -> list[int]:
         append(i)
         i = find("1", i + 1)
     return out
-
-
-DeriveLayer = tuple[tuple[tuple[int, int], ...], Mapping[int, int],
-                    Mapping[int, tuple[tuple[int, int, int], ...]], int]
-
-
-def derive_index(layers: tuple[tuple[tuple[int, int, int], ...], ...]
-                  ) -> tuple[DeriveLayer, ...]:
-    """For :meth:`~.task.Task.derive`, per stratum: the rules without positive body facts
-    ``(head, neg)``; per fact, the heads of the rules whose whole body it is; the other
-    rules keyed by every one of their positive body facts; the mask of all key facts."""
-    out = []
-    for layer in layers:
-        free = []
-        implied: dict[int, int] = {}
-        keyed: dict[int, list[tuple[int, int, int]]] = {}
-        keymask = 0
-        for head, pre, neg in layer:
-            if not pre:
-                free.append((head, neg))
-                continue
-            keymask |= pre
-            if not neg and pre & (pre - 1) == 0:  # a single body fact
-                f = pre.bit_length() - 1
-                implied[f] = implied.get(f, 0) | head
-                continue
-            for f in bits(pre):
-                keyed.setdefault(f, []).append((head, pre, neg))
-        out.append((tuple(free), implied, {f: tuple(r) for f, r in keyed.items()}, keymask))
-    return tuple(out)
 
 
 def successor_index(facts: tuple[Atom, ...], ops: list["Operator"]
