@@ -60,6 +60,9 @@ class RelaxedTask:
             negmask |= op.neg_mask
             for _c, cneg, _a, _d in op.cond_masks:
                 negmask |= cneg
+        for layer in task.axiom_layers:  # a rule's negated body facts: kept, not relaxed away
+            for _h, _b, neg in layer:
+                negmask |= neg
         negated, negmask, n_aux = negated_axioms(task, negmask)
         #: Facts with a complement fact at bit ``n_base + f`` (derived ones included).
         self.negmask = negmask
