@@ -104,6 +104,8 @@ class Task:
     _neg_goal_mask: int = field(default=0, repr=False)
     _by_key: Mapping[int, tuple[Operator, ...]] = field(default_factory=dict, repr=False)
     _unkeyed: tuple[Operator, ...] = field(default=(), repr=False)
+    #: The facts ``_by_key`` is keyed by.
+    _key_mask: int = field(default=0, repr=False)
     #: Ground derived-predicate rules ``(head, body, negated body)``, by stratum.
     axioms: tuple[tuple[Atom, frozenset[Atom], frozenset[Atom]], ...] = field(default=(),
                                                                             repr=False)
@@ -153,7 +155,8 @@ class Task:
         axiom_layers = tuple(tuple(layers[k]) for k in sorted(layers))
         task = Task(name, fact_list, State(mask(init)), goal_set, neg_set, tuple(ops),
                     static_atoms, domain, problem, goal_contradictions, index, mask(goal_set),
-                    mask(neg_set), dict(by_key), unkeyed, axiom_list, axiom_layers, derived,
+                    mask(neg_set), dict(by_key), unkeyed, sum(1 << k for k, _o in by_key),
+                    axiom_list, axiom_layers, derived,
                     any(op.cond_masks for op in ops),
                     AxiomEvaluator(axiom_layers) if axiom_layers else None)
         if axiom_layers:
@@ -179,7 +182,7 @@ class Task:
         result = [op for op in self._unkeyed
                   if state & op.pre_mask == op.pre_mask and not state & op.neg_mask]
         by_key = self._by_key
-        for i in bits(state):
+        for i in bits(state & self._key_mask):
             group = by_key.get(i)
             if group:
                 result.extend(op for op in group
