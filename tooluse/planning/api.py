@@ -59,7 +59,8 @@ CONFIGS: dict[str, Config] = {
                   "then lazy greedy search"),
     "wastar": Config("wastar", "hff", 2.0, description="weighted A* (w=2), h^FF"),
     "optimal": Config("astar", "lmcut", symmetry=True, stubborn=True,
-                      description="A* with LM-cut, strong stubborn sets, over states "
+                      description="A* with LM-cut (h^max on tasks with conditional effects, "
+                      "which LM-cut does not cover), strong stubborn sets, over states "
                       "canonical under the task's object symmetries: cost-optimal plans"),
     "ucs": Config("ucs", "blind", description="uniform-cost search: cost-optimal, blind"),
 }
@@ -153,6 +154,9 @@ def plan(task: Task, search: str | None = None, heuristic: str | None = None,
     if config is not None or chosen is CONFIGS[DEFAULT_CONFIG]:
         weight, preferred, symmetry, stubborn = (
             chosen.weight, chosen.preferred, chosen.symmetry, chosen.stubborn)
+    if config is not None and heuristic == "lmcut" and task.has_conditional_effects:
+        heuristic = "hmax"  # a named configuration: LM-cut does not cover conditional effects
+        _log.info("%s: h^max instead of LM-cut (the task has conditional effects)", config)
     if search not in SEARCHES:
         raise UnknownName("search", search, SEARCHES)
     if heuristic not in HEURISTICS:
