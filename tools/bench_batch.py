@@ -75,15 +75,15 @@ from tooluse.batch.spec import load_spec  # noqa: E402
 from tooluse.batch.task import VOLATILE_KEYS, run_sample  # noqa: E402
 from tooluse.machine_info import describe, summary  # noqa: E402
 
-TIMELINE_KEYS = ("t_start", "t_end", "pid")
+TIMELINE_KEYS = ("t_start", "t_end", "cpu_s", "pid")
 _TICK = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
 
 
 def timed_sample(sample, keep_report):  # type: ignore[no-untyped-def]
-    """:func:`run_sample`, plus the task's start and end (epoch s) and its process id."""
-    t0 = time.time()
+    """:func:`run_sample`, plus the task's start and end (epoch s), its CPU seconds and its process id."""
+    t0, c0 = time.time(), time.process_time()
     row, report = run_sample(sample, keep_report)
-    row.update(t_start=t0, t_end=time.time(), pid=os.getpid())
+    row.update(t_start=t0, t_end=time.time(), cpu_s=time.process_time() - c0, pid=os.getpid())
     return row, report
 
 
@@ -173,7 +173,7 @@ def _timeline(rows: list[dict], meter: _Meter, slots: int) -> dict[str, Any]:
     for r in sorted(timed, key=lambda r: r["t_start"]):
         by_pid.setdefault(r["pid"], []).append(r)
     busy = sum(r["t_end"] - r["t_start"] for r in timed)
-    warm = [r["t_end"] - r["t_start"] for tasks in by_pid.values() for r in tasks[1:]]  # each process's 2nd on
+    warm = [r for tasks in by_pid.values() for r in tasks[1:]] or timed  # each process's second task on
     before = sum(tasks[0]["t_start"] - meter.t0 for tasks in by_pid.values())
     between = sum(b["t_start"] - a["t_end"] for tasks in by_pid.values() for a, b in zip(tasks, tasks[1:]))
     after = sum(meter.t1 - tasks[-1]["t_end"] for tasks in by_pid.values())
@@ -181,7 +181,9 @@ def _timeline(rows: list[dict], meter: _Meter, slots: int) -> dict[str, Any]:
     first, last = min(r["t_start"] for r in timed), max(r["t_end"] for r in timed)
     return {
         "processes": len(by_pid), "mean_task_s": busy / len(timed),
-        "mean_warm_task_s": sum(warm) / len(warm) if warm else busy / len(timed), "idle_before_first_s": before,
+        "mean_warm_task_s": sum(r["t_end"] - r["t_start"] for r in warm) / len(warm),
+        "mean_warm_task_cpu_s": sum(r["cpu_s"] for r in warm) / len(warm),
+        "idle_before_first_s": before,
         "idle_between_per_task_s": between / len(timed), "idle_after_last_s": after,
         "idle_unused_slots_s": (slots - len(by_pid)) * wall, "driver_after_last_task_s": meter.t1 - last,
         "first_to_last_s": last - first, "cpu_s": meter.cpu,
@@ -262,14 +264,18 @@ def _ratios(ways: list[dict], runs: int) -> dict[str, Any]:
     def efficiency(by: dict[int, dict], key: Any) -> dict[int, float]:
         return {k: key(by[1]) / (k * key(by[k])) for k in by if k > 1}
 
+    def ratio(by: dict[int, dict], key: str) -> dict[int, float]:
+        return {k: by[k][key] / by[1][key] for k in by if k > 1 and by[1][key] > 0}
+
     return {
         "serial_run_s": run_s, "ray_overhead_per_task_s": overhead_s, "ray_overhead_share_of_a_run": overhead_s / run_s,
         "scaling_efficiency": efficiency(ray, lambda w: w["wall_s"]),
-        "task_time_ratio": {k: ray[k]["mean_warm_task_s"] / ray[1]["mean_warm_task_s"] for k in ray if k > 1},
+        "task_time_ratio": ratio(ray, "mean_warm_task_s"), "task_cpu_ratio": ratio(ray, "mean_warm_task_cpu_s"),
         "first_to_last_task_scaling_efficiency": efficiency(ray, lambda w: w["first_to_last_s"]),
         "end_to_end_scaling_efficiency": efficiency(ray, lambda w: w["ray_start_s"] + w["wall_s"] + w["ray_stop_s"]),
         "plain_scaling_efficiency": efficiency(plain, lambda w: w["wall_s"]) if 1 in plain else {},
-        "plain_task_time_ratio": {k: plain[k]["mean_warm_task_s"] / plain[1]["mean_warm_task_s"] for k in plain if k > 1},
+        "plain_task_time_ratio": ratio(plain, "mean_warm_task_s") if 1 in plain else {},
+        "plain_task_cpu_ratio": ratio(plain, "mean_warm_task_cpu_s") if 1 in plain else {},
     }
 
 
@@ -285,28 +291,34 @@ def _print(out: dict, args: argparse.Namespace) -> None:
         print(f"| {w['way']} | {w['wall_s']:.1f} | {w['runs_per_min']:.1f} | "
               f"{1000 * w['outside_tasks_per_task_s']:.0f} | {start} | {stop} |")
     print()
-    print("| way | mean task s | idle before first task, s | between tasks, ms/task | after last task, s "
+    print("| way | task s (CPU s), a worker's first left out | idle before first task, s | between tasks, ms/task | after last task, s "
           "| CPU s: driver / Ray daemons / workers | CPU s of other processes |")
     print("|---|---|---|---|---|---|---|")
     for w in out["ways"]:
         c = w["cpu_s"]
-        print(f"| {w['way']} | {w['mean_task_s']:.3f} | {w['idle_before_first_s']:.2f} | "
+        print(f"| {w['way']} | {w['mean_warm_task_s']:.3f} ({w['mean_warm_task_cpu_s']:.3f}) | "
+              f"{w['idle_before_first_s']:.2f} | "
               f"{1000 * w['idle_between_per_task_s']:.0f} | {w['idle_after_last_s']:.2f} | "
               f"{c['driver']:.1f} / {c['ray']:.1f} / {c['workers']:.1f} | {c['others']:.1f} |")
+    busy = [w["others_cpu_share"] for w in out["ways"]]
+    if max(busy) > 0.05:
+        print("the cores were not free: other processes used " + ", ".join(f"{100 * b:.0f} %" for b in busy)
+              + f" of the machine's {os.cpu_count()} cores during these ways; the scaling numbers say little")
     print()
     s = out["serial_run_s"]
     print(f"Ray overhead per task (1 worker vs serial): {1000 * out['ray_overhead_per_task_s']:.0f} ms = "
           f"{100 * out['ray_overhead_share_of_a_run']:.1f} % of a {s:.2f} s run (target <= 5 %)")
     for k, e in out["scaling_efficiency"].items():
         print(f"scaling efficiency at {k} workers: {100 * e:.0f} % (target >= 85 % at 2, on {k} free cores)")
-        print(f"  one task (a worker's first left out) at {k} workers takes {out['task_time_ratio'][k]:.2f}x its time at 1 worker; "
+        print(f"  one task (a worker's first left out) at {k} workers takes {out['task_time_ratio'][k]:.2f}x its time "
+              f"and {out['task_cpu_ratio'][k]:.2f}x its CPU time at 1 worker; "
               f"efficiency from the first task's start to the last one's end: "
               f"{100 * out['first_to_last_task_scaling_efficiency'][k]:.0f} %; "
               f"end to end, with Ray's start and shutdown: {100 * out['end_to_end_scaling_efficiency'][k]:.0f} %")
         if k in out["plain_scaling_efficiency"]:
             print(f"  the machine's ceiling, {k} plain warm processes (no Ray): "
                   f"{100 * out['plain_scaling_efficiency'][k]:.0f} %, one task {out['plain_task_time_ratio'][k]:.2f}x "
-                  "its time on 1 process")
+                  f"its time and {out['plain_task_cpu_ratio'][k]:.2f}x its CPU time on 1 process")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -328,6 +340,7 @@ def main(argv: list[str] | None = None) -> int:
     same = all(_rows(r) == _rows(rows["serial"]) for r in rows.values())
     for w in ways:
         w["runs_per_min"] = 60 * args.runs / w["wall_s"]
+        w["others_cpu_share"] = w["cpu_s"]["others"] / ((os.cpu_count() or 1) * w["wall_s"])  # 0: free cores
         # wall time not spent inside a task, per task (per worker slot): dispatch, transfer, imports, driver
         w["outside_tasks_per_task_s"] = (max(w["workers"], 1) * w["wall_s"] - w["tasks_s"]) / args.runs
     out = {
