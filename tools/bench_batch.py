@@ -124,20 +124,20 @@ def _kind(pid: int) -> str:
     return "workers" if b"default_worker.py" in cmd or cmd.startswith(b"ray::") or b"multiprocessing" in cmd else "ray"
 
 
-def _our_cpu() -> dict[int, tuple[str, float]]:
-    """CPU seconds so far of this process and of all its descendants, with their kind."""
+def _our_cpu() -> dict[int, tuple[str, float, int]]:
+    """CPU seconds so far of this process and of all its descendants, with their kind and niceness."""
     if not os.path.isdir("/proc"):
         return {}
     parent = {}
     for name in os.listdir("/proc"):
         if name.isdigit() and (st := _stat(int(name))) is not None:
-            parent[int(name)] = (int(st[1]), (int(st[11]) + int(st[12])) / _TICK)
+            parent[int(name)] = (int(st[1]), (int(st[11]) + int(st[12])) / _TICK, int(st[16]))
     ours, frontier = {os.getpid()}, [os.getpid()]
     while frontier:
-        kids = [p for p, (pp, _) in parent.items() if pp in frontier and p not in ours]
+        kids = [p for p, (pp, _, _) in parent.items() if pp in frontier and p not in ours]
         ours.update(kids)
         frontier = kids
-    return {p: (_kind(p), parent[p][1]) for p in ours if p in parent}
+    return {p: (_kind(p), parent[p][1], parent[p][2]) for p in ours if p in parent}
 
 
 def _machine_busy_s() -> float:
@@ -161,8 +161,10 @@ class _Meter:
         self.t1 = time.time()
         cpu1, busy = _our_cpu(), _machine_busy_s() - self.busy0
         self.cpu = {"driver": 0.0, "ray": 0.0, "workers": 0.0}
-        for pid, (kind, t) in cpu1.items():
-            self.cpu[kind] += t - self.cpu0.get(pid, (kind, 0.0))[1]
+        self.nice: dict[str, int] = {}  # the highest niceness of each kind (Ray starts its workers at +15)
+        for pid, (kind, t, nice) in cpu1.items():
+            self.cpu[kind] += t - self.cpu0.get(pid, (kind, 0.0, 0))[1]
+            self.nice[kind] = max(nice, self.nice.get(kind, nice))
         self.cpu["others"] = max(0.0, busy - sum(self.cpu.values())) if busy else 0.0
 
 
@@ -186,7 +188,7 @@ def _timeline(rows: list[dict], meter: _Meter, slots: int) -> dict[str, Any]:
         "idle_before_first_s": before,
         "idle_between_per_task_s": between / len(timed), "idle_after_last_s": after,
         "idle_unused_slots_s": (slots - len(by_pid)) * wall, "driver_after_last_task_s": meter.t1 - last,
-        "first_to_last_s": last - first, "cpu_s": meter.cpu,
+        "first_to_last_s": last - first, "cpu_s": meter.cpu, "niceness": meter.nice,
     }
 
 
@@ -300,6 +302,8 @@ def _print(out: dict, args: argparse.Namespace) -> None:
               f"{w['idle_before_first_s']:.2f} | "
               f"{1000 * w['idle_between_per_task_s']:.0f} | {w['idle_after_last_s']:.2f} | "
               f"{c['driver']:.1f} / {c['ray']:.1f} / {c['workers']:.1f} | {c['others']:.1f} |")
+    print("niceness of the processes (other processes preempt the higher ones): "
+          + "; ".join(f"{w['way']}: " + ", ".join(f"{k} {v:+d}" for k, v in w["niceness"].items()) for w in out["ways"]))
     busy = [w["others_cpu_share"] for w in out["ways"]]
     if max(busy) > 0.05:
         print("the cores were not free: other processes used " + ", ".join(f"{100 * b:.0f} %" for b in busy)
