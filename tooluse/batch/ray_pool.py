@@ -17,12 +17,15 @@ import os
 import signal
 import socket
 import threading
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
+from contextlib import contextmanager
+from types import FrameType
 from typing import Any
 
 from tooluse.batch.sampling import Sample
 from tooluse.batch.task import lost_row
-from tooluse.errors import InputError
+from tooluse.errors import InputError, Interrupted
+from tooluse.interrupts import SIGNALS
 
 __all__ = ["run_on_ray", "check_address", "TaskFn", "ResultFn"]
 
@@ -91,6 +94,35 @@ def _connect(workers: int | None, address: str | None) -> bool:
     return True
 
 
+@contextmanager
+def _signal_kept() -> Iterator[None]:
+    """Ray's wait turns the exception a signal handler raises into a bare KeyboardInterrupt: keep
+    which signal it was, so that SIGTERM still ends the command with 143, not 130."""
+    arrived: list[int] = []
+    saved: dict[int, Any] = {}
+
+    def recording(handler: Callable[[int, FrameType | None], Any]) -> Callable[[int, FrameType | None], Any]:
+        def record(signum: int, frame: FrameType | None) -> Any:
+            arrived.append(signum)
+            return handler(signum, frame)
+        return record
+
+    if threading.current_thread() is threading.main_thread():
+        saved = {s: signal.getsignal(s) for s in SIGNALS}
+        for sig, handler in saved.items():
+            if callable(handler):
+                signal.signal(sig, recording(handler))
+    try:
+        yield
+    except KeyboardInterrupt as exc:
+        if isinstance(exc, Interrupted) or not arrived:
+            raise
+        raise Interrupted(arrived[0]) from None
+    finally:
+        for sig, handler in saved.items():
+            signal.signal(sig, handler)
+
+
 def run_on_ray(
     samples: Iterable[Sample],
     task: TaskFn,
@@ -125,19 +157,20 @@ def run_on_ray(
                     return
                 pending[remote.remote(sample, keep_reports)] = sample
 
-        submit()
-        while pending:
-            ready, _ = ray.wait(list(pending), num_returns=1, timeout=TICK_S)
-            for ref in ready:
-                sample = pending.pop(ref)
-                try:
-                    row, report = ray.get(ref)
-                except RayError as exc:  # the worker died on every attempt, or the node went away
-                    log.error("sample %d lost after %d retries: %s", sample.index, max_retries, _one_line(exc))
-                    row, report = lost_row(sample, type(exc).__name__, _one_line(exc)), None
-                on_result(row, report)
+        with _signal_kept():
             submit()
-            on_tick(min(len(pending), capacity))
+            while pending:
+                ready, _ = ray.wait(list(pending), num_returns=1, timeout=TICK_S)
+                for ref in ready:
+                    sample = pending.pop(ref)
+                    try:
+                        row, report = ray.get(ref)
+                    except RayError as exc:  # the worker died on every attempt, or the node went away
+                        log.error("sample %d lost after %d retries: %s", sample.index, max_retries, _one_line(exc))
+                        row, report = lost_row(sample, type(exc).__name__, _one_line(exc)), None
+                    on_result(row, report)
+                submit()
+                on_tick(min(len(pending), capacity))
     finally:
         # On Ctrl-C the tasks in flight are not cancelled one by one (ray.cancel racing a finishing
         # task aborts the driver in Ray 2.61): leaving the job ends them, as Ray ends a gone job's
