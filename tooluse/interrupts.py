@@ -58,7 +58,6 @@ def install() -> Callable[[], None]:
         if raised:  # already stopping: let the save finish
             return
         raised.append(signum)
-        _RECEIVED.append(signum)
         raise Interrupted(signum)
 
     for s in SIGNALS:
@@ -71,16 +70,9 @@ def _ignore_signals() -> None:
         signal.signal(s, signal.SIG_IGN)
 
 
-#: The signal the CLI's handler turned into an interrupt (at most one: later ones are ignored).
-_RECEIVED: list[int] = []
-
-
 def exit_code(exc: BaseException) -> int:
-    """The exit code of an interrupt: 128 + the signal. A plain KeyboardInterrupt gets the
-    signal the handler received (a library such as Ray may catch our :class:`Interrupted`
-    in its own wait and raise a new KeyboardInterrupt), else SIGINT's 130."""
-    default = 128 + (_RECEIVED[0] if _RECEIVED else int(signal.SIGINT))
-    return int(getattr(exc, "exit_code", default))
+    """The exit code of an interrupt: 128 + the signal (130 for a plain KeyboardInterrupt)."""
+    return int(getattr(exc, "exit_code", 128 + int(signal.SIGINT)))
 
 
 class Deferred:
