@@ -15,6 +15,7 @@ from .grounding import ground
 from .heuristics import ADMISSIBLE, HEURISTICS, reachable_facts
 from .lazy_logger import get_logger
 from .limits import Budget
+from .relevance import without_irrelevant_facts
 from .pddl.ast import Domain, Problem, format_atom
 from .pddl.parser import parse_domain, parse_problem
 from .search import SEARCHES, USES_HEURISTIC, Progress, SearchOptions, SearchStats
@@ -181,7 +182,7 @@ def plan(task: Task, search: str | None = None, heuristic: str | None = None,
         if result.path is not None:
             result = replace(result, path=reduced.lift(result.path))
     else:
-        result = SEARCHES[search](task, h, options)
+        result = SEARCHES[search](without_irrelevant_facts(task), h, options)
     if result.path is None:
         raise NoPlanFound(
             f"no plan for problem '{task.name}': {search} explored all "

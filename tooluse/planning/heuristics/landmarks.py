@@ -127,9 +127,14 @@ class LandmarkCountHeuristic:
         init = relaxed.extend(task.init)
         self._parents = _with_reasonable_goal_orders(task, relaxed, self._lms, self._parents,
                                                      init)
+        self._accepted: dict[int, int] = {task.init: self._first_accepted(init)}
+
+    def _first_accepted(self, extended: int) -> int:
+        """The landmarks accepted in a state reached by no known transition (the initial
+        state, also when a search leaves out irrelevant facts): the true ones that have no
+        predecessor."""
         parents = self._parents
-        self._accepted: dict[int, int] = {
-            task.init: sum(1 << l for l in bits(init & self._lms) if not parents[l])}
+        return sum(1 << l for l in bits(extended & self._lms) if not parents[l])
 
     @property
     def landmarks(self) -> int:
@@ -142,7 +147,7 @@ class LandmarkCountHeuristic:
             return
         acc = self._accepted.get(parent)
         if acc is None:
-            acc = self._extend(parent) & self._lms
+            acc = self._first_accepted(self._extend(parent))
         parents = self._parents
         new = acc
         for l in bits(self._extend(state) & self._lms & ~acc):
@@ -155,8 +160,7 @@ class LandmarkCountHeuristic:
         acc = self._accepted.get(state)
         ext = self._extend(state)
         if acc is None:
-            acc = ext & self._lms
-            self._accepted[state] = acc
+            acc = self._accepted[state] = self._first_accepted(ext)
         missing = self._lms & ~acc
         again = acc & self._goal_mask & ~ext
         children = self._gn_children
