@@ -9,6 +9,7 @@ import pytest
 
 from tooluse.planning import HEURISTICS, Task
 from tooluse.planning.heuristics import HFFHeuristic, HMaxHeuristic, HAddHeuristic, BlindHeuristic
+from tooluse.planning.heuristics.relaxed import RelaxedTask
 
 from .conftest import load_task
 
@@ -105,3 +106,53 @@ def test_registry_builds_callables(gripper2):
         h = factory(gripper2)
         assert callable(h)
         assert h(gripper2.init) >= 0, name
+
+
+def brute_force_hadd(relaxed, state: int) -> list[float]:
+    """h^add's fact costs by Bellman-Ford over the relaxed groups (no queue, no ties)."""
+    ext = relaxed.extend(state)
+    cost = [0 if ext >> f & 1 else math.inf for f in range(relaxed.n_facts)]
+    changed = True
+    while changed:
+        changed = False
+        for pre, add, c in zip(relaxed.pre, relaxed.add, relaxed.op_cost):
+            total = sum(cost[p] for p in pre) + c
+            for a in add:
+                if total < cost[a]:
+                    cost[a], changed = total, True
+    return cost
+
+
+ADL_CASES = CASES + [("briefcase.pddl", "briefcase-p1.pddl"),
+                     ("network-derived.pddl", "network-derived-p1.pddl"),
+                     ("roads-costs.pddl", "roads-costs-p1.pddl")]
+
+
+@pytest.mark.parametrize("files", ADL_CASES, ids=[p for _, p in ADL_CASES])
+def test_hadd_costs_supporters_and_relaxed_plans_on_every_state(files):
+    """Whatever order equal costs are settled in (it picks among tied supporters), the
+    costs are h^add's, each supporter attains its fact's cost, and the relaxed plan
+    reaches the goal ignoring deletes."""
+    task = load_task(*files)
+    hff = HFFHeuristic(task)
+    relaxed = RelaxedTask.of(task)
+    for s in reachable_states(task)[:400]:
+        expected = brute_force_hadd(relaxed, s)
+        found = relaxed.explore(s, additive=True, goals=())
+        assert found.cost == expected
+        for f, g in enumerate(found.supporter):
+            if g >= 0:
+                assert sum(expected[p] for p in relaxed.pre[g]) + relaxed.op_cost[g] == expected[f]
+        plan = hff.relaxed_plan(s)
+        if plan is None:
+            assert any(expected[g] == math.inf for g in relaxed.goal)
+            continue
+        reached, todo = relaxed.extend(s), list(plan)
+        while todo:  # every group of the plan becomes applicable in some order
+            ready = [g for g in todo if all(reached >> p & 1 for p in relaxed.pre[g])]
+            assert ready, (files, todo)
+            for g in ready:
+                todo.remove(g)
+                for a in relaxed.add[g]:
+                    reached |= 1 << a
+        assert all(reached >> g & 1 for g in relaxed.goal)

@@ -146,3 +146,18 @@ def test_tiered_open_list_keeps_preferred_queues_per_kind_and_boosts_them_all():
     unboosted = TieredOpenList(1, False, kinds=2)
     unboosted.push((3,), "a", 0b11)
     assert unboosted.pop() == (3, "a") and not unboosted
+
+
+def test_lama_first_fills_a_truck_from_the_back():
+    """IPC 2006 trucks p09: a package loaded into the area nearest the door blocks the
+    areas behind it. Equal-cost supporters (load into any free area) are settled
+    last-in first-out, as in Fast Downward; so the relaxed plan's preferred loads reach
+    the deliveries in a few hundred expansions (with the first-found supporters the
+    search is still on a plateau after 9000)."""
+    folder = REPO / "tools" / "data" / "adl" / "trucks"
+    domain = parse_domain((folder / "domain.pddl").read_text(), "domain.pddl")
+    task = ground(domain, parse_problem((folder / "task05.pddl").read_text(), "task05.pddl",
+                                        domain))
+    result = plan(task, time_limit=120)
+    replay(task, result)
+    assert result.stats.expanded < 2000

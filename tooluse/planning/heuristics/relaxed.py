@@ -12,7 +12,11 @@ Downward's translator makes them, so a ``forall`` compiled into ``(not D)``
 guides the heuristics. :meth:`RelaxedTask.explore` runs a generalized Dijkstra over facts (as
 Fast Downward's additive/max heuristics do): a group fires when its last
 precondition is settled, at the sum (``additive=True``) or the max of its
-precondition costs plus its cost. Integer costs use a bucket queue (no heap).
+precondition costs plus its cost. Integer costs use a bucket queue (no heap) whose
+buckets are last-in first-out, as Fast Downward's: among supporters of equal cost the
+one reached through the latest settled fact wins, which decides the relaxed plan and so
+h^FF's preferred operators (first-found supporters are the operators listed first,
+e.g. every load into the truck area nearest the door, which blocks the others).
 """
 
 from __future__ import annotations
@@ -185,7 +189,9 @@ class RelaxedTask:
                     buckets[c].append(a)
         c = 0
         while c < len(buckets):
-            for f in buckets[c]:
+            bucket = buckets[c]
+            while bucket:  # last in, first out (zero-cost groups add to this bucket)
+                f = bucket.pop()
                 if cost[f] != c:
                     continue
                 if is_goal[f]:
