@@ -7,7 +7,7 @@ from collections import deque
 
 import pytest
 
-from tooluse.planning import HEURISTICS, Task
+from tooluse.planning import HEURISTICS, Task, ground, parse_domain, parse_problem
 from tooluse.planning.heuristics import HFFHeuristic, HMaxHeuristic, HAddHeuristic, BlindHeuristic
 from tooluse.planning.heuristics.relaxed import RelaxedTask
 
@@ -156,3 +156,20 @@ def test_hadd_costs_supporters_and_relaxed_plans_on_every_state(files):
                 for a in relaxed.add[g]:
                     reached |= 1 << a
         assert all(reached >> g & 1 for g in relaxed.goal)
+
+
+def test_a_negated_derived_literal_in_a_rule_body_is_not_free():
+    """``ok :- not bad`` and ``bad :- broken``: with ``broken`` true the goal ``ok`` needs a
+    repair. Dropping the rule's negated literal from the relaxation made ``ok`` free
+    (h = 0 in a state that is not a goal, so no guidance at all)."""
+    domain = parse_domain("""(define (domain shop) (:requirements :strips :derived-predicates
+      :negative-preconditions) (:predicates (broken) (bad) (ok) (tools))
+      (:derived (bad) (broken)) (:derived (ok) (not (bad)))
+      (:action fetch :parameters () :precondition (not (tools)) :effect (tools))
+      (:action repair :parameters () :precondition (tools) :effect (not (broken))))""",
+                          "shop.pddl")
+    task = ground(domain, parse_problem("""(define (problem p) (:domain shop)
+      (:init (broken)) (:goal (ok)))""", "p.pddl", domain))
+    assert not task.is_goal(task.init)
+    for name in ("hmax", "hadd", "hff", "lmcut"):
+        assert HEURISTICS[name](task)(task.init) == 2, name  # fetch, repair

@@ -7,7 +7,8 @@ compiled away: a fact ``f`` tested false somewhere gets a complement fact
 ``not-f`` (bit ``n + f``), true in a state where ``f`` is false, added by the
 operators that delete ``f`` (so dead ends such as "the hole is occupied for
 ever" are seen by every relaxed heuristic); the complement of a derived fact
-is added by zero-cost *negated rules* (:func:`.negated.negated_axioms`), as Fast
+is added by zero-cost *negated rules* (:func:`.negated.negated_axioms`; also for the
+negated literals of rule bodies, else such a rule would hold for free), as Fast
 Downward's translator makes them, so a ``forall`` compiled into ``(not D)``
 guides the heuristics. :meth:`RelaxedTask.explore` runs a generalized Dijkstra over facts (as
 Fast Downward's additive/max heuristics do): a group fires when its last
@@ -64,6 +65,9 @@ class RelaxedTask:
             negmask |= op.neg_mask
             for _c, cneg, _a, _d in op.cond_masks:
                 negmask |= cneg
+        for layer in task.axiom_layers:  # a rule's negated body literals too
+            for _head, _body, neg in layer:
+                negmask |= neg
         negated, negmask, n_aux = negated_axioms(task, negmask)
         #: Facts with a complement fact at bit ``n_base + f`` (derived ones included).
         self.negmask = negmask
