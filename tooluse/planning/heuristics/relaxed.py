@@ -7,12 +7,17 @@ compiled away: a fact ``f`` tested false somewhere gets a complement fact
 ``not-f`` (bit ``n + f``), true in a state where ``f`` is false, added by the
 operators that delete ``f`` (so dead ends such as "the hole is occupied for
 ever" are seen by every relaxed heuristic); the complement of a derived fact
-is added by zero-cost *negated rules* (:func:`.negated.negated_axioms`), as Fast
+is added by zero-cost *negated rules* (:func:`.negated.negated_axioms`; also for the
+negated literals of rule bodies, else such a rule would hold for free), as Fast
 Downward's translator makes them, so a ``forall`` compiled into ``(not D)``
 guides the heuristics. :meth:`RelaxedTask.explore` runs a generalized Dijkstra over facts (as
 Fast Downward's additive/max heuristics do): a group fires when its last
 precondition is settled, at the sum (``additive=True``) or the max of its
-precondition costs plus its cost. Integer costs use a bucket queue (no heap).
+precondition costs plus its cost. Integer costs use a bucket queue (no heap) whose
+buckets are last-in first-out, as Fast Downward's: among supporters of equal cost the
+one reached through the latest settled fact wins, which decides the relaxed plan and so
+h^FF's preferred operators (first-found supporters are the operators listed first,
+e.g. every load into the truck area nearest the door, which blocks the others).
 """
 
 from __future__ import annotations
@@ -188,7 +193,9 @@ class RelaxedTask:
                     buckets[c].append(a)
         c = 0
         while c < len(buckets):
-            for f in buckets[c]:
+            bucket = buckets[c]
+            while bucket:  # last in, first out (zero-cost groups add to this bucket)
+                f = bucket.pop()
                 if cost[f] != c:
                     continue
                 if is_goal[f]:
