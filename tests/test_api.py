@@ -80,9 +80,9 @@ def test_unknown_option_lists_the_choices() -> None:
 
 
 def test_plan_takes_a_path_and_planner_options() -> None:
-    planned = tooluse.plan(SCENE, goal="(holding screw1)", search="astar", heuristic="lmcut")
+    planned = tooluse.plan(SCENE, goal="(holding screw1)", search="astar", heuristic="hmax")
     assert [op.name for op in planned.plan.actions] == ["(pick screw1 tray1)"]
-    assert planned.plan.search == "astar" and planned.plan.heuristic == "lmcut"
+    assert planned.plan.search == "astar" and planned.plan.heuristic == "hmax"
     assert ("handempty",) in planned.init_facts
 
 

@@ -79,7 +79,7 @@ def test_displaced_screw_is_picked_from_where_it_lies(scene) -> None:
     (replan,) = report.replans
     assert replan["at_step"] == 0
     assert "(at screw1 tray1)" in replan["reason"]
-    assert replan["facts_missing"] == ["(at screw1 tray1)"]
+    assert replan["facts_missing"] == ["(at screw1 tray1)", "(clear table)"]  # it lies on the table
     assert "(at screw1 table)" in replan["facts_unexpected"]
     assert replan["plan"][0] == "(pick screw1 table)"
 

@@ -108,7 +108,8 @@ def test_the_update_cache_is_bounded(monkeypatch):
         parent = ev.evaluate(rng.getrandbits(n_basic))
         succ = parent ^ rng.getrandbits(n_basic)
         assert ev.update(parent, succ) == brute_force(layers, succ)
-        assert ev._cached <= 20 or len(ev._programs) == 1
+        rules, programs = ev.cache_size
+        assert rules <= 20 or programs == 1
 
 
 def test_relevance_keeps_what_conditions_use_and_dominance_drops_larger_bodies():

@@ -66,6 +66,11 @@ class AxiomEvaluator:
         self._programs: dict[int, Program] = {}
         self._cached = 0
 
+    @property
+    def cache_size(self) -> tuple[int, int]:
+        """(rules, programs) in the update cache (bounded by ``MAX_CACHED_RULES`` rules)."""
+        return self._cached, len(self._programs)
+
     def evaluate(self, state: int) -> int:
         """``state`` with every derived fact recomputed from its basic facts."""
         return self._run(self._full, state & ~self.derived_mask)

@@ -228,6 +228,11 @@ class Task:
         facts = self.facts
         return frozenset(facts[i] for i in bits(state))
 
+    def basic_atoms(self, state: State) -> frozenset[Atom]:
+        """The fluent facts true in ``state`` other than derived ones (what a problem's
+        ``:init`` or a perception states)."""
+        return self.atoms(state & ~self.derived_mask)
+
     def state_from_atoms(self, atoms: Iterable[Atom]) -> State:
         """The state where exactly ``atoms`` hold; static atoms given must be true ones."""
         m = 0

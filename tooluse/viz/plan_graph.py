@@ -120,7 +120,7 @@ def plan_graph(task: Any, actions: Sequence[Any], replans: Sequence[Mapping[str,
     the differing facts; ``task_for(facts)`` grounds a task from there (a replan may use
     actions the first grounding pruned), default ``task``.
     """
-    init = frozenset(task.atoms(task.init))
+    init = task.basic_atoms(task.init)
     goal = frozenset(task.goal)
     G = nx.DiGraph(name=task.name)
     ids = _add_row(G, 0, "init", actions, init, goal)
@@ -136,7 +136,7 @@ def plan_graph(task: Any, actions: Sequence[Any], replans: Sequence[Mapping[str,
         notes = [f"- {format_atom(a)}" for a in missing] + [f"+ {format_atom(a)}" for a in unexpected]
         notes += [str(f) for f in replan.get("facts_differed") or []]
         label = f"replan {r}\nafter step {done}" + "".join(f"\n{n}" for n in notes[:4])
-        new_ids = _add_row(G, r, label, new, frozenset(row_task.atoms(row_task.init)) if task_for else state, goal)
+        new_ids = _add_row(G, r, label, new, row_task.basic_atoms(row_task.init) if task_for else state, goal)
         G.add_edge(ids[done], new_ids[0], facts=[], kind="replan", reason=str(replan.get("reason", "")))
         ids, prev_state, prev_actions = new_ids, state, new
         prev_start += done
