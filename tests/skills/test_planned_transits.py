@@ -112,3 +112,27 @@ def test_a_planned_path_refused_for_a_contact_between_its_states_is_planned_agai
     (transit,) = ctx.stats.transits
     assert transit.planner == "OMPL RRTConnect"
     assert ctx.world.held == "driver1" and ctx.world.collisions_now() == []
+
+
+def test_a_transit_carrying_the_tool_is_fine_checked_where_the_padding_does_not_reach() -> None:
+    """Clutter scene 4 of the LWA-4D bench (worlds/batch_clutter.toml, seed 0): the engage
+    transit's padded OMPL path keeps the arm and hand a padding away from clutter_box2, but
+    the padding does not grow the held screwdriver, whose shaft grazes the box between the
+    path's checked states. The plan is fine-checked like an unpadded one, refused, planned
+    again, and the engage goes through with no contact (a collision stops the step)."""
+    from tooluse.batch.sampling import build_scene, draw_sample
+    from tooluse.batch.spec import load_spec
+
+    scene = build_scene(draw_sample(load_spec(WORLDS / "batch_clutter.toml"), 0, 4))
+    assert any(f.name == "clutter_box2" for f in scene.fixtures)
+    ctx = SkillContext(SimWorld(scene).fork(), scene, control_params(scene))
+    for action in [("pick", "screw1", "tray1"), ("insert", "screw1", "hole1"), ("release", "screw1", "hole1"),
+                   ("grasp-tool", "driver1", "rack1")]:
+        ctx.world.update_controlled_frame()  # (as refinement runs each action)
+        SKILLS[action[0]](ctx, *action[1:])
+    ctx.stats = MotionStats()
+    ctx.world.update_controlled_frame()
+    SKILLS["engage"](ctx, "driver1", "screw1", "hole1")
+    (transit,) = ctx.stats.transits
+    assert transit.planner == "OMPL RRTConnect"
+    assert ctx.world.collisions_now(ctx.world.expand_allowed([("driver1", "screw1")])) == []

@@ -148,7 +148,9 @@ def _plan_around(ctx: SkillContext, q0: np.ndarray, goals: tuple[np.ndarray, ...
             near = frozenset().union(*(n for e, n in ends if float(np.linalg.norm(q - e)) <= TRANSIT_END_RADIUS))
             return world.path_collision([q], pairs, padding, near) is None
 
-        def accept(plan: TransitPlan, fine: bool = padding == 0.0 or bool(ends)) -> bool:
+        # the padding grows the arm and hand, not a held object: a plan carrying one is
+        # fine-checked too (its far end sweeps more than the padding between checked states)
+        def accept(plan: TransitPlan, fine: bool = padding == 0.0 or bool(ends) or world.held is not None) -> bool:
             return not fine or _path_free(ctx, plan.waypoints, pairs, TRANSIT_FINE_CHECK)
 
         try:
