@@ -114,25 +114,45 @@ def test_a_planned_path_refused_for_a_contact_between_its_states_is_planned_agai
     assert ctx.world.held == "driver1" and ctx.world.collisions_now() == []
 
 
-def test_a_transit_carrying_the_tool_is_fine_checked_where_the_padding_does_not_reach() -> None:
-    """Clutter scene 4 of the LWA-4D bench (worlds/batch_clutter.toml, seed 0): the engage
-    transit's padded OMPL path keeps the arm and hand a padding away from clutter_box2, but
-    the padding does not grow the held screwdriver, whose shaft grazes the box between the
-    path's checked states. The plan is fine-checked like an unpadded one, refused, planned
-    again, and the engage goes through with no contact (a collision stops the step)."""
+def _clutter_sample(index: int, actions: list[tuple[str, ...]]) -> SkillContext:
+    """Scene ``index`` of the LWA-4D clutter bench (worlds/batch_clutter.toml, seed 0) on a
+    kinematic fork, with ``actions`` run as refinement runs them."""
     from tooluse.batch.sampling import build_scene, draw_sample
     from tooluse.batch.spec import load_spec
 
-    scene = build_scene(draw_sample(load_spec(WORLDS / "batch_clutter.toml"), 0, 4))
-    assert any(f.name == "clutter_box2" for f in scene.fixtures)
+    scene = build_scene(draw_sample(load_spec(WORLDS / "batch_clutter.toml"), 0, index))
     ctx = SkillContext(SimWorld(scene).fork(), scene, control_params(scene))
-    for action in [("pick", "screw1", "tray1"), ("insert", "screw1", "hole1"), ("release", "screw1", "hole1"),
-                   ("grasp-tool", "driver1", "rack1")]:
-        ctx.world.update_controlled_frame()  # (as refinement runs each action)
+    for action in actions:
+        ctx.world.update_controlled_frame()
         SKILLS[action[0]](ctx, *action[1:])
     ctx.stats = MotionStats()
     ctx.world.update_controlled_frame()
+    return ctx
+
+
+def test_a_transit_carrying_the_tool_is_fine_checked_where_the_padding_does_not_reach() -> None:
+    """Clutter scene 4: the engage transit's padded OMPL path keeps the arm and hand a padding
+    away from clutter_box2, but the padding does not grow the held screwdriver, whose shaft
+    grazes the box between the path's checked states. The plan is fine-checked like an
+    unpadded one, refused, planned again, and the engage goes through with no contact (a
+    collision would stop the step)."""
+    ctx = _clutter_sample(4, [("pick", "screw1", "tray1"), ("insert", "screw1", "hole1"),
+                              ("release", "screw1", "hole1"), ("grasp-tool", "driver1", "rack1")])
+    assert any(f.name == "clutter_box2" for f in ctx.scene.fixtures)
     SKILLS["engage"](ctx, "driver1", "screw1", "hole1")
     (transit,) = ctx.stats.transits
     assert transit.planner == "OMPL RRTConnect"
     assert ctx.world.collisions_now(ctx.world.expand_allowed([("driver1", "screw1")])) == []
+
+
+def test_a_straight_joint_transit_is_checked_at_its_control_steps() -> None:
+    """Clutter scene 102: the straight joint segment into the insert's approach pose is free at
+    the coarse checks (0.01 rad apart), but the held screw grazes clutter_box2 within one
+    control step of it (27 µm deep, free half a step either side). The joint move's own steps,
+    dry-run on the copy, find it, so the transit is planned instead and the insert goes
+    through with no contact."""
+    ctx = _clutter_sample(102, [("pick", "screw1", "tray1")])
+    SKILLS["insert"](ctx, "screw1", "hole1")
+    (transit,) = ctx.stats.transits
+    assert transit.planner == "OMPL RRTConnect"
+    assert ctx.world.collisions_now(ctx.world.expand_allowed([("screw1", "block1")])) == []

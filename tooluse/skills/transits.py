@@ -161,6 +161,19 @@ def _plan_around(ctx: SkillContext, q0: np.ndarray, goals: tuple[np.ndarray, ...
     raise error or NoTransitPath("OMPL RRTConnect", "no planning tried", TRANSIT_TIME_LIMIT)
 
 
+def _dry_joint_move(ctx: SkillContext, q0: np.ndarray, q1: np.ndarray) -> list[np.ndarray]:
+    """The configurations the quintic joint move from ``q0`` to ``q1`` passes, one per control
+    step, found on the kinematic copy (in a kinematic world the executed ones, bit for bit)."""
+    qs = [np.array(q0, dtype=float)]
+
+    def record(q: np.ndarray) -> bool:
+        qs.append(np.array(q, dtype=float))
+        return False
+
+    move_joints(ctx.world.kinematic_copy(), q0, q1, ctx.params, stop_when=record)
+    return qs
+
+
 def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> TransitRecord | None:
     """Go to ``T_world_goal`` in joint space along a collision-free joint path (None: none found).
 
@@ -182,7 +195,9 @@ def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = 
     qs = q0 + np.linspace(0.0, 1.0, n)[:, None] * delta
     pairs = world.expand_allowed(allowed)
     goals = len(ik.solutions)
-    if world.path_collision(qs, pairs) is None:
+    # a coarse check first, then the joint move's own control steps on the copy (a held
+    # object grazing an edge can touch within less than the coarse checks' spacing)
+    if world.path_collision(qs, pairs) is None and world.path_collision(_dry_joint_move(ctx, q0, ik.q), pairs) is None:
         planning = time.perf_counter() - t0
         # the executing arm is asked only at the measured joints (its pose is already known
         # there after each step); the reference configurations go to the kinematic copy
