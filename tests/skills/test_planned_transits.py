@@ -156,3 +156,16 @@ def test_a_straight_joint_transit_is_checked_at_its_control_steps() -> None:
     (transit,) = ctx.stats.transits
     assert transit.planner == "OMPL RRTConnect"
     assert ctx.world.collisions_now(ctx.world.expand_allowed([("screw1", "block1")])) == []
+
+
+def test_a_planned_transit_is_checked_at_its_control_steps() -> None:
+    """Clutter scene 35: the grasp-tool transit's OMPL path ends next to the handle (within the
+    padding, so it is fine-checked), is free at the fine check's states, and still puts
+    gripper_finger_left 22 µm into driver1 at one control step of the time law. The path is
+    dry-run at the control steps too, refused, planned again, and the grasp goes through."""
+    ctx = _clutter_sample(35, [("pick", "screw1", "tray1"), ("insert", "screw1", "hole1"),
+                               ("release", "screw1", "hole1")])
+    SKILLS["grasp-tool"](ctx, "driver1", "rack1")
+    (transit,) = ctx.stats.transits
+    assert transit.planner == "OMPL RRTConnect"
+    assert ctx.world.held == "driver1"

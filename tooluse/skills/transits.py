@@ -27,7 +27,7 @@ from dataclasses import replace
 import numpy as np
 
 from tooluse.errors import NoTransitPath
-from tooluse.motion import follow_joint_reference, move_joints
+from tooluse.motion import JointReference, follow_joint_reference, move_joints
 from tooluse.motion.ik import IKParams, solve_ik
 from tooluse.motion.joint_moves import PLAN_VELOCITY_FRACTION
 from tooluse.skills.base import Pairs, SkillContext, TransitRecord
@@ -150,8 +150,11 @@ def _plan_around(ctx: SkillContext, q0: np.ndarray, goals: tuple[np.ndarray, ...
 
         # the padding grows the arm and hand, not a held object: a plan carrying one is
         # fine-checked too (its far end sweeps more than the padding between checked states)
+        # (and then at the control steps the arm will take: a graze can be thinner than the
+        # fine check's spacing)
         def accept(plan: TransitPlan, fine: bool = padding == 0.0 or bool(ends) or world.held is not None) -> bool:
-            return not fine or _path_free(ctx, plan.waypoints, pairs, TRANSIT_FINE_CHECK)
+            return not fine or (_path_free(ctx, plan.waypoints, pairs, TRANSIT_FINE_CHECK) and world.path_collision(
+                _dry_joint_move(ctx, q0, _timed(ctx, plan.waypoints)), pairs) is None)
 
         try:
             return _shortest_plan(q0, goals, copy.lower, copy.upper, is_valid, resolution, accept)
@@ -161,16 +164,27 @@ def _plan_around(ctx: SkillContext, q0: np.ndarray, goals: tuple[np.ndarray, ...
     raise error or NoTransitPath("OMPL RRTConnect", "no planning tried", TRANSIT_TIME_LIMIT)
 
 
-def _dry_joint_move(ctx: SkillContext, q0: np.ndarray, q1: np.ndarray) -> list[np.ndarray]:
-    """The configurations the quintic joint move from ``q0`` to ``q1`` passes, one per control
-    step, found on the kinematic copy (in a kinematic world the executed ones, bit for bit)."""
+def _timed(ctx: SkillContext, waypoints: np.ndarray) -> JointReference:
+    """The planned path's time law (rest to rest per segment, within the speed limits)."""
+    vmax = np.asarray(ctx.world.kinematic_copy().velocity_limits, dtype=float)
+    return time_parametrize(waypoints, vmax, vmax / TRANSIT_RAMP_S, fraction=PLAN_VELOCITY_FRACTION)
+
+
+def _dry_joint_move(ctx: SkillContext, q0: np.ndarray, goal: np.ndarray | JointReference) -> list[np.ndarray]:
+    """The configurations the joint move from ``q0`` passes (the quintic to the configuration
+    ``goal``, or the timed reference ``goal``), one per control step, found on the kinematic
+    copy (in a kinematic world the executed ones, bit for bit)."""
     qs = [np.array(q0, dtype=float)]
 
     def record(q: np.ndarray) -> bool:
         qs.append(np.array(q, dtype=float))
         return False
 
-    move_joints(ctx.world.kinematic_copy(), q0, q1, ctx.params, stop_when=record)
+    copy = ctx.world.kinematic_copy()
+    if isinstance(goal, np.ndarray):
+        move_joints(copy, q0, goal, ctx.params, stop_when=record)
+    else:
+        follow_joint_reference(copy, q0, goal, ctx.params, stop_when=record)
     return qs
 
 
@@ -211,8 +225,7 @@ def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = 
             _log.info("joint transit: %s", exc)
             return None
         planning = time.perf_counter() - t0
-        vmax = np.asarray(copy.velocity_limits, dtype=float)
-        timed = time_parametrize(plan.waypoints, vmax, vmax / TRANSIT_RAMP_S, fraction=PLAN_VELOCITY_FRACTION)
+        timed = _timed(ctx, plan.waypoints)
         _log.info("transit: %s, %d waypoints, %.3f rad, %.2f s planning", plan.planner, len(plan.waypoints),
                   plan.length, planning)
         result = follow_joint_reference(ctx.arm, q0, timed, ctx.params, on_step=step_runner(ctx, allowed),
