@@ -27,7 +27,7 @@ from dataclasses import replace
 import numpy as np
 
 from tooluse.errors import NoTransitPath
-from tooluse.motion import follow_joint_reference, move_joints
+from tooluse.motion import JointReference, follow_joint_reference, move_joints
 from tooluse.motion.ik import IKParams, solve_ik
 from tooluse.motion.joint_moves import PLAN_VELOCITY_FRACTION
 from tooluse.skills.base import Pairs, SkillContext, TransitRecord
@@ -148,8 +148,13 @@ def _plan_around(ctx: SkillContext, q0: np.ndarray, goals: tuple[np.ndarray, ...
             near = frozenset().union(*(n for e, n in ends if float(np.linalg.norm(q - e)) <= TRANSIT_END_RADIUS))
             return world.path_collision([q], pairs, padding, near) is None
 
-        def accept(plan: TransitPlan, fine: bool = padding == 0.0 or bool(ends)) -> bool:
-            return not fine or _path_free(ctx, plan.waypoints, pairs, TRANSIT_FINE_CHECK)
+        # the padding grows the arm and hand, not a held object: a plan carrying one is
+        # fine-checked too (its far end sweeps more than the padding between checked states)
+        # (and then at the control steps the arm will take: a graze can be thinner than the
+        # fine check's spacing)
+        def accept(plan: TransitPlan, fine: bool = padding == 0.0 or bool(ends) or world.held is not None) -> bool:
+            return not fine or (_path_free(ctx, plan.waypoints, pairs, TRANSIT_FINE_CHECK) and world.path_collision(
+                _dry_joint_move(ctx, q0, _timed(ctx, plan.waypoints)), pairs) is None)
 
         try:
             return _shortest_plan(q0, goals, copy.lower, copy.upper, is_valid, resolution, accept)
@@ -157,6 +162,30 @@ def _plan_around(ctx: SkillContext, q0: np.ndarray, goals: tuple[np.ndarray, ...
             _log.info("transit with %.3g m padding: %s", padding, exc.reason)
             error = exc
     raise error or NoTransitPath("OMPL RRTConnect", "no planning tried", TRANSIT_TIME_LIMIT)
+
+
+def _timed(ctx: SkillContext, waypoints: np.ndarray) -> JointReference:
+    """The planned path's time law (rest to rest per segment, within the speed limits)."""
+    vmax = np.asarray(ctx.world.kinematic_copy().velocity_limits, dtype=float)
+    return time_parametrize(waypoints, vmax, vmax / TRANSIT_RAMP_S, fraction=PLAN_VELOCITY_FRACTION)
+
+
+def _dry_joint_move(ctx: SkillContext, q0: np.ndarray, goal: np.ndarray | JointReference) -> list[np.ndarray]:
+    """The configurations the joint move from ``q0`` passes (the quintic to the configuration
+    ``goal``, or the timed reference ``goal``), one per control step, found on the kinematic
+    copy (in a kinematic world the executed ones, bit for bit)."""
+    qs = [np.array(q0, dtype=float)]
+
+    def record(q: np.ndarray) -> bool:
+        qs.append(np.array(q, dtype=float))
+        return False
+
+    copy = ctx.world.kinematic_copy()
+    if isinstance(goal, np.ndarray):
+        move_joints(copy, q0, goal, ctx.params, stop_when=record)
+    else:
+        follow_joint_reference(copy, q0, goal, ctx.params, stop_when=record)
+    return qs
 
 
 def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = ()) -> TransitRecord | None:
@@ -180,7 +209,9 @@ def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = 
     qs = q0 + np.linspace(0.0, 1.0, n)[:, None] * delta
     pairs = world.expand_allowed(allowed)
     goals = len(ik.solutions)
-    if world.path_collision(qs, pairs) is None:
+    # a coarse check first, then the joint move's own control steps on the copy (a held
+    # object grazing an edge can touch within less than the coarse checks' spacing)
+    if world.path_collision(qs, pairs) is None and world.path_collision(_dry_joint_move(ctx, q0, ik.q), pairs) is None:
         planning = time.perf_counter() - t0
         # the executing arm is asked only at the measured joints (its pose is already known
         # there after each step); the reference configurations go to the kinematic copy
@@ -194,8 +225,7 @@ def joint_transit(ctx: SkillContext, T_world_goal: np.ndarray, allowed: Pairs = 
             _log.info("joint transit: %s", exc)
             return None
         planning = time.perf_counter() - t0
-        vmax = np.asarray(copy.velocity_limits, dtype=float)
-        timed = time_parametrize(plan.waypoints, vmax, vmax / TRANSIT_RAMP_S, fraction=PLAN_VELOCITY_FRACTION)
+        timed = _timed(ctx, plan.waypoints)
         _log.info("transit: %s, %d waypoints, %.3f rad, %.2f s planning", plan.planner, len(plan.waypoints),
                   plan.length, planning)
         result = follow_joint_reference(ctx.arm, q0, timed, ctx.params, on_step=step_runner(ctx, allowed),
