@@ -8,7 +8,9 @@ at a 20° tilted hole (inserting), the Panda hand hits the block standing near t
 
 from __future__ import annotations
 
+import logging
 import math
+import re
 
 import numpy as np
 import pytest
@@ -142,3 +144,23 @@ def test_widest_clear_takes_the_middle_of_the_widest_clear_arc():
     # a tie between two turns as far from any blocked one: the one nearer the least turn
     assert widest_clear([False, True, True, False, True, True, False, True, True, False, True, True]) == (1, 1)
     assert widest_clear([True, False] + [False] * 10) == (0, 1)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("index", [28, 30])
+def test_a_clear_window_narrower_than_the_sampled_turns_is_found(index: int, caplog) -> None:
+    """Panda clutter scenes 28 and 30 (``worlds/batch_clutter_panda.toml``, seed 0): boxes stand
+    on both sides of screw1 in the tray, and none of the 12 turns 30° apart clears the pick's
+    stroke (the hand touches a box at each). The spacing is halved: a turn midway between two
+    of them (15° off the 30° grid) is clear, the pick refines, and so does the whole plan."""
+    from tooluse.batch.sampling import build_scene, draw_sample
+    from tooluse.batch.spec import load_spec
+    from tooluse.execution import RunOptions, refine_scene
+
+    sample = draw_sample(load_spec(ROOT / "worlds" / "batch_clutter_panda.toml"), 0, index)
+    with caplog.at_level(logging.INFO, logger="tooluse.skills.turns"):
+        report = refine_scene(build_scene(sample), sample.goal, RunOptions(seed=sample.run_seed))
+    assert report.knowledge == [] and report.refinement["ok"]
+    assert report.refinement["actions"][0]["action"] == "(pick screw1 tray1)"
+    turns = [float(m) for m in re.findall(r"turned ([+-][0-9.]+) deg more", caplog.text)]
+    assert turns and turns[0] % 30.0 == pytest.approx(15.0)  # the pick's: off the coarse grid

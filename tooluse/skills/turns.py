@@ -28,7 +28,12 @@ every contact but the stroke's ``allowed`` pairs.
   the largest growth of the robot side that finds no contact) would cost a
   distance query with the allowed pairs filtered out at every configuration of
   every candidate.
-- When no sampled turn is clear, the least turn is kept and the motion's own
+- When no sampled turn is clear, the spacing is halved, up to ``REFINE_LEVELS`` times
+  (15°, then 7.5°): only the new turns midway between the old ones are dry-run, and the
+  widest clear one of the finer ring wins as above. A clear window narrower than the
+  coarse spacing (clutter on both sides of the object) is found this way, and a scene
+  with a clear coarse sample never pays for it.
+- When no turn is clear at the finest spacing either, the least turn is kept and the motion's own
   dry run (:func:`tooluse.skills.moves.dry_run_line`) names the bodies before it
   starts.
 """
@@ -47,7 +52,7 @@ from tooluse.skills.base import Pairs, SkillContext
 from tooluse.skills.moves import best_about_z, dry_follow, line_contact, offset_along_z
 from tooluse.skills.transits import TRANSIT_IK
 
-__all__ = ["clear_about_z", "turn_verdict", "turned_about_z", "widest_clear", "TURN_SAMPLES", "MARGIN_SAMPLES"]
+__all__ = ["clear_about_z", "turn_verdict", "turned_about_z", "widest_clear", "TURN_SAMPLES", "MARGIN_SAMPLES", "REFINE_LEVELS"]
 
 _log = logging.getLogger(__name__)
 
@@ -55,6 +60,9 @@ _log = logging.getLogger(__name__)
 TURN_SAMPLES = 12
 #: The least turn is kept when it and this many samples on either side of it are clear.
 MARGIN_SAMPLES = 1
+#: When no sampled turn is clear, the spacing is halved (the new turns midway between the
+#: old) up to this many times: 30° apart, then 15°, then 7.5°.
+REFINE_LEVELS = 2
 
 
 def turned_about_z(T: np.ndarray, angle: float) -> np.ndarray:
@@ -108,29 +116,34 @@ def clear_about_z(ctx: SkillContext, T_world_current: np.ndarray, T_world_target
                   approach: float, depth: float = 0.0, allowed: Pairs = ()) -> np.ndarray:
     """``T_world_target`` turned about its own z so that the approach from ``approach`` back
     along z and the stroke to ``depth`` past it are clear (the module docstring's rule)."""
-    allowed, n = tuple(allowed), TURN_SAMPLES
+    allowed, fine = tuple(allowed), 2 ** REFINE_LEVELS
     least = best_about_z(T_world_current, T_world_target)
-    step = 2 * math.pi / n
-    verdicts: dict[int, tuple[bool | None, str]] = {}
+    verdicts: dict[int, tuple[bool | None, str]] = {}  # keyed in steps of the finest level
 
-    def verdict(k: int) -> bool | None:  # sample k: the least turn turned by k steps
+    def verdict(k: int) -> bool | None:  # the least turn turned by k finest steps
         if k not in verdicts:
-            verdicts[k] = turn_verdict(ctx, turned_about_z(least, k * step) if k else least,
-                                       approach, depth, allowed)
+            verdicts[k] = turn_verdict(ctx, turned_about_z(least, k * 2 * math.pi / (TURN_SAMPLES * fine)) if k
+                                       else least, approach, depth, allowed)
         return verdicts[k][0]
 
+    n, scale = TURN_SAMPLES, fine
+    step = 2 * math.pi / n
     near = [0] + [k for j in range(1, MARGIN_SAMPLES + 1) for k in (j, n - j)]
-    if all(verdict(k) is not False for k in near):
+    if all(verdict(k * scale) is not False for k in near):
         return least
-    ok = [verdict(k) is True or (k == 0 and verdict(k) is None) for k in range(n)]
+    ok = [verdict(k * scale) is True or (k == 0 and verdict(0) is None) for k in range(n)]
+    while not any(ok) and scale > 1:  # halve the spacing: a narrow clear window between samples
+        n, scale = 2 * n, scale // 2
+        step = 2 * math.pi / n
+        ok = [verdict(k * scale) is True or (k == 0 and verdict(0) is None) for k in range(n)]
     if not any(ok):
         _log.info("no turn about the axis is clear (least turn: %s); keeping the least turn", verdicts[0][1])
         return least
 
     best, margin = widest_clear(ok)
     turn = (best if best <= n // 2 else best - n) * step
-    why = next(w for k in near for c, w in [verdicts[k]] if c is False)
-    _log.info("the least turn is not clear by %.0f deg (%s): turned %+.0f deg more (nearest turn not "
-              "clear: %.0f deg away)", math.degrees(MARGIN_SAMPLES * step), why, math.degrees(turn),
-              math.degrees(margin * step))
+    why = next(w for k in near for c, w in [verdicts[k * fine]] if c is False)
+    _log.info("the least turn is not clear by %.0f deg (%s): turned %+.1f deg more (nearest turn not "
+              "clear: %.1f deg away)", math.degrees(MARGIN_SAMPLES * 2 * math.pi / TURN_SAMPLES), why,
+              math.degrees(turn), math.degrees(margin * step))
     return turned_about_z(least, turn)
