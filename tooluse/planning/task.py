@@ -231,7 +231,7 @@ class Task:
     def basic_atoms(self, state: State) -> frozenset[Atom]:
         """The fluent facts true in ``state`` other than derived ones (what a problem's
         ``:init`` or a perception states)."""
-        return self.atoms(state & ~self.derived_mask)
+        return self.atoms(State(state & ~self.derived_mask))
 
     def state_from_atoms(self, atoms: Iterable[Atom]) -> State:
         """The state where exactly ``atoms`` hold; static atoms given must be true ones."""
