@@ -10,39 +10,33 @@ ever" are seen by every relaxed heuristic); the complement of a derived fact
 is added by zero-cost *negated rules* (:func:`.negated.negated_axioms`; also for the
 negated literals of rule bodies, else such a rule would hold for free), as Fast
 Downward's translator makes them, so a ``forall`` compiled into ``(not D)``
-guides the heuristics. :meth:`RelaxedTask.explore` runs a generalized Dijkstra over facts (as
-Fast Downward's additive/max heuristics do): a group fires when its last
-precondition is settled, at the sum (``additive=True``) or the max of its
-precondition costs plus its cost. Integer costs use a bucket queue (no heap) whose
-buckets are last-in first-out, as Fast Downward's: among supporters of equal cost the
-one reached through the latest settled fact wins, which decides the relaxed plan and so
-h^FF's preferred operators (first-found supporters are the operators listed first,
-e.g. every load into the truck area nearest the door, which blocks the others).
+guides the heuristics. :meth:`RelaxedTask.explore` runs a generalized Dijkstra over facts
+(as Fast Downward's additive/max heuristics do) with last-in first-out ties, which decide
+h^FF's preferred operators (see :mod:`.relaxed_loops`).
+
+The exploration is most of a greedy search's time, so with integer costs it runs in C
+(``_explore.c``, built by pip where a C compiler is found: the same loop, the same
+results); without the compiled module, with ``accelerated=False`` or past C's 64-bit
+range, the Python loops of :mod:`.relaxed_loops` run.
 """
 
 from __future__ import annotations
 
-import heapq
-import math
 import weakref
 from collections.abc import Sequence
 
 from ..task import State, Task, bits
 from .negated import negated_axioms
+from .relaxed_loops import INF, Exploration, buckets, heap
+
+try:
+    from ._explore import Explorer
+except ImportError:  # not compiled (no C compiler when installed): the Python loop runs
+    Explorer = None  # type: ignore[misc, assignment]
 
 __all__ = ["RelaxedTask", "Exploration", "reachable_facts", "INF"]
 
-INF = math.inf
 _SHARED: "weakref.WeakKeyDictionary[Task, RelaxedTask]" = weakref.WeakKeyDictionary()
-
-
-class Exploration:
-    """Fact costs and best supporters (relaxed group indices; ``-1``: none or in the state)."""
-
-    __slots__ = ("cost", "supporter")
-
-    def __init__(self, cost: list[float], supporter: list[int]) -> None:
-        self.cost, self.supporter = cost, supporter
 
 
 class RelaxedTask:
@@ -57,7 +51,7 @@ class RelaxedTask:
             relaxed = _SHARED[task] = cls(task)
         return relaxed
 
-    def __init__(self, task: Task) -> None:
+    def __init__(self, task: Task, accelerated: bool = True) -> None:
         self.task = task
         base = len(task.facts)
         negmask = task._neg_goal_mask
@@ -131,6 +125,16 @@ class RelaxedTask:
         self.integer_costs = all(isinstance(c, int) or float(c).is_integer() for c in cost)
         if self.integer_costs:
             self.op_cost = [int(c) for c in cost]
+        self._explorer: Explorer | None = None
+        self._n_bytes = (n + 7) // 8
+        if accelerated and Explorer is not None and self.integer_costs and \
+                max(self.op_cost, default=0) <= 1 << 40 and min(self.op_cost, default=0) >= 0:
+            self._explorer = Explorer(self.pre_of, self.add, [int(c) for c in self.op_cost])
+
+    @property
+    def accelerated(self) -> bool:
+        """Whether :meth:`explore` runs in C (``_explore.c``)."""
+        return self._explorer is not None
 
     def extend(self, state: int) -> int:
         """``state`` with its complement facts set."""
@@ -155,124 +159,22 @@ class RelaxedTask:
                                [-1] * self.n_facts)
         if remaining == 0:
             remaining = -1  # explore everything
+        if self._explorer is not None:
+            left = remaining  # C counts down only the goal facts it settles
+            if left > 0:
+                mask = self.goal_mask if goals is None else sum(1 << g for g in set(goals))
+                left -= (state & mask).bit_count()
+            try:
+                cost, supporter = self._explorer.run(state.to_bytes(self._n_bytes, "little"),
+                                                     additive, is_goal, left)
+                return Exploration(cost, supporter)
+            except OverflowError:  # a sum over 2^62: the heap, with Python's integers
+                return heap(self, state, additive, is_goal, remaining)
         if self.integer_costs:
-            return self._buckets(state, additive, is_goal, remaining)
-        return self._heap(state, additive, is_goal, remaining)
-
-    def _buckets(self, state: int, additive: bool, is_goal: bytes, remaining: int
-                 ) -> Exploration:
-        n = self.n_facts
-        cost: list[float] = [INF] * n
-        supporter = [-1] * n
-        unsat = self.n_pre[:]
-        acc = [0] * len(unsat)
-        add, pre_of = self.add, self.pre_of
-        op_cost: list[int] = self.op_cost  # type: ignore[assignment]  # integer costs here
-        buckets: list[list[int]] = [[] for _ in range(64)]
-        # cost 0: the state's facts; a group whose preconditions all hold fires at its cost
-        fired = list(self.no_pre)
-        for f in bits(state):
-            cost[f] = 0
-            if is_goal[f]:
-                remaining -= 1
-            for o in pre_of[f]:
-                u = unsat[o] - 1
-                unsat[o] = u
-                if not u:
-                    fired.append(o)
-        if remaining == 0:
-            return Exploration(cost, supporter)
-        for o in fired:
-            c = op_cost[o]
-            for a in add[o]:
-                if c < cost[a]:
-                    cost[a] = c
-                    supporter[a] = o
-                    while len(buckets) <= c:
-                        buckets.append([])
-                    buckets[c].append(a)
-        c = 0
-        while c < len(buckets):
-            bucket = buckets[c]
-            while bucket:  # last in, first out (zero-cost groups add to this bucket)
-                f = bucket.pop()
-                if cost[f] != c:
-                    continue
-                if is_goal[f]:
-                    remaining -= 1
-                    if remaining == 0:
-                        return Exploration(cost, supporter)
-                # h^add sums the precondition costs, h^max takes the largest (the one
-                # settled last: buckets are settled in increasing cost)
-                for o in pre_of[f]:
-                    u = unsat[o] - 1
-                    unsat[o] = u
-                    if additive:
-                        acc[o] += c
-                        if u:
-                            continue
-                        nc = acc[o] + op_cost[o]
-                    elif u:
-                        continue
-                    else:
-                        nc = c + op_cost[o]
-                    for a in add[o]:
-                        if nc < cost[a]:
-                            cost[a] = nc
-                            supporter[a] = o
-                            try:
-                                buckets[nc].append(a)
-                            except IndexError:
-                                while len(buckets) <= nc:
-                                    buckets.append([])
-                                buckets[nc].append(a)
-            c += 1
-        return Exploration(cost, supporter)
-
-    def _heap(self, state: int, additive: bool, is_goal: bytes, remaining: int) -> Exploration:
-        n = self.n_facts
-        cost: list[float] = [INF] * n
-        supporter = [-1] * n
-        unsat = self.n_pre[:]
-        acc = [0.0] * len(unsat)
-        heap: list[tuple[float, int]] = []
-        for f in bits(state):
-            cost[f] = 0
-            heap.append((0, f))
-        add, op_cost, pre_of = self.add, self.op_cost, self.pre_of
-        push, pop = heapq.heappush, heapq.heappop
-        for o in self.no_pre:
-            c = op_cost[o]
-            for a in add[o]:
-                if c < cost[a]:
-                    cost[a] = c
-                    supporter[a] = o
-                    push(heap, (c, a))
-        settled = bytearray(n)
-        while heap:
-            c, f = pop(heap)
-            if c > cost[f] or settled[f]:
-                continue
-            settled[f] = 1
-            if is_goal[f]:
-                remaining -= 1
-                if remaining == 0:
-                    break
-            for o in pre_of[f]:
-                if additive:
-                    acc[o] += c
-                elif c > acc[o]:
-                    acc[o] = c
-                unsat[o] -= 1
-                if unsat[o] == 0:
-                    nc = acc[o] + op_cost[o]
-                    for a in add[o]:
-                        if nc < cost[a]:
-                            cost[a] = nc
-                            supporter[a] = o
-                            push(heap, (nc, a))
-        return Exploration(cost, supporter)
-
+            found = buckets(self, state, additive, is_goal, remaining)
+            if found is not None:
+                return found
+        return heap(self, state, additive, is_goal, remaining)
 
 def reachable_facts(task: Task, state: State | None = None) -> frozenset[int]:
     """Indices of the facts reachable from ``state`` (default: init) ignoring deletes."""

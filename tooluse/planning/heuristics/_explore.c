@@ -1,0 +1,400 @@
+/* The relaxed exploration of relaxed.py (RelaxedTask._buckets) in C: the same generalized
+ * Dijkstra over facts, with the same order of settling and so the same best supporters.
+ *
+ * It is an optional accelerator: relaxed.py uses it when it was compiled (pip builds it
+ * when a C compiler is there) and the task's costs are integers, else its own Python loop,
+ * which gives identical results (tests/planning/test_explore_c.py checks both on the same
+ * states). Only the standard CPython API is used.
+ *
+ * Order: the Python loop settles facts by increasing cost from one last-in first-out
+ * stack per cost; here one binary heap ordered by (cost, latest push first) pops the same
+ * sequence. Costs are int64; a sum over 2^62 is reported as OverflowError and the caller
+ * falls back to Python's unbounded integers. */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define COST_INF INT64_MAX
+#define COST_LIMIT ((int64_t)1 << 62)
+
+typedef struct {
+    int64_t cost;
+    int64_t seq;
+    int32_t fact;
+} Entry;
+
+typedef struct {
+    PyObject_HEAD
+    Py_ssize_t n_facts, n_groups, n_no_pre;
+    int32_t *pre_start, *pre_of;  /* facts -> groups with that precondition (CSR) */
+    int32_t *add_start, *adds;    /* groups -> added facts (CSR) */
+    int32_t *n_pre, *no_pre;
+    int64_t *op_cost;
+    /* scratch, reused by every run */
+    int32_t *unsat, *supporter, *fired;
+    int64_t *acc, *cost;
+    Entry *heap;
+    Py_ssize_t heap_cap;
+    PyObject *inf;
+} Explorer;
+
+static int heap_push(Explorer *e, Py_ssize_t *size, int64_t cost, int64_t seq, int32_t fact) {
+    if (*size == e->heap_cap) {
+        Py_ssize_t cap = e->heap_cap * 2;
+        Entry *grown = PyMem_Realloc(e->heap, (size_t)cap * sizeof(Entry));
+        if (grown == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        e->heap = grown;
+        e->heap_cap = cap;
+    }
+    Entry *h = e->heap;
+    Py_ssize_t i = (*size)++;
+    Entry item = {cost, seq, fact};
+    while (i > 0) {  /* sift up: smaller cost first; on equal cost the larger seq */
+        Py_ssize_t parent = (i - 1) / 2;
+        Entry p = h[parent];
+        if (p.cost < item.cost || (p.cost == item.cost && p.seq > item.seq))
+            break;
+        h[i] = p;
+        i = parent;
+    }
+    h[i] = item;
+    return 0;
+}
+
+static Entry heap_pop(Explorer *e, Py_ssize_t *size) {
+    Entry *h = e->heap;
+    Entry top = h[0];
+    Entry last = h[--(*size)];
+    Py_ssize_t n = *size, i = 0;
+    for (;;) {  /* sift down */
+        Py_ssize_t child = 2 * i + 1;
+        if (child >= n)
+            break;
+        if (child + 1 < n && (h[child + 1].cost < h[child].cost ||
+                              (h[child + 1].cost == h[child].cost && h[child + 1].seq > h[child].seq)))
+            child++;
+        if (last.cost < h[child].cost || (last.cost == h[child].cost && last.seq > h[child].seq))
+            break;
+        h[i] = h[child];
+        i = child;
+    }
+    if (n > 0)
+        h[i] = last;
+    return top;
+}
+
+/* A list of lists of ints into CSR arrays; -1 with an exception set on bad input. */
+static int to_csr(PyObject *lists, Py_ssize_t count, Py_ssize_t bound, int32_t **start, int32_t **items) {
+    PyObject *seq = PySequence_Fast(lists, "expected a sequence of sequences");
+    if (seq == NULL)
+        return -1;
+    if (PySequence_Fast_GET_SIZE(seq) != count) {
+        Py_DECREF(seq);
+        PyErr_Format(PyExc_ValueError, "expected %zd sequences", count);
+        return -1;
+    }
+    Py_ssize_t total = 0;
+    for (Py_ssize_t i = 0; i < count; i++) {
+        Py_ssize_t k = PyObject_Length(PySequence_Fast_GET_ITEM(seq, i));
+        if (k < 0) {
+            Py_DECREF(seq);
+            return -1;
+        }
+        total += k;
+    }
+    *start = PyMem_Calloc((size_t)count + 1, sizeof(int32_t));
+    *items = PyMem_Calloc((size_t)total + 1, sizeof(int32_t));
+    if (*start == NULL || *items == NULL) {
+        Py_DECREF(seq);
+        PyErr_NoMemory();
+        return -1;
+    }
+    Py_ssize_t at = 0;
+    for (Py_ssize_t i = 0; i < count; i++) {
+        (*start)[i] = (int32_t)at;
+        PyObject *inner = PySequence_Fast(PySequence_Fast_GET_ITEM(seq, i), "expected a sequence");
+        if (inner == NULL) {
+            Py_DECREF(seq);
+            return -1;
+        }
+        for (Py_ssize_t j = 0; j < PySequence_Fast_GET_SIZE(inner); j++) {
+            long v = PyLong_AsLong(PySequence_Fast_GET_ITEM(inner, j));
+            if (v == -1 && PyErr_Occurred()) {
+                Py_DECREF(inner);
+                Py_DECREF(seq);
+                return -1;
+            }
+            if (v < 0 || v >= bound) {
+                Py_DECREF(inner);
+                Py_DECREF(seq);
+                PyErr_Format(PyExc_ValueError, "index %ld outside 0..%zd", v, bound - 1);
+                return -1;
+            }
+            (*items)[at++] = (int32_t)v;
+        }
+        Py_DECREF(inner);
+    }
+    (*start)[count] = (int32_t)at;
+    Py_DECREF(seq);
+    return 0;
+}
+
+static void Explorer_dealloc(Explorer *e) {
+    PyMem_Free(e->pre_start); PyMem_Free(e->pre_of);
+    PyMem_Free(e->add_start); PyMem_Free(e->adds);
+    PyMem_Free(e->n_pre); PyMem_Free(e->no_pre); PyMem_Free(e->op_cost);
+    PyMem_Free(e->unsat); PyMem_Free(e->supporter); PyMem_Free(e->fired);
+    PyMem_Free(e->acc); PyMem_Free(e->cost); PyMem_Free(e->heap);
+    Py_XDECREF(e->inf);
+    Py_TYPE(e)->tp_free((PyObject *)e);
+}
+
+/* Explorer(pre_of, add, op_cost): pre_of[f] lists the groups with precondition f, add[o]
+ * the facts group o adds, op_cost[o] its (integer) cost. */
+static int Explorer_init(Explorer *e, PyObject *args, PyObject *kwds) {
+    PyObject *pre_of, *add, *op_cost;
+    static char *kwlist[] = {"pre_of", "add", "op_cost", NULL};
+    if (!PyArg_ParseTupleAndKeywords(args, kwds, "OOO", kwlist, &pre_of, &add, &op_cost))
+        return -1;
+    if (e->pre_start != NULL) {
+        PyErr_SetString(PyExc_RuntimeError, "Explorer is already initialized");
+        return -1;
+    }
+    Py_ssize_t nf = PyObject_Length(pre_of), ng = PyObject_Length(add);
+    if (nf < 0 || ng < 0)
+        return -1;
+    if (nf >= INT32_MAX || ng >= INT32_MAX) {
+        PyErr_SetString(PyExc_OverflowError, "too many facts or groups");
+        return -1;
+    }
+    e->n_facts = nf;
+    e->n_groups = ng;
+    if (to_csr(pre_of, nf, ng, &e->pre_start, &e->pre_of) < 0 ||
+        to_csr(add, ng, nf, &e->add_start, &e->adds) < 0)
+        return -1;
+    size_t g = (size_t)ng + 1, f = (size_t)nf + 1;
+    e->n_pre = PyMem_Calloc(g, sizeof(int32_t));
+    e->no_pre = PyMem_Calloc(g, sizeof(int32_t));
+    e->op_cost = PyMem_Calloc(g, sizeof(int64_t));
+    e->unsat = PyMem_Calloc(g, sizeof(int32_t));
+    e->fired = PyMem_Calloc(g, sizeof(int32_t));
+    e->acc = PyMem_Calloc(g, sizeof(int64_t));
+    e->supporter = PyMem_Calloc(f, sizeof(int32_t));
+    e->cost = PyMem_Calloc(f, sizeof(int64_t));
+    e->heap_cap = 1024;
+    e->heap = PyMem_Malloc((size_t)e->heap_cap * sizeof(Entry));
+    e->inf = PyFloat_FromDouble(Py_HUGE_VAL);
+    if (!e->n_pre || !e->no_pre || !e->op_cost || !e->unsat || !e->fired || !e->acc ||
+        !e->supporter || !e->cost || !e->heap || !e->inf) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    for (Py_ssize_t i = 0; i < e->pre_start[nf]; i++)
+        e->n_pre[e->pre_of[i]]++;
+    for (Py_ssize_t o = 0; o < ng; o++)
+        if (e->n_pre[o] == 0)
+            e->no_pre[e->n_no_pre++] = (int32_t)o;
+    PyObject *costs = PySequence_Fast(op_cost, "op_cost must be a sequence");
+    if (costs == NULL)
+        return -1;
+    if (PySequence_Fast_GET_SIZE(costs) != ng) {
+        Py_DECREF(costs);
+        PyErr_SetString(PyExc_ValueError, "op_cost must have one cost per group");
+        return -1;
+    }
+    for (Py_ssize_t o = 0; o < ng; o++) {
+        long long c = PyLong_AsLongLong(PySequence_Fast_GET_ITEM(costs, o));
+        if (c == -1 && PyErr_Occurred()) {
+            Py_DECREF(costs);
+            return -1;
+        }
+        if (c < 0 || c > ((int64_t)1 << 40)) {
+            Py_DECREF(costs);
+            PyErr_Format(PyExc_OverflowError, "group cost %lld outside 0..2^40", c);
+            return -1;
+        }
+        e->op_cost[o] = c;
+    }
+    Py_DECREF(costs);
+    return 0;
+}
+
+/* run(state, additive, is_goal, remaining) -> (cost, supporter): see Explorer_methods. */
+static PyObject *Explorer_run(Explorer *e, PyObject *args) {
+    Py_buffer state, goal;
+    int additive;
+    Py_ssize_t remaining;
+    if (!PyArg_ParseTuple(args, "y*py*n", &state, &additive, &goal, &remaining))
+        return NULL;
+    PyObject *result = NULL;
+    const Py_ssize_t nf = e->n_facts;
+    if (goal.len < nf || state.len > (nf + 7) / 8) {
+        PyErr_SetString(PyExc_ValueError, "state or is_goal does not match the relaxed task");
+        goto done;
+    }
+    int32_t *unsat = e->unsat, *supporter = e->supporter, *fired = e->fired;
+    int64_t *acc = e->acc, *cost = e->cost;
+    const int32_t *pre_start = e->pre_start, *pre_of = e->pre_of;
+    const int32_t *add_start = e->add_start, *adds = e->adds;
+    const int64_t *op_cost = e->op_cost;
+    const unsigned char *is_goal = goal.buf, *bytes = state.buf;
+    memcpy(unsat, e->n_pre, (size_t)e->n_groups * sizeof(int32_t));
+    memset(acc, 0, (size_t)e->n_groups * sizeof(int64_t));
+    for (Py_ssize_t f = 0; f < nf; f++) {
+        cost[f] = COST_INF;
+        supporter[f] = -1;
+    }
+    /* cost 0: the state's facts, in index order; a group whose preconditions all hold
+     * fires at its cost (groups without preconditions first) */
+    Py_ssize_t n_fired = e->n_no_pre;
+    memcpy(fired, e->no_pre, (size_t)n_fired * sizeof(int32_t));
+    for (Py_ssize_t byte = 0; byte < state.len; byte++) {
+        unsigned int b = bytes[byte];
+        while (b) {
+            Py_ssize_t f = byte * 8 + __builtin_ctz(b);
+            b &= b - 1;
+            if (f >= nf) {
+                PyErr_SetString(PyExc_ValueError, "state has a fact outside the relaxed task");
+                goto done;
+            }
+            cost[f] = 0;
+            for (int32_t k = pre_start[f]; k < pre_start[f + 1]; k++) {
+                int32_t o = pre_of[k];
+                if (--unsat[o] == 0)
+                    fired[n_fired++] = o;
+            }
+        }
+    }
+    if (remaining != 0) {
+        Py_ssize_t size = 0;
+        int64_t seq = 0;
+        for (Py_ssize_t i = 0; i < n_fired; i++) {
+            int32_t o = fired[i];
+            int64_t c = op_cost[o];
+            for (int32_t k = add_start[o]; k < add_start[o + 1]; k++) {
+                int32_t a = adds[k];
+                if (c < cost[a]) {
+                    cost[a] = c;
+                    supporter[a] = o;
+                    if (heap_push(e, &size, c, seq++, a) < 0)
+                        goto done;
+                }
+            }
+        }
+        while (size > 0) {
+            Entry top = heap_pop(e, &size);
+            int32_t f = top.fact;
+            int64_t c = top.cost;
+            if (cost[f] != c)
+                continue;
+            if (is_goal[f] && --remaining == 0)
+                break;
+            for (int32_t k = pre_start[f]; k < pre_start[f + 1]; k++) {
+                int32_t o = pre_of[k];
+                int32_t u = --unsat[o];
+                int64_t nc;
+                if (additive) {
+                    acc[o] += c;
+                    if (u)
+                        continue;
+                    nc = acc[o] + op_cost[o];
+                } else {
+                    if (u)
+                        continue;
+                    nc = c + op_cost[o];
+                }
+                if (nc > COST_LIMIT) {
+                    PyErr_SetString(PyExc_OverflowError, "relaxed cost over 2^62");
+                    goto done;
+                }
+                for (int32_t j = add_start[o]; j < add_start[o + 1]; j++) {
+                    int32_t a = adds[j];
+                    if (nc < cost[a]) {
+                        cost[a] = nc;
+                        supporter[a] = o;
+                        if (heap_push(e, &size, nc, seq++, a) < 0)
+                            goto done;
+                    }
+                }
+            }
+        }
+    }
+    PyObject *costs = PyList_New(nf), *sups = PyList_New(nf);
+    if (costs == NULL || sups == NULL) {
+        Py_XDECREF(costs);
+        Py_XDECREF(sups);
+        goto done;
+    }
+    for (Py_ssize_t f = 0; f < nf; f++) {
+        PyObject *c, *s = PyLong_FromLong(supporter[f]);
+        if (cost[f] == COST_INF) {
+            Py_INCREF(e->inf);
+            c = e->inf;
+        } else {
+            c = PyLong_FromLongLong(cost[f]);
+        }
+        if (c == NULL || s == NULL) {
+            Py_XDECREF(c);
+            Py_XDECREF(s);
+            Py_DECREF(costs);
+            Py_DECREF(sups);
+            goto done;
+        }
+        PyList_SET_ITEM(costs, f, c);
+        PyList_SET_ITEM(sups, f, s);
+    }
+    result = PyTuple_Pack(2, costs, sups);
+    Py_DECREF(costs);
+    Py_DECREF(sups);
+done:
+    PyBuffer_Release(&state);
+    PyBuffer_Release(&goal);
+    return result;
+}
+
+static PyMethodDef Explorer_methods[] = {
+    {"run", (PyCFunction)Explorer_run, METH_VARARGS,
+     "run(state, additive, is_goal, remaining) -> (cost, supporter): state as little-endian "
+     "bytes of the extended state, is_goal as bytes (1 per goal fact), remaining the number "
+     "of goal facts not in the state (-1: explore everything)."},
+    {NULL, NULL, 0, NULL},
+};
+
+static PyTypeObject ExplorerType = {
+    PyVarObject_HEAD_INIT(NULL, 0)
+    .tp_name = "tooluse.planning.heuristics._explore.Explorer",
+    .tp_doc = "The relaxed exploration of a relaxed task, in C.",
+    .tp_basicsize = sizeof(Explorer),
+    .tp_flags = Py_TPFLAGS_DEFAULT,
+    .tp_new = PyType_GenericNew,
+    .tp_init = (initproc)Explorer_init,
+    .tp_dealloc = (destructor)Explorer_dealloc,
+    .tp_methods = Explorer_methods,
+};
+
+static struct PyModuleDef module = {
+    PyModuleDef_HEAD_INIT,
+    .m_name = "_explore",
+    .m_doc = "The relaxed exploration in C (see relaxed.py).",
+    .m_size = -1,
+};
+
+PyMODINIT_FUNC PyInit__explore(void) {
+    if (PyType_Ready(&ExplorerType) < 0)
+        return NULL;
+    PyObject *m = PyModule_Create(&module);
+    if (m == NULL)
+        return NULL;
+    Py_INCREF(&ExplorerType);
+    if (PyModule_AddObject(m, "Explorer", (PyObject *)&ExplorerType) < 0) {
+        Py_DECREF(&ExplorerType);
+        Py_DECREF(m);
+        return NULL;
+    }
+    return m;
+}
