@@ -13,7 +13,7 @@ import pytest
 from tooluse.planning import Task, ground, parse_domain, parse_problem, plan
 from tooluse.planning.heuristics import relaxed as relaxed_module
 from tooluse.planning.heuristics.relaxed import INF, RelaxedTask
-from tooluse.planning.heuristics.relaxed_loops import buckets, heap
+from tooluse.planning.heuristics.relaxed_loops import buckets, extract, heap
 
 from .conftest import REPO, load_task
 
@@ -79,6 +79,7 @@ def check_same(task: Task, states: list[int]) -> None:
                 assert a.cost == b.cost, (s, goals, additive)
                 assert a.supporter == b.supporter, (s, goals, additive)
                 assert all(type(c) is int or c == INF for c in a.cost)
+        assert fast.relaxed_plan(s) == slow.relaxed_plan(s) == extract(slow, slow.explore(s, True))
 
 
 @pytest.mark.parametrize("files", CASES, ids=lambda f: f[0] if isinstance(f, tuple) else f)
@@ -141,6 +142,12 @@ def test_bad_input_is_refused():
         explorer.run(b"\x04", True, b"\x00\x01", 1)
     assert explorer.run(b"\x01", True, b"\x00\x01", 1) == ([0, 3], [-1, 0])
     assert explorer.run(b"\x00", True, b"\x00\x01", 1) == ([INF, INF], [-1, -1])
+    assert explorer.plan(b"\x01", b"\x00\x01", 1, (1,)) == ([0], [1])
+    assert explorer.plan(b"\x00", b"\x00\x01", 1, (1,)) is None
+    with pytest.raises(ValueError, match="goal fact 7 outside 0..1"):
+        explorer.plan(b"\x01", b"\x00\x01", 1, (7,))
+    with pytest.raises(TypeError):
+        explorer.plan(b"\x01", b"\x00\x01", 1, [1])
 
 
 CHAIN_DOMAIN = """(define (domain chain) (:requirements :typing :action-costs)
@@ -177,6 +184,8 @@ def test_sums_over_the_int64_range_fall_back_to_python():
     fast, slow = pair(task)
     with pytest.raises(OverflowError, match="over 2\\^62"):
         fast._explorer.run(task.init.to_bytes(fast._n_bytes, "little"), True, fast.is_goal, 1)
+    plan = fast.relaxed_plan(task.init)
+    assert plan == slow.relaxed_plan(task.init) and plan is not None and len(plan[0]) == 30
     a, b = fast.explore(task.init, True), slow.explore(task.init, True)
     assert a.cost == b.cost and a.supporter == b.supporter
     assert a.cost[fast.goal[0]] == (2 ** 30 - 1) * (1 << 40)

@@ -30,6 +30,7 @@ typedef struct {
     Py_ssize_t n_facts, n_groups, n_no_pre;
     int32_t *pre_start, *pre_of;  /* facts -> groups with that precondition (CSR) */
     int32_t *add_start, *adds;    /* groups -> added facts (CSR) */
+    int32_t *grp_start, *grp_pre; /* groups -> their preconditions, ascending (CSR) */
     int32_t *n_pre, *no_pre;
     int64_t *op_cost;
     /* scratch, reused by every run */
@@ -37,6 +38,8 @@ typedef struct {
     int64_t *acc, *cost;
     Entry *heap;
     Py_ssize_t heap_cap;
+    unsigned char *marked, *used; /* relaxed plan extraction */
+    int32_t *stack;
     PyObject *inf;
 } Explorer;
 
@@ -150,6 +153,8 @@ static void Explorer_dealloc(Explorer *e) {
     PyMem_Free(e->n_pre); PyMem_Free(e->no_pre); PyMem_Free(e->op_cost);
     PyMem_Free(e->unsat); PyMem_Free(e->supporter); PyMem_Free(e->fired);
     PyMem_Free(e->acc); PyMem_Free(e->cost); PyMem_Free(e->heap);
+    PyMem_Free(e->grp_start); PyMem_Free(e->grp_pre);
+    PyMem_Free(e->marked); PyMem_Free(e->used); PyMem_Free(e->stack);
     Py_XDECREF(e->inf);
     Py_TYPE(e)->tp_free((PyObject *)e);
 }
@@ -196,6 +201,26 @@ static int Explorer_init(Explorer *e, PyObject *args, PyObject *kwds) {
     }
     for (Py_ssize_t i = 0; i < e->pre_start[nf]; i++)
         e->n_pre[e->pre_of[i]]++;
+    /* the transpose of pre_of: each group's preconditions in ascending fact order */
+    size_t total_pre = (size_t)e->pre_start[nf];
+    e->grp_start = PyMem_Calloc(g, sizeof(int32_t));
+    e->grp_pre = PyMem_Calloc(total_pre + 1, sizeof(int32_t));
+    e->marked = PyMem_Calloc(f, 1);
+    e->used = PyMem_Calloc(g, 1);
+    e->stack = PyMem_Calloc(f + total_pre, sizeof(int32_t));
+    if (!e->grp_start || !e->grp_pre || !e->marked || !e->used || !e->stack) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    for (Py_ssize_t o = 0, at = 0; o < ng; o++) {
+        e->grp_start[o] = (int32_t)at;
+        at += e->n_pre[o];
+    }
+    e->grp_start[ng] = (int32_t)total_pre;
+    memcpy(e->unsat, e->grp_start, (size_t)ng * sizeof(int32_t));  /* fill positions */
+    for (Py_ssize_t fact = 0; fact < nf; fact++)
+        for (int32_t k = e->pre_start[fact]; k < e->pre_start[fact + 1]; k++)
+            e->grp_pre[e->unsat[e->pre_of[k]]++] = (int32_t)fact;
     for (Py_ssize_t o = 0; o < ng; o++)
         if (e->n_pre[o] == 0)
             e->no_pre[e->n_no_pre++] = (int32_t)o;
@@ -224,25 +249,20 @@ static int Explorer_init(Explorer *e, PyObject *args, PyObject *kwds) {
     return 0;
 }
 
-/* run(state, additive, is_goal, remaining) -> (cost, supporter): see Explorer_methods. */
-static PyObject *Explorer_run(Explorer *e, PyObject *args) {
-    Py_buffer state, goal;
-    int additive;
-    Py_ssize_t remaining;
-    if (!PyArg_ParseTuple(args, "y*py*n", &state, &additive, &goal, &remaining))
-        return NULL;
-    PyObject *result = NULL;
+/* The exploration from a state into e->cost and e->supporter; -1 with an exception set. */
+static int explore(Explorer *e, const Py_buffer *state, int additive, const Py_buffer *goal,
+                   Py_ssize_t remaining) {
     const Py_ssize_t nf = e->n_facts;
-    if (goal.len < nf || state.len > (nf + 7) / 8) {
+    if (goal->len < nf || state->len > (nf + 7) / 8) {
         PyErr_SetString(PyExc_ValueError, "state or is_goal does not match the relaxed task");
-        goto done;
+        return -1;
     }
     int32_t *unsat = e->unsat, *supporter = e->supporter, *fired = e->fired;
     int64_t *acc = e->acc, *cost = e->cost;
     const int32_t *pre_start = e->pre_start, *pre_of = e->pre_of;
     const int32_t *add_start = e->add_start, *adds = e->adds;
     const int64_t *op_cost = e->op_cost;
-    const unsigned char *is_goal = goal.buf, *bytes = state.buf;
+    const unsigned char *is_goal = goal->buf, *bytes = state->buf;
     memcpy(unsat, e->n_pre, (size_t)e->n_groups * sizeof(int32_t));
     memset(acc, 0, (size_t)e->n_groups * sizeof(int64_t));
     for (Py_ssize_t f = 0; f < nf; f++) {
@@ -253,14 +273,14 @@ static PyObject *Explorer_run(Explorer *e, PyObject *args) {
      * fires at its cost (groups without preconditions first) */
     Py_ssize_t n_fired = e->n_no_pre;
     memcpy(fired, e->no_pre, (size_t)n_fired * sizeof(int32_t));
-    for (Py_ssize_t byte = 0; byte < state.len; byte++) {
+    for (Py_ssize_t byte = 0; byte < state->len; byte++) {
         unsigned int b = bytes[byte];
         while (b) {
             Py_ssize_t f = byte * 8 + __builtin_ctz(b);
             b &= b - 1;
             if (f >= nf) {
                 PyErr_SetString(PyExc_ValueError, "state has a fact outside the relaxed task");
-                goto done;
+                return -1;
             }
             cost[f] = 0;
             for (int32_t k = pre_start[f]; k < pre_start[f + 1]; k++) {
@@ -270,88 +290,187 @@ static PyObject *Explorer_run(Explorer *e, PyObject *args) {
             }
         }
     }
-    if (remaining != 0) {
-        Py_ssize_t size = 0;
-        int64_t seq = 0;
-        for (Py_ssize_t i = 0; i < n_fired; i++) {
-            int32_t o = fired[i];
-            int64_t c = op_cost[o];
-            for (int32_t k = add_start[o]; k < add_start[o + 1]; k++) {
-                int32_t a = adds[k];
-                if (c < cost[a]) {
-                    cost[a] = c;
+    if (remaining == 0)
+        return 0;
+    Py_ssize_t size = 0;
+    int64_t seq = 0;
+    for (Py_ssize_t i = 0; i < n_fired; i++) {
+        int32_t o = fired[i];
+        int64_t c = op_cost[o];
+        for (int32_t k = add_start[o]; k < add_start[o + 1]; k++) {
+            int32_t a = adds[k];
+            if (c < cost[a]) {
+                cost[a] = c;
+                supporter[a] = o;
+                if (heap_push(e, &size, c, seq++, a) < 0)
+                    return -1;
+            }
+        }
+    }
+    while (size > 0) {
+        Entry top = heap_pop(e, &size);
+        int32_t f = top.fact;
+        int64_t c = top.cost;
+        if (cost[f] != c)
+            continue;
+        if (is_goal[f] && --remaining == 0)
+            break;
+        for (int32_t k = pre_start[f]; k < pre_start[f + 1]; k++) {
+            int32_t o = pre_of[k];
+            int32_t u = --unsat[o];
+            int64_t nc;
+            if (additive) {
+                acc[o] += c;
+                if (u)
+                    continue;
+                nc = acc[o] + op_cost[o];
+            } else {
+                if (u)
+                    continue;
+                nc = c + op_cost[o];
+            }
+            if (nc > COST_LIMIT) {
+                PyErr_SetString(PyExc_OverflowError, "relaxed cost over 2^62");
+                return -1;
+            }
+            for (int32_t j = add_start[o]; j < add_start[o + 1]; j++) {
+                int32_t a = adds[j];
+                if (nc < cost[a]) {
+                    cost[a] = nc;
                     supporter[a] = o;
-                    if (heap_push(e, &size, c, seq++, a) < 0)
-                        goto done;
-                }
-            }
-        }
-        while (size > 0) {
-            Entry top = heap_pop(e, &size);
-            int32_t f = top.fact;
-            int64_t c = top.cost;
-            if (cost[f] != c)
-                continue;
-            if (is_goal[f] && --remaining == 0)
-                break;
-            for (int32_t k = pre_start[f]; k < pre_start[f + 1]; k++) {
-                int32_t o = pre_of[k];
-                int32_t u = --unsat[o];
-                int64_t nc;
-                if (additive) {
-                    acc[o] += c;
-                    if (u)
-                        continue;
-                    nc = acc[o] + op_cost[o];
-                } else {
-                    if (u)
-                        continue;
-                    nc = c + op_cost[o];
-                }
-                if (nc > COST_LIMIT) {
-                    PyErr_SetString(PyExc_OverflowError, "relaxed cost over 2^62");
-                    goto done;
-                }
-                for (int32_t j = add_start[o]; j < add_start[o + 1]; j++) {
-                    int32_t a = adds[j];
-                    if (nc < cost[a]) {
-                        cost[a] = nc;
-                        supporter[a] = o;
-                        if (heap_push(e, &size, nc, seq++, a) < 0)
-                            goto done;
-                    }
+                    if (heap_push(e, &size, nc, seq++, a) < 0)
+                        return -1;
                 }
             }
         }
     }
-    PyObject *costs = PyList_New(nf), *sups = PyList_New(nf);
-    if (costs == NULL || sups == NULL) {
-        Py_XDECREF(costs);
-        Py_XDECREF(sups);
+    return 0;
+}
+
+/* run(state, additive, is_goal, remaining) -> (cost, supporter): see Explorer_methods. */
+static PyObject *Explorer_run(Explorer *e, PyObject *args) {
+    Py_buffer state, goal;
+    int additive;
+    Py_ssize_t remaining;
+    if (!PyArg_ParseTuple(args, "y*py*n", &state, &additive, &goal, &remaining))
+        return NULL;
+    PyObject *result = NULL, *costs = NULL, *sups = NULL;
+    const Py_ssize_t nf = e->n_facts;
+    if (explore(e, &state, additive, &goal, remaining) < 0)
         goto done;
-    }
+    costs = PyList_New(nf);
+    sups = PyList_New(nf);
+    if (costs == NULL || sups == NULL)
+        goto done;
     for (Py_ssize_t f = 0; f < nf; f++) {
-        PyObject *c, *s = PyLong_FromLong(supporter[f]);
-        if (cost[f] == COST_INF) {
+        PyObject *c, *s = PyLong_FromLong(e->supporter[f]);
+        if (e->cost[f] == COST_INF) {
             Py_INCREF(e->inf);
             c = e->inf;
         } else {
-            c = PyLong_FromLongLong(cost[f]);
+            c = PyLong_FromLongLong(e->cost[f]);
         }
         if (c == NULL || s == NULL) {
             Py_XDECREF(c);
             Py_XDECREF(s);
-            Py_DECREF(costs);
-            Py_DECREF(sups);
             goto done;
         }
         PyList_SET_ITEM(costs, f, c);
         PyList_SET_ITEM(sups, f, s);
     }
     result = PyTuple_Pack(2, costs, sups);
-    Py_DECREF(costs);
-    Py_DECREF(sups);
 done:
+    Py_XDECREF(costs);
+    Py_XDECREF(sups);
+    PyBuffer_Release(&state);
+    PyBuffer_Release(&goal);
+    return result;
+}
+
+static int append_int(PyObject *list, long v) {
+    PyObject *item = PyLong_FromLong(v);
+    if (item == NULL)
+        return -1;
+    int rc = PyList_Append(list, item);
+    Py_DECREF(item);
+    return rc;
+}
+
+/* The relaxed plan of the h^add best supporters from the goal facts back (as hff.py's
+ * Python extraction): facts popped last-in first-out, each supporter taken once. */
+static PyObject *extract(Explorer *e, PyObject *goals) {
+    const int64_t *cost = e->cost;
+    const int32_t *supporter = e->supporter, *grp_start = e->grp_start, *grp_pre = e->grp_pre;
+    int32_t *stack = e->stack;
+    Py_ssize_t top = 0, n_goals = PyTuple_GET_SIZE(goals);
+    if (n_goals > e->n_facts) {
+        PyErr_SetString(PyExc_ValueError, "more goal facts than facts");
+        return NULL;
+    }
+    for (Py_ssize_t i = 0; i < n_goals; i++) {
+        long g = PyLong_AsLong(PyTuple_GET_ITEM(goals, i));
+        if (g == -1 && PyErr_Occurred())
+            return NULL;
+        if (g < 0 || g >= e->n_facts) {
+            PyErr_Format(PyExc_ValueError, "goal fact %ld outside 0..%zd", g, e->n_facts - 1);
+            return NULL;
+        }
+        if (cost[g] == COST_INF)
+            Py_RETURN_NONE;
+        if (cost[g] > 0 || supporter[g] >= 0)
+            stack[top++] = (int32_t)g;
+    }
+    memset(e->marked, 0, (size_t)e->n_facts);
+    memset(e->used, 0, (size_t)e->n_groups);
+    PyObject *chosen = PyList_New(0), *subgoals = PyList_New(0);
+    if (chosen == NULL || subgoals == NULL)
+        goto fail;
+    while (top > 0) {
+        int32_t f = stack[--top];
+        if (e->marked[f])
+            continue;
+        e->marked[f] = 1;
+        int32_t o = supporter[f];
+        if (o < 0)
+            continue;
+        int first = 1;
+        for (int32_t k = grp_start[o]; k < grp_start[o + 1]; k++)
+            if (cost[grp_pre[k]] > 0) {
+                first = 0;
+                break;
+            }
+        if (first && append_int(subgoals, f) < 0)
+            goto fail;
+        if (e->used[o])
+            continue;
+        e->used[o] = 1;
+        if (append_int(chosen, o) < 0)
+            goto fail;
+        for (int32_t k = grp_start[o]; k < grp_start[o + 1]; k++) {
+            int32_t p = grp_pre[k];
+            if (!e->marked[p] && (cost[p] > 0 || supporter[p] >= 0))
+                stack[top++] = p;
+        }
+    }
+    PyObject *result = PyTuple_Pack(2, chosen, subgoals);
+    Py_DECREF(chosen);
+    Py_DECREF(subgoals);
+    return result;
+fail:
+    Py_XDECREF(chosen);
+    Py_XDECREF(subgoals);
+    return NULL;
+}
+
+/* plan(state, is_goal, remaining, goals) -> (groups, subgoals) or None: see Explorer_methods. */
+static PyObject *Explorer_plan(Explorer *e, PyObject *args) {
+    Py_buffer state, goal;
+    Py_ssize_t remaining;
+    PyObject *goals, *result = NULL;
+    if (!PyArg_ParseTuple(args, "y*y*nO!", &state, &goal, &remaining, &PyTuple_Type, &goals))
+        return NULL;
+    if (explore(e, &state, 1, &goal, remaining) == 0)
+        result = extract(e, goals);
     PyBuffer_Release(&state);
     PyBuffer_Release(&goal);
     return result;
@@ -362,6 +481,11 @@ static PyMethodDef Explorer_methods[] = {
      "run(state, additive, is_goal, remaining) -> (cost, supporter): state as little-endian "
      "bytes of the extended state, is_goal as bytes (1 per goal fact), remaining the number "
      "of goal facts not in the state (-1: explore everything)."},
+    {"plan", (PyCFunction)Explorer_plan, METH_VARARGS,
+     "plan(state, is_goal, remaining, goals) -> (groups, subgoals) or None: the h^add "
+     "exploration as run(state, True, is_goal, remaining), then the relaxed plan of its best "
+     "supporters from the facts of the tuple goals (None: a goal fact is unreachable) and its "
+     "first subgoals (facts whose supporter's preconditions all cost 0)."},
     {NULL, NULL, 0, NULL},
 };
 

@@ -52,46 +52,8 @@ class HFFHeuristic:
         return None if found is None else found[0]
 
     def _extract(self, state: State) -> tuple[list[int], list[int]] | None:
-        """``(relaxed plan groups, first subgoals)`` from h^add best supporters: the first
-        subgoals are the goal facts and relaxed-plan preconditions not true in ``state``
-        whose supporter's preconditions all are (cost 0)."""
-        relaxed = self._relaxed
-        result = relaxed.explore(state, additive=True)
-        cost, supporter, pre = result.cost, result.supporter, relaxed.pre
-        stack = []
-        for g in relaxed.goal:
-            c = cost[g]
-            if c == INF:
-                return None
-            if c > 0 or supporter[g] >= 0:
-                stack.append(g)
-        marked = bytearray(relaxed.n_facts)
-        chosen: list[int] = []
-        subgoals: list[int] = []
-        used = set()
-        while stack:
-            f = stack.pop()
-            if marked[f]:
-                continue
-            marked[f] = 1
-            o = supporter[f]
-            if o < 0:
-                continue
-            first = True
-            for p in pre[o]:
-                if cost[p] > 0:
-                    first = False
-                    break
-            if first:
-                subgoals.append(f)
-            if o in used:
-                continue
-            used.add(o)
-            chosen.append(o)
-            for p in pre[o]:
-                if not marked[p] and (cost[p] > 0 or supporter[p] >= 0):
-                    stack.append(p)
-        return chosen, subgoals
+        """``(relaxed plan groups, first subgoals)`` (:meth:`.RelaxedTask.relaxed_plan`)."""
+        return self._relaxed.relaxed_plan(state)
 
     def _value(self, plan: list[int]) -> float:
         owner, op_cost = self._relaxed.owner, self._relaxed.op_cost

@@ -27,7 +27,7 @@ from collections.abc import Sequence
 
 from ..task import State, Task, bits
 from .negated import negated_axioms
-from .relaxed_loops import INF, Exploration, buckets, heap
+from .relaxed_loops import INF, Exploration, buckets, extract, heap
 
 try:
     from ._explore import Explorer
@@ -140,6 +140,19 @@ class RelaxedTask:
         """``state`` with its complement facts set."""
         negmask = self.negmask
         return state | ((~state & negmask) << self.n_base) if negmask else state
+
+    def relaxed_plan(self, state: State) -> tuple[list[int], list[int]] | None:
+        """``(relaxed plan groups, first subgoals)`` of the h^add best supporters from
+        ``state`` to the goal (:func:`.relaxed_loops.extract`); ``None``: a dead end."""
+        if self._explorer is not None and self.goal:
+            ext = self.extend(state)
+            left = len(self.goal) - (ext & self.goal_mask).bit_count()
+            try:
+                return self._explorer.plan(ext.to_bytes(self._n_bytes, "little"),
+                                           self.is_goal, left, self.goal)
+            except OverflowError:  # a sum over 2^62: the Python loops below
+                pass
+        return extract(self, self.explore(state, additive=True))
 
     def explore(self, state: State, additive: bool, goals: Sequence[int] | None = None
                 ) -> Exploration:

@@ -20,7 +20,7 @@ from ..task import bits
 if TYPE_CHECKING:
     from .relaxed import RelaxedTask
 
-__all__ = ["Exploration", "INF", "MAX_BUCKETS", "buckets", "heap"]
+__all__ = ["Exploration", "INF", "MAX_BUCKETS", "buckets", "extract", "heap"]
 
 INF = math.inf
 MAX_BUCKETS = 1 << 16  # past this cost the buckets give way to the heap (one list per cost)
@@ -160,3 +160,44 @@ def heap(relaxed: RelaxedTask, state: int, additive: bool, is_goal: bytes, remai
                     seq -= 1
                     push(heap, (nc, seq, a))
     return Exploration(cost, supporter)
+
+
+def extract(relaxed: RelaxedTask, result: Exploration) -> tuple[list[int], list[int]] | None:
+    """``(relaxed plan groups, first subgoals)`` from h^add best supporters (``None``: a
+    goal fact is unreachable): the first subgoals are the goal facts and relaxed-plan
+    preconditions not true in the state whose supporter's preconditions all are (cost 0)."""
+    cost, supporter, pre = result.cost, result.supporter, relaxed.pre
+    stack = []
+    for g in relaxed.goal:
+        c = cost[g]
+        if c == INF:
+            return None
+        if c > 0 or supporter[g] >= 0:
+            stack.append(g)
+    marked = bytearray(relaxed.n_facts)
+    chosen: list[int] = []
+    subgoals: list[int] = []
+    used = set()
+    while stack:
+        f = stack.pop()
+        if marked[f]:
+            continue
+        marked[f] = 1
+        o = supporter[f]
+        if o < 0:
+            continue
+        first = True
+        for p in pre[o]:
+            if cost[p] > 0:
+                first = False
+                break
+        if first:
+            subgoals.append(f)
+        if o in used:
+            continue
+        used.add(o)
+        chosen.append(o)
+        for p in pre[o]:
+            if not marked[p] and (cost[p] > 0 or supporter[p] >= 0):
+                stack.append(p)
+    return chosen, subgoals
