@@ -152,3 +152,64 @@ def test_searches_see_only_the_search_interface():
     optimal = SEARCHES["astar"](Line(), None, SearchOptions()).path
     assert sum(o.cost for o in optimal) == 3
     assert [o.name for o in SEARCHES["bfs"](Line(), None, SearchOptions()).path] == ["step0", "jump"]
+
+
+def test_lazy_search_tells_known_successors_by_their_basic_facts():
+    """On a task with derived predicates the lazy search checks a popped successor's basic
+    facts before it updates the derived ones: the same states and plan as a search that
+    completes every successor, with fewer derived-fact updates."""
+    from pathlib import Path
+
+    from tooluse.planning import ground, parse_domain, parse_problem
+
+    folder = Path(__file__).resolve().parents[2] / "tools" / "data" / "adl" / "optical-telegraphs"
+    domain = parse_domain((folder / "domain.pddl").read_text(), "domain.pddl")
+
+    def load() -> Task:
+        return ground(domain, parse_problem((folder / "task02.pddl").read_text(), "p", domain))
+
+    calls = {"complete": 0, "apply": 0}
+
+    class Counting:
+        """The task with its derived-fact updates counted (``plain``: no apply_basic)."""
+
+        def __init__(self, task: Task, plain: bool) -> None:
+            self._task, self.plain = task, plain
+
+        def __getattr__(self, name):
+            if self.plain and name in ("apply_basic", "complete"):
+                raise AttributeError(name)
+            return getattr(self._task, name)
+
+        def complete(self, parent, succ):
+            calls["complete"] += 1
+            return self._task.complete(parent, succ)
+
+        def apply(self, op, state):
+            calls["apply"] += 1
+            return self._task.apply(op, state)
+
+    task = load()
+    state = task.init
+    for _ in range(30):  # apply == complete(apply_basic) along a walk
+        ops = task.applicable(state)
+        if not ops:
+            break
+        succ = task.apply(ops[len(ops) // 2], state)
+        assert succ == task.complete(state, task.apply_basic(ops[len(ops) // 2], state))
+        state = succ
+
+    from tooluse.planning.heuristics import HEURISTICS as H
+    from tooluse.planning.search import SearchOptions
+
+    results = {}
+    for plain in (False, True):
+        t = load()
+        results[plain] = SEARCHES["lazy-gbfs"](Counting(t, plain), H["lama"](t), SearchOptions())
+    fast, slow = results[False], results[True]
+    assert [o.name for o in fast.path] == [o.name for o in slow.path]
+    assert fast.stats.expanded == slow.stats.expanded and fast.stats.evaluated == slow.stats.evaluated
+    # every completed successor is a new state: evaluated once, except the goal state
+    # (returned at once), as the initial state is evaluated but never completed
+    assert calls["complete"] == fast.stats.evaluated
+    assert calls["complete"] < calls["apply"] / 2

@@ -195,18 +195,29 @@ class Task:
         ``state``'s (those the changed facts can affect are recomputed), so ``state`` must
         have its derived facts right (as every state of the task has: the initial state,
         successors, :meth:`derive`'s results)."""
+        succ = self.apply_basic(op, state)
+        if self._axiom_eval is not None:
+            succ = self._axiom_eval.update(state, succ)
+        return State(succ)
+
+    def apply_basic(self, op: Operator, state: State) -> int:
+        """The basic facts of ``op``'s successor of ``state``; its derived facts are still
+        ``state``'s (:meth:`complete` updates them). The basic facts alone decide the state:
+        a search can tell a known successor before it pays for the derived facts."""
         if op.cond_masks:
             add, keep = op.add_mask, op.keep_mask
             for pre, neg, a, d in op.cond_masks:
                 if state & pre == pre and not state & neg:
                     add |= a
                     keep &= ~d
-            succ = (state & keep) | add
-        else:
-            succ = (state & op.keep_mask) | op.add_mask
-        if self._axiom_eval is not None:
-            succ = self._axiom_eval.update(state, succ)
-        return State(succ)
+            return (state & keep) | add
+        return (state & op.keep_mask) | op.add_mask
+
+    def complete(self, parent: State, succ: int) -> State:
+        """``succ`` (from :meth:`apply_basic` on ``parent``) with its derived facts updated."""
+        if self._axiom_eval is None:
+            return State(succ)
+        return State(self._axiom_eval.update(parent, succ))
 
     def successors(self, state: State) -> list[tuple[Operator, State]]:
         """``(operator, successor)`` for every applicable operator."""

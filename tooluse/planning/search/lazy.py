@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import Any
+from typing import Any, cast
 
 from ..heuristics.base import MultiHeuristic, multi_valued, notifier, preferred_evaluator
 from ..lazy_logger import get_logger
@@ -90,10 +90,21 @@ def _lazy_tiered(problem: SearchProblem, heuristic: MultiHeuristic,
     # on a task with derived predicates a successor costs a fixpoint: made when popped
     deferred = bool(getattr(problem, "axiom_layers", None))
     apply: Any = getattr(problem, "apply", None)
+    # the basic facts decide a state: a known successor is told before its derived facts
+    apply_basic: Any = getattr(problem, "apply_basic", None) if deferred else None
+    complete: Any = getattr(problem, "complete", None)
+    basic = ~getattr(problem, "derived_mask", 0)
+    seen_basic = {cast(int, init) & basic} if apply_basic is not None else set()
     while open_list:
         _h, (parent, op, state, hs, preferred) = open_list.pop()
         if parent is not None:
-            if state is None:
+            if state is None and apply_basic is not None:
+                succ = apply_basic(op, parent)
+                if succ & basic in seen_basic:
+                    continue
+                seen_basic.add(succ & basic)
+                state = complete(parent, succ)
+            elif state is None:
                 state = apply(op, parent)
             if state in parents:
                 continue
