@@ -94,3 +94,30 @@ def test_plans_found_without_irrelevant_facts_are_plans_of_the_task(courier):
         # take, take, drive, hand-over, hand-over: the bell is never rung
         assert len(result.actions) == 5, config
         assert "ring" not in {op.schema for op in result.actions}
+
+
+@pytest.mark.parametrize("name, pruned", [("airport-adl", True), ("psr-middle", True),
+                                          ("optical-telegraphs", False)])
+def test_basic_successor_then_derived_facts_is_the_successor(name, pruned):
+    """``complete(s, apply_basic(op, s)) == apply(op, s)`` along random walks on public
+    ADL tasks with derived predicates (the lazy search relies on it)."""
+    import random
+    from pathlib import Path
+
+    folder = Path(__file__).resolve().parents[2] / "tools" / "data" / "adl" / name
+    domain = parse_domain((folder / "domain.pddl").read_text(), "domain.pddl")
+    task = ground(domain, parse_problem((folder / "task02.pddl").read_text(), "p", domain))
+    assert task.axiom_layers
+    problem = without_irrelevant_facts(task)
+    assert isinstance(problem, RelevantProblem) == pruned
+    rng = random.Random(5)
+    state, steps = problem.initial_state, 0
+    while steps < 300:
+        ops = problem.applicable(state)
+        if not ops:
+            state = problem.initial_state
+            continue
+        op = rng.choice(ops)
+        succ = problem.apply(op, state)
+        assert problem.complete(state, problem.apply_basic(op, state)) == succ
+        state, steps = succ, steps + 1

@@ -55,13 +55,15 @@ def relevant_facts(task: Task) -> int:
 
 class RelevantProblem:
     """``task``'s state space over its relevant facts (a
-    :class:`~.search.space.SearchProblem`, with ``applicable``/``apply`` for lazy
-    searches). Its operators are the task's own, so a path is a plan of the task."""
+    :class:`~.search.space.SearchProblem`, with ``applicable``, ``apply``, ``apply_basic``
+    and ``complete`` for lazy searches). Its operators are the task's own, so a path is a
+    plan of the task."""
 
     def __init__(self, task: Task, relevant: int) -> None:
         self.task = task
         self.relevant = relevant
         self.axiom_layers = task.axiom_layers
+        self.derived_mask = task.derived_mask
         self.initial_state = State(task.init & relevant)
         self._useful = bytes(1 if _changed(op) & relevant else 0 for op in task.operators)
         self._plain = not (task.has_conditional_effects or task.axiom_layers)
@@ -75,6 +77,15 @@ class RelevantProblem:
 
     def apply(self, op: Operator, state: State) -> State:
         return State(self.task.apply(op, state) & self.relevant)
+
+    def apply_basic(self, op: Operator, state: State) -> int:
+        """:meth:`.Task.apply_basic` over the relevant facts."""
+        return self.task.apply_basic(op, state) & self.relevant
+
+    def complete(self, parent: State, succ: int) -> State:
+        """:meth:`.Task.complete` over the relevant facts (relevant derived facts have
+        relevant bodies only, so irrelevant changes cannot touch them)."""
+        return State(self.task.complete(parent, succ) & self.relevant)
 
     def successors(self, state: State) -> list[tuple[Operator, State]]:
         relevant = self.relevant
