@@ -73,3 +73,20 @@ def test_sigint_then_resume_completes_the_batch_and_counts_no_sample_twice(tmp_p
     assert sorted(indices) == list(range(RUNS))  # every sample once
     summary = json.loads(done.stdout)
     assert summary["overall"]["runs"] == RUNS
+
+
+def test_what_ray_prints_on_descriptor_2_while_it_starts_goes_to_the_log(capfd, caplog) -> None:
+    """Ray's core writes its own lines straight to file descriptor 2 during ``ray.init`` (on
+    a machine's first run: "Generated new authentication token"); they are logged instead."""
+    import logging
+    import os
+
+    from tooluse.batch.ray_pool import _stderr_logged
+
+    with caplog.at_level(logging.DEBUG, logger="tooluse.batch.ray_pool"):
+        with _stderr_logged():
+            os.write(2, b"[I 1 1] authentication_token_loader.cc:421: Generated new token\n")
+        os.write(2, b"after\n")
+    err = capfd.readouterr().err
+    assert "Generated new token" not in err and "after" in err
+    assert any("Generated new token" in r.getMessage() for r in caplog.records)

@@ -16,6 +16,8 @@ import logging
 import os
 import signal
 import socket
+import sys
+import tempfile
 import threading
 from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
@@ -67,6 +69,30 @@ def check_address(address: str | None, timeout_s: float = 5.0) -> None:
                          "start one with `ray start --head`, or leave --address out for a local Ray") from None
 
 
+@contextmanager
+def _stderr_logged() -> Iterator[None]:
+    """Ray's core prints its own log lines on file descriptor 2 while it starts (e.g. the
+    first run on a machine: "Generated new authentication token"): they go to our log at
+    debug level instead. A file, not a pipe: processes Ray starts meanwhile inherit it."""
+    try:
+        sys.stderr.flush()
+        saved = os.dup(2)
+    except (OSError, ValueError):  # no real stderr (embedded): nothing to keep clean
+        yield
+        return
+    with tempfile.TemporaryFile() as captured:
+        os.dup2(captured.fileno(), 2)
+        try:
+            yield
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            captured.seek(0)
+            for line in captured.read().decode(errors="replace").splitlines():
+                if line.strip():
+                    log.debug("ray: %s", line)
+
+
 def _connect(workers: int | None, address: str | None) -> bool:
     """Start or join Ray; True when this call started it (and must shut it down)."""
     ray = _ray()
@@ -80,10 +106,11 @@ def _connect(workers: int | None, address: str | None) -> bool:
     # the caller's handlers stay in force, so SIGTERM is still an interrupt that keeps the rows
     handlers = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)} if main_thread else {}
     try:
-        if address:
-            ray.init(address=address, **quiet)
-        else:
-            ray.init(num_cpus=workers or os.cpu_count() or 1, include_dashboard=False, **quiet)
+        with _stderr_logged():
+            if address:
+                ray.init(address=address, **quiet)
+            else:
+                ray.init(num_cpus=workers or os.cpu_count() or 1, include_dashboard=False, **quiet)
     except Exception as exc:  # ConnectionError, ValueError, RuntimeError, grpc errors: one line, exit 2
         where = f"--address {address}" if address else "local Ray"
         raise InputError(f"{where}: cannot start or join a Ray cluster: {_one_line(exc)}") from None
