@@ -81,10 +81,10 @@ def test_what_ray_prints_on_descriptor_2_while_it_starts_goes_to_the_log(capfd, 
     import logging
     import os
 
-    from tooluse.batch.ray_pool import _stderr_logged
+    from tooluse.batch.ray_pool import stderr_to_log
 
     with caplog.at_level(logging.DEBUG, logger="tooluse.batch.ray_pool"):
-        with _stderr_logged():
+        with stderr_to_log():
             os.write(2, b"[I 1 1] authentication_token_loader.cc:421: Generated new token\n")
         os.write(2, b"after\n")
     err = capfd.readouterr().err

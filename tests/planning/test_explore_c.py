@@ -183,7 +183,8 @@ def test_sums_over_the_int64_range_fall_back_to_python():
     task = chain_task(30)
     fast, slow = pair(task)
     with pytest.raises(OverflowError, match="over 2\\^62"):
-        fast._explorer.run(task.init.to_bytes(fast._n_bytes, "little"), True, fast.is_goal, 1)
+        explorer = relaxed_module.Explorer(fast.pre_of, fast.add, fast.op_cost)
+        explorer.run(task.init.to_bytes((fast.n_facts + 7) // 8, "little"), True, fast.is_goal, 1)
     plan = fast.relaxed_plan(task.init)
     assert plan == slow.relaxed_plan(task.init) and plan is not None and len(plan[0]) == 30
     a, b = fast.explore(task.init, True), slow.explore(task.init, True)

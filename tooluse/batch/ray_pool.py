@@ -70,7 +70,7 @@ def check_address(address: str | None, timeout_s: float = 5.0) -> None:
 
 
 @contextmanager
-def _stderr_logged() -> Iterator[None]:
+def stderr_to_log() -> Iterator[None]:
     """Ray's core prints its own log lines on file descriptor 2 while it starts (e.g. the
     first run on a machine: "Generated new authentication token"): they go to our log at
     debug level instead. A file, not a pipe: processes Ray starts meanwhile inherit it."""
@@ -106,7 +106,7 @@ def _connect(workers: int | None, address: str | None) -> bool:
     # the caller's handlers stay in force, so SIGTERM is still an interrupt that keeps the rows
     handlers = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)} if main_thread else {}
     try:
-        with _stderr_logged():
+        with stderr_to_log():
             if address:
                 ray.init(address=address, **quiet)
             else:
