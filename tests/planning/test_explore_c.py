@@ -80,6 +80,14 @@ def check_same(task: Task, states: list[int]) -> None:
                 assert a.supporter == b.supporter, (s, goals, additive)
                 assert all(type(c) is int or c == INF for c in a.cost)
         assert fast.relaxed_plan(s) == slow.relaxed_plan(s) == extract(slow, slow.explore(s, True))
+        a_pref, b_pref = fast.relaxed_plan_preferred(s), slow.relaxed_plan_preferred(s)
+        assert (a_pref is None) == (b_pref is None)
+        if a_pref is not None and b_pref is not None:
+            assert a_pref[:2] == b_pref[:2]
+            assert len(set(a_pref[2])) == len(a_pref[2]) and len(set(a_pref[3])) == len(a_pref[3])
+            assert set(a_pref[2]) == set(b_pref[2]) and set(a_pref[3]) == set(b_pref[3])
+            applicable = {op.index for op in task.applicable(s)}
+            assert set(a_pref[2]) | set(a_pref[3]) <= applicable
 
 
 @pytest.mark.parametrize("files", CASES, ids=lambda f: f[0] if isinstance(f, tuple) else f)
@@ -148,6 +156,13 @@ def test_bad_input_is_refused():
         explorer.plan(b"\x01", b"\x00\x01", 1, (7,))
     with pytest.raises(TypeError):
         explorer.plan(b"\x01", b"\x00\x01", 1, [1])
+    with pytest.raises(ValueError, match="need the groups' owners"):
+        explorer.plan(b"\x01", b"\x00\x01", 1, (1,), True)
+    with pytest.raises(ValueError, match="one operator index per group"):
+        Explorer([[0], []], [[1]], [3], [0, 1])
+    owned = Explorer([[0], []], [[1]], [3], [0])
+    assert owned.plan(b"\x01", b"\x00\x01", 1, (1,), True) == ([0], [1], [0], [0])
+    assert owned.plan(b"\x00", b"\x00\x01", 1, (1,), True) is None
 
 
 CHAIN_DOMAIN = """(define (domain chain) (:requirements :typing :action-costs)
@@ -187,6 +202,7 @@ def test_sums_over_the_int64_range_fall_back_to_python():
         explorer.run(task.init.to_bytes((fast.n_facts + 7) // 8, "little"), True, fast.is_goal, 1)
     plan = fast.relaxed_plan(task.init)
     assert plan == slow.relaxed_plan(task.init) and plan is not None and len(plan[0]) == 30
+    assert fast.relaxed_plan_preferred(task.init) == slow.relaxed_plan_preferred(task.init)
     a, b = fast.explore(task.init, True), slow.explore(task.init, True)
     assert a.cost == b.cost and a.supporter == b.supporter
     assert a.cost[fast.goal[0]] == (2 ** 30 - 1) * (1 << 40)

@@ -40,6 +40,11 @@ typedef struct {
     Py_ssize_t heap_cap;
     unsigned char *marked, *used; /* relaxed plan extraction */
     int32_t *stack;
+    /* preferred operators: group owners (-1: an axiom), facts -> groups adding them (CSR),
+     * the groups applicable in the last explored state (fired[0..n_applicable)) */
+    int32_t *owner, *adder_start, *adders;
+    unsigned char *applicable, *op_seen;
+    Py_ssize_t n_ops, n_applicable;
     PyObject *inf;
 } Explorer;
 
@@ -155,16 +160,22 @@ static void Explorer_dealloc(Explorer *e) {
     PyMem_Free(e->acc); PyMem_Free(e->cost); PyMem_Free(e->heap);
     PyMem_Free(e->grp_start); PyMem_Free(e->grp_pre);
     PyMem_Free(e->marked); PyMem_Free(e->used); PyMem_Free(e->stack);
+    PyMem_Free(e->owner); PyMem_Free(e->adder_start); PyMem_Free(e->adders);
+    PyMem_Free(e->applicable); PyMem_Free(e->op_seen);
     Py_XDECREF(e->inf);
     Py_TYPE(e)->tp_free((PyObject *)e);
 }
 
-/* Explorer(pre_of, add, op_cost): pre_of[f] lists the groups with precondition f, add[o]
- * the facts group o adds, op_cost[o] its (integer) cost. */
+static int init_owners(Explorer *e, PyObject *owner);
+
+/* Explorer(pre_of, add, op_cost, owner=None): pre_of[f] lists the groups with precondition
+ * f, add[o] the facts group o adds, op_cost[o] its (integer) cost, owner[o] its operator
+ * (-1 for an axiom; needed for plan(..., preferred=True)). */
 static int Explorer_init(Explorer *e, PyObject *args, PyObject *kwds) {
-    PyObject *pre_of, *add, *op_cost;
-    static char *kwlist[] = {"pre_of", "add", "op_cost", NULL};
-    if (!PyArg_ParseTupleAndKeywords(args, kwds, "OOO", kwlist, &pre_of, &add, &op_cost))
+    PyObject *pre_of, *add, *op_cost, *owner = Py_None;
+    static char *kwlist[] = {"pre_of", "add", "op_cost", "owner", NULL};
+    if (!PyArg_ParseTupleAndKeywords(args, kwds, "OOO|O", kwlist, &pre_of, &add, &op_cost,
+                                     &owner))
         return -1;
     if (e->pre_start != NULL) {
         PyErr_SetString(PyExc_RuntimeError, "Explorer is already initialized");
@@ -246,6 +257,59 @@ static int Explorer_init(Explorer *e, PyObject *args, PyObject *kwds) {
         e->op_cost[o] = c;
     }
     Py_DECREF(costs);
+    return owner == Py_None ? 0 : init_owners(e, owner);
+}
+
+/* The owners of the groups and, per fact, the groups adding it (ascending). */
+static int init_owners(Explorer *e, PyObject *owner) {
+    const Py_ssize_t ng = e->n_groups, nf = e->n_facts;
+    PyObject *seq = PySequence_Fast(owner, "owner must be a sequence");
+    if (seq == NULL)
+        return -1;
+    if (PySequence_Fast_GET_SIZE(seq) != ng) {
+        Py_DECREF(seq);
+        PyErr_SetString(PyExc_ValueError, "owner must have one operator index per group");
+        return -1;
+    }
+    e->owner = PyMem_Calloc((size_t)ng + 1, sizeof(int32_t));
+    if (e->owner == NULL) {
+        Py_DECREF(seq);
+        PyErr_NoMemory();
+        return -1;
+    }
+    for (Py_ssize_t o = 0; o < ng; o++) {
+        long v = PyLong_AsLong(PySequence_Fast_GET_ITEM(seq, o));
+        if ((v == -1 && PyErr_Occurred()) || v < -1 || v >= INT32_MAX) {
+            Py_DECREF(seq);
+            if (!PyErr_Occurred())
+                PyErr_Format(PyExc_ValueError, "owner %ld outside -1..2^31-2", v);
+            return -1;
+        }
+        e->owner[o] = (int32_t)v;
+        if (v + 1 > e->n_ops)
+            e->n_ops = v + 1;
+    }
+    Py_DECREF(seq);
+    size_t total = (size_t)e->add_start[ng];
+    e->adder_start = PyMem_Calloc((size_t)nf + 1, sizeof(int32_t));
+    e->adders = PyMem_Calloc(total + 1, sizeof(int32_t));
+    e->applicable = PyMem_Calloc((size_t)ng + 1, 1);
+    e->op_seen = PyMem_Calloc((size_t)e->n_ops + 1, 1);
+    int32_t *fill = PyMem_Calloc((size_t)nf + 1, sizeof(int32_t));
+    if (!e->adder_start || !e->adders || !e->applicable || !e->op_seen || !fill) {
+        PyMem_Free(fill);
+        PyErr_NoMemory();
+        return -1;
+    }
+    for (Py_ssize_t k = 0; k < (Py_ssize_t)total; k++)
+        e->adder_start[e->adds[k] + 1]++;
+    for (Py_ssize_t f = 0; f < nf; f++)
+        e->adder_start[f + 1] += e->adder_start[f];
+    memcpy(fill, e->adder_start, (size_t)nf * sizeof(int32_t));
+    for (Py_ssize_t o = 0; o < ng; o++)
+        for (int32_t k = e->add_start[o]; k < e->add_start[o + 1]; k++)
+            e->adders[fill[e->adds[k]]++] = (int32_t)o;
+    PyMem_Free(fill);
     return 0;
 }
 
@@ -290,6 +354,7 @@ static int explore(Explorer *e, const Py_buffer *state, int additive, const Py_b
             }
         }
     }
+    e->n_applicable = n_fired;
     if (remaining == 0)
         return 0;
     Py_ssize_t size = 0;
@@ -462,15 +527,74 @@ fail:
     return NULL;
 }
 
-/* plan(state, is_goal, remaining, goals) -> (groups, subgoals) or None: see Explorer_methods. */
+/* Appends to out the owner of each group that is applicable in the explored state and
+ * whose owner is not in out yet (op_seen marks them; the caller clears it). */
+static int add_owner(Explorer *e, PyObject *out, int32_t g) {
+    int32_t o = e->owner[g];
+    if (o < 0 || !e->applicable[g] || e->op_seen[o])
+        return 0;
+    e->op_seen[o] = 1;
+    return append_int(out, o);
+}
+
+static void clear_seen(Explorer *e, PyObject *ops) {
+    for (Py_ssize_t i = 0; i < PyList_GET_SIZE(ops); i++)
+        e->op_seen[PyLong_AsLong(PyList_GET_ITEM(ops, i))] = 0;
+}
+
+/* (operators of the relaxed plan's groups applicable in the state, FF's helpful actions:
+ * operators of applicable groups adding a first subgoal), as operator indices. */
+static PyObject *preferred(Explorer *e, PyObject *chosen, PyObject *subgoals) {
+    for (Py_ssize_t i = 0; i < e->n_applicable; i++)
+        e->applicable[e->fired[i]] = 1;
+    PyObject *plan_ops = PyList_New(0), *helpful = PyList_New(0), *result = NULL;
+    if (plan_ops == NULL || helpful == NULL)
+        goto done;
+    for (Py_ssize_t i = 0; i < PyList_GET_SIZE(chosen); i++)
+        if (add_owner(e, plan_ops, (int32_t)PyLong_AsLong(PyList_GET_ITEM(chosen, i))) < 0)
+            goto done;
+    clear_seen(e, plan_ops);
+    for (Py_ssize_t i = 0; i < PyList_GET_SIZE(subgoals); i++) {
+        long f = PyLong_AsLong(PyList_GET_ITEM(subgoals, i));
+        for (int32_t k = e->adder_start[f]; k < e->adder_start[f + 1]; k++)
+            if (add_owner(e, helpful, e->adders[k]) < 0) {
+                clear_seen(e, helpful);
+                goto done;
+            }
+    }
+    clear_seen(e, helpful);
+    result = PyTuple_Pack(2, plan_ops, helpful);
+done:
+    for (Py_ssize_t i = 0; i < e->n_applicable; i++)
+        e->applicable[e->fired[i]] = 0;
+    Py_XDECREF(plan_ops);
+    Py_XDECREF(helpful);
+    return result;
+}
+
+/* plan(state, is_goal, remaining, goals, preferred=False): see Explorer_methods. */
 static PyObject *Explorer_plan(Explorer *e, PyObject *args) {
     Py_buffer state, goal;
     Py_ssize_t remaining;
+    int want_preferred = 0;
     PyObject *goals, *result = NULL;
-    if (!PyArg_ParseTuple(args, "y*y*nO!", &state, &goal, &remaining, &PyTuple_Type, &goals))
+    if (!PyArg_ParseTuple(args, "y*y*nO!|p", &state, &goal, &remaining, &PyTuple_Type, &goals,
+                          &want_preferred))
         return NULL;
-    if (explore(e, &state, 1, &goal, remaining) == 0)
+    if (want_preferred && e->owner == NULL)
+        PyErr_SetString(PyExc_ValueError, "preferred operators need the groups' owners");
+    else if (explore(e, &state, 1, &goal, remaining) == 0)
         result = extract(e, goals);
+    if (result != NULL && result != Py_None && want_preferred) {
+        PyObject *ops = preferred(e, PyTuple_GET_ITEM(result, 0), PyTuple_GET_ITEM(result, 1));
+        PyObject *both = ops == NULL ? NULL : PyTuple_Pack(4, PyTuple_GET_ITEM(result, 0),
+                                                            PyTuple_GET_ITEM(result, 1),
+                                                            PyTuple_GET_ITEM(ops, 0),
+                                                            PyTuple_GET_ITEM(ops, 1));
+        Py_XDECREF(ops);
+        Py_DECREF(result);
+        result = both;
+    }
     PyBuffer_Release(&state);
     PyBuffer_Release(&goal);
     return result;
@@ -485,7 +609,9 @@ static PyMethodDef Explorer_methods[] = {
      "plan(state, is_goal, remaining, goals) -> (groups, subgoals) or None: the h^add "
      "exploration as run(state, True, is_goal, remaining), then the relaxed plan of its best "
      "supporters from the facts of the tuple goals (None: a goal fact is unreachable) and its "
-     "first subgoals (facts whose supporter's preconditions all cost 0)."},
+     "first subgoals (facts whose supporter's preconditions all cost 0); with preferred=True "
+     "also the operator indices of the relaxed plan's groups applicable in the state and "
+     "those of the applicable groups adding a first subgoal (FF's helpful actions)."},
     {NULL, NULL, 0, NULL},
 };
 

@@ -37,11 +37,6 @@ class HFFHeuristic:
         self._mode = preferred
         self._relaxed = RelaxedTask.of(task)
         self._ops = task.operators
-        adders: list[list[int]] = [[] for _ in range(self._relaxed.n_facts)]
-        for g, adds in enumerate(self._relaxed.add):
-            for a in adds:
-                adders[a].append(g)
-        self._adders = adders
         costs = {c for c, o in zip(self._relaxed.op_cost, self._relaxed.owner) if o >= 0}
         self._layered = (LayeredFF(self._relaxed, task.operators, costs.pop() if costs else 1)
                          if layered and len(costs) <= 1 else None)
@@ -76,49 +71,16 @@ class HFFHeuristic:
         """``(h, preferred operators)``, all applicable in ``state``."""
         if self._layered is not None:
             return self._layered.evaluate(state)
-        found = self._extract(state)
-        if found is None:
-            return INF, frozenset()
-        plan, subgoals = found
-        ext = self._relaxed.extend(state)
-        if self._mode == "plan":
-            return self._value(plan), self._plan_applicable(ext, plan)
-        return self._value(plan), self._helpful(ext, subgoals)
+        h, in_plan, helpful = self.evaluate_both(state)
+        return h, in_plan if self._mode == "plan" else helpful
 
     def evaluate_both(self, state: State
                       ) -> tuple[float, frozenset[Operator], frozenset[Operator]]:
         """``(h, Fast Downward's preferred operators, FF's helpful actions)``."""
-        found = self._extract(state)
+        found = self._relaxed.relaxed_plan_preferred(state)
         if found is None:
             return INF, frozenset(), frozenset()
-        plan, subgoals = found
-        ext = self._relaxed.extend(state)
-        return self._value(plan), self._plan_applicable(ext, plan), self._helpful(ext, subgoals)
-
-    def _plan_applicable(self, ext: int, plan: list[int]) -> frozenset[Operator]:
-        """The relaxed plan's operators applicable in ``ext`` (a state with its complement
-        facts)."""
-        ops, relaxed = self._ops, self._relaxed
-        owner, pre_mask = relaxed.owner, relaxed.pre_mask
-        chosen = set()
-        for g in plan:
-            o = owner[g]
-            if o >= 0 and ext & pre_mask[g] == pre_mask[g]:
-                chosen.add(ops[o])
-        return frozenset(chosen)
-
-    def _helpful(self, ext: int, subgoals: list[int]) -> frozenset[Operator]:
-        """FF's helpful actions in ``ext``: the subgoals the relaxed plan achieves at its
-        first step, by an applicable group; every applicable operator adding one of them."""
-        ops, relaxed = self._ops, self._relaxed
-        owner, pre_mask = relaxed.owner, relaxed.pre_mask
-        adders = self._adders
-        helpful = set()
-        for f in subgoals:
-            for g in adders[f]:
-                o = owner[g]
-                if o >= 0 and ext & pre_mask[g] == pre_mask[g]:
-                    op = ops[o]
-                    if not ext & op.neg_mask:
-                        helpful.add(op)
-        return frozenset(helpful)
+        plan, _subgoals, in_plan, helpful = found
+        ops = self._ops
+        return (self._value(plan), frozenset([ops[o] for o in in_plan]),
+                frozenset([ops[o] for o in helpful]))

@@ -27,7 +27,7 @@ from collections.abc import Sequence
 
 from ..task import State, Task, bits
 from .negated import negated_axioms
-from .relaxed_loops import INF, Exploration, buckets, extract, heap
+from .relaxed_loops import INF, Exploration, buckets, extract, heap, preferred_owners
 
 try:
     from ._explore import Explorer
@@ -126,10 +126,22 @@ class RelaxedTask:
         if self.integer_costs:
             self.op_cost = [int(c) for c in cost]
         self._explorer: Explorer | None = None
+        self._adders: list[list[int]] | None = None
         self._n_bytes = (n + 7) // 8
         if accelerated and Explorer is not None and self.integer_costs and \
                 max(self.op_cost, default=0) <= 1 << 40 and min(self.op_cost, default=0) >= 0:
-            self._explorer = Explorer(self.pre_of, self.add, [int(c) for c in self.op_cost])
+            self._explorer = Explorer(self.pre_of, self.add, [int(c) for c in self.op_cost],
+                                      owner)
+
+    @property
+    def adders(self) -> list[list[int]]:
+        """``adders[f]``: the groups adding fact ``f``, ascending (built when first asked)."""
+        if self._adders is None:
+            self._adders = [[] for _ in range(self.n_facts)]
+            for g, adds in enumerate(self.add):
+                for a in adds:
+                    self._adders[a].append(g)
+        return self._adders
 
     @property
     def accelerated(self) -> bool:
@@ -153,6 +165,24 @@ class RelaxedTask:
             except OverflowError:  # a sum over 2^62: the Python loops below
                 pass
         return extract(self, self.explore(state, additive=True))
+
+    def relaxed_plan_preferred(self, state: State
+                               ) -> tuple[list[int], list[int], list[int], list[int]] | None:
+        """:meth:`relaxed_plan` and the indices of two kinds of preferred operators: the
+        relaxed plan's operators applicable in ``state`` (Fast Downward's) and FF's helpful
+        actions (applicable operators with a group adding a first subgoal)."""
+        if self._explorer is not None and self.goal:
+            ext = self.extend(state)
+            left = len(self.goal) - (ext & self.goal_mask).bit_count()
+            try:
+                return self._explorer.plan(ext.to_bytes(self._n_bytes, "little"),
+                                           self.is_goal, left, self.goal, True)
+            except OverflowError:  # a sum over 2^62: the Python loops below
+                pass
+        found = extract(self, self.explore(state, additive=True))
+        if found is None:
+            return None
+        return (*found, *preferred_owners(self, self.extend(state), *found))
 
     def explore(self, state: State, additive: bool, goals: Sequence[int] | None = None
                 ) -> Exploration:

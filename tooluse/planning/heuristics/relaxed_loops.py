@@ -20,7 +20,7 @@ from ..task import bits
 if TYPE_CHECKING:
     from .relaxed import RelaxedTask
 
-__all__ = ["Exploration", "INF", "MAX_BUCKETS", "buckets", "extract", "heap"]
+__all__ = ["Exploration", "INF", "MAX_BUCKETS", "buckets", "extract", "heap", "preferred_owners"]
 
 INF = math.inf
 MAX_BUCKETS = 1 << 16  # past this cost the buckets give way to the heap (one list per cost)
@@ -201,3 +201,20 @@ def extract(relaxed: RelaxedTask, result: Exploration) -> tuple[list[int], list[
             if not marked[p] and (cost[p] > 0 or supporter[p] >= 0):
                 stack.append(p)
     return chosen, subgoals
+
+
+def preferred_owners(relaxed: RelaxedTask, ext: int, plan: list[int], subgoals: list[int]
+                     ) -> tuple[list[int], list[int]]:
+    """Operator indices: the relaxed plan's (groups ``plan``) applicable in ``ext`` (a state
+    with its complement facts), and FF's helpful actions, the applicable operators with a
+    group adding one of ``subgoals``."""
+    owner, pre_mask, adders = relaxed.owner, relaxed.pre_mask, relaxed.adders
+    ops = relaxed.task.operators
+    in_plan = {owner[g] for g in plan if owner[g] >= 0 and ext & pre_mask[g] == pre_mask[g]}
+    helpful = set()
+    for f in subgoals:
+        for g in adders[f]:
+            o = owner[g]
+            if o >= 0 and ext & pre_mask[g] == pre_mask[g] and not ext & ops[o].neg_mask:
+                helpful.add(o)
+    return list(in_plan), list(helpful)
