@@ -125,13 +125,18 @@ class RelaxedTask:
         self.integer_costs = all(isinstance(c, int) or float(c).is_integer() for c in cost)
         if self.integer_costs:
             self.op_cost = [int(c) for c in cost]
-        self._explorer: Explorer | None = None
         self._adders: list[list[int]] | None = None
         self._n_bytes = (n + 7) // 8
-        if accelerated and Explorer is not None and self.integer_costs and \
-                max(self.op_cost, default=0) <= 1 << 40 and min(self.op_cost, default=0) >= 0:
-            self._explorer = Explorer(self.pre_of, self.add, [int(c) for c in self.op_cost],
-                                      owner)
+        self._explorer = self._compiled() if accelerated else None
+
+    def _compiled(self) -> Explorer | None:
+        """The C exploration of this task, where it is built and the costs are integers
+        in 0..2^40."""
+        costs = self.op_cost
+        if Explorer is None or not self.integer_costs or \
+                max(costs, default=0) > 1 << 40 or min(costs, default=0) < 0:
+            return None
+        return Explorer(self.pre_of, self.add, [int(c) for c in costs], self.owner)
 
     @property
     def adders(self) -> list[list[int]]:
