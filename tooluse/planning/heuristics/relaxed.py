@@ -161,12 +161,10 @@ class RelaxedTask:
     def relaxed_plan(self, state: State) -> tuple[list[int], list[int]] | None:
         """``(relaxed plan groups, first subgoals)`` of the h^add best supporters from
         ``state`` to the goal (:func:`.relaxed_loops.extract`); ``None``: a dead end."""
-        if self._explorer is not None and self.goal:
-            ext = self.extend(state)
-            left = len(self.goal) - (ext & self.goal_mask).bit_count()
+        args = self._c_plan_args(state)
+        if self._explorer is not None and args is not None:
             try:
-                return self._explorer.plan(ext.to_bytes(self._n_bytes, "little"),
-                                           self.is_goal, left, self.goal)
+                return self._explorer.plan(*args)
             except OverflowError:  # a sum over 2^62: the Python loops below
                 pass
         return extract(self, self.explore(state, additive=True))
@@ -176,18 +174,24 @@ class RelaxedTask:
         """:meth:`relaxed_plan` and the indices of two kinds of preferred operators: the
         relaxed plan's operators applicable in ``state`` (Fast Downward's) and FF's helpful
         actions (applicable operators with a group adding a first subgoal)."""
-        if self._explorer is not None and self.goal:
-            ext = self.extend(state)
-            left = len(self.goal) - (ext & self.goal_mask).bit_count()
+        args = self._c_plan_args(state)
+        if self._explorer is not None and args is not None:
             try:
-                return self._explorer.plan(ext.to_bytes(self._n_bytes, "little"),
-                                           self.is_goal, left, self.goal, True)
-            except OverflowError:  # a sum over 2^62: the Python loops below
+                return self._explorer.plan(*args, True)
+            except OverflowError:
                 pass
         found = extract(self, self.explore(state, additive=True))
         if found is None:
             return None
         return (*found, *preferred_owners(self, self.extend(state), *found))
+
+    def _c_plan_args(self, state: State) -> tuple[bytes, bytes, int, tuple[int, ...]] | None:
+        """The C relaxed plan's arguments for ``state`` (``None``: the Python loops run)."""
+        if self._explorer is None or not self.goal:
+            return None
+        ext = self.extend(state)
+        left = len(self.goal) - (ext & self.goal_mask).bit_count()
+        return ext.to_bytes(self._n_bytes, "little"), self.is_goal, left, self.goal
 
     def explore(self, state: State, additive: bool, goals: Sequence[int] | None = None
                 ) -> Exploration:
