@@ -43,12 +43,8 @@ class HFFHeuristic:
 
     def relaxed_plan(self, state: State) -> list[int] | None:
         """Relaxed group indices of a relaxed plan from ``state`` (``None``: dead end)."""
-        found = self._extract(state)
+        found = self._relaxed.relaxed_plan(state)
         return None if found is None else found[0]
-
-    def _extract(self, state: State) -> tuple[list[int], list[int]] | None:
-        """``(relaxed plan groups, first subgoals)`` (:meth:`.RelaxedTask.relaxed_plan`)."""
-        return self._relaxed.relaxed_plan(state)
 
     def _value(self, plan: list[int]) -> float:
         owner, op_cost = self._relaxed.owner, self._relaxed.op_cost
